@@ -1,0 +1,1 @@
+//! # mol-problems: named test problems with reference solutions

@@ -1,0 +1,1 @@
+//! # mol-space: spatial discretisations and 1D PDE problems

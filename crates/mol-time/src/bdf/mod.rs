@@ -1,0 +1,1 @@
+//! Variable-order, variable-step BDF (orders 1–5).

@@ -1,0 +1,49 @@
+//! Errors of the time integrators. Statistics are not errors: they live in
+//! [`Stats`](crate::Stats).
+
+use mol_core::{StateRefused, StructureError};
+use mol_linalg::LinalgError;
+use thiserror::Error;
+
+/// Why an integration stopped before reaching its end time.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolverError {
+    /// An option outside its allowed range.
+    #[error("invalid option `{name}` = {value}: must be {allowed}")]
+    InvalidOption {
+        name: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
+    /// The initial state has the wrong length or is not finite.
+    #[error("invalid initial state: {reason} (component {index})")]
+    InvalidInitialState { index: usize, reason: &'static str },
+    /// The step size fell below the floor `h_min` (or below round-off relative to `t`).
+    #[error("step size {h:e} below the floor {h_min:e} at t = {t}")]
+    StepSizeTooSmall { t: f64, h: f64, h_min: f64 },
+    /// Newton's iteration failed repeatedly, even with a fresh Jacobian and smaller steps.
+    #[error("Newton iteration failed {failures} times in a row at t = {t} (last step h = {h:e})")]
+    NewtonFailure { t: f64, h: f64, failures: usize },
+    /// The state or the right-hand side became NaN or infinite.
+    #[error("non-finite value in component {index} at t = {t}")]
+    NonFinite { t: f64, index: usize },
+    /// The right-hand side refused every retried state.
+    #[error("the right-hand side refused the state {refusals} times in a row at t = {t}: {refusal}")]
+    PersistentRefusal {
+        t: f64,
+        refusals: usize,
+        refusal: StateRefused,
+    },
+    /// The step budget ran out before the end time.
+    #[error("step budget of {max_steps} steps exhausted at t = {t}")]
+    TooManySteps { t: f64, max_steps: usize },
+    /// Dense output requested outside the last step.
+    #[error("dense output at t = {t} requested outside the last step [{t_start}, {t_end}]")]
+    OutsideStep { t: f64, t_start: f64, t_end: f64 },
+    /// The iteration matrix could not be factorised even after shrinking the step.
+    #[error("linear algebra failure at t = {t}: {source}")]
+    Linalg { t: f64, source: LinalgError },
+    /// The problem's structure or mass matrix is inconsistent.
+    #[error(transparent)]
+    Structure(#[from] StructureError),
+}

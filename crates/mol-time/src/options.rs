@@ -1,0 +1,175 @@
+//! Options shared by every integrator.
+//!
+//! Local errors are measured in the weighted RMS norm of [`crate::norm`] with weights
+//! `w_i = atol_i + rtol·|y_i|`; a step is accepted when that norm is ≤ 1.
+
+use crate::SolverError;
+
+/// Absolute tolerance: one value for all components, or one per component.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Tolerance {
+    /// The same `atol` for every component.
+    Scalar(f64),
+    /// `atol_i` for component `i`.
+    Vector(Vec<f64>),
+}
+
+impl Tolerance {
+    /// `atol` for component `i`.
+    pub fn get(&self, i: usize) -> f64 {
+        match self {
+            Tolerance::Scalar(a) => *a,
+            Tolerance::Vector(v) => v[i],
+        }
+    }
+}
+
+/// Options common to BDF, Radau IIA and SDIRK. Method-specific knobs live in each method's own
+/// options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Relative tolerance `rtol` of the weights `atol_i + rtol·|y_i|`. Default `1e-6`; must lie
+    /// in `(0, 1)`.
+    pub rtol: f64,
+    /// Absolute tolerance `atol` (scalar or per component). Default `1e-8`; must be `≥ 0`, and
+    /// `> 0` wherever a component can vanish.
+    pub atol: Tolerance,
+    /// First step size; `None` (default) selects it by Hairer's algorithm
+    /// ([`crate::initial_step`]).
+    pub initial_step: Option<f64>,
+    /// Largest step size. Default `∞`.
+    pub max_step: f64,
+    /// Smallest step size before [`SolverError::StepSizeTooSmall`]. Default `0`, in which case
+    /// the floor is round-off: `16 ε |t|`.
+    pub min_step: f64,
+    /// Budget of accepted + rejected steps. Default `1_000_000`.
+    pub max_steps: usize,
+    /// Consecutive refused states tolerated before [`SolverError::PersistentRefusal`].
+    /// Default `20`.
+    pub max_refusals: usize,
+    /// Consecutive Newton failures tolerated before [`SolverError::NewtonFailure`]. Default
+    /// `20`.
+    pub max_newton_failures: usize,
+    /// Fixed-step mode: take steps of exactly this size (the last one clipped to the end time),
+    /// with no error control; Newton is iterated to convergence. Default `None` (adaptive).
+    pub fixed_step: Option<f64>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-6,
+            atol: Tolerance::Scalar(1e-8),
+            initial_step: None,
+            max_step: f64::INFINITY,
+            min_step: 0.0,
+            max_steps: 1_000_000,
+            max_refusals: 20,
+            max_newton_failures: 20,
+            fixed_step: None,
+        }
+    }
+}
+
+impl Options {
+    /// Default options with the given scalar tolerances.
+    pub fn with_tolerances(rtol: f64, atol: f64) -> Self {
+        Self {
+            rtol,
+            atol: Tolerance::Scalar(atol),
+            ..Self::default()
+        }
+    }
+
+    /// Fixed-step options (no error control).
+    pub fn fixed(h: f64) -> Self {
+        Self {
+            fixed_step: Some(h),
+            rtol: 1e-12,
+            atol: Tolerance::Scalar(1e-12),
+            ..Self::default()
+        }
+    }
+
+    /// Checks every field against its allowed range for a system of dimension `n`.
+    pub fn validate(&self, n: usize) -> Result<(), SolverError> {
+        let invalid = |name, value, allowed| SolverError::InvalidOption {
+            name,
+            value,
+            allowed,
+        };
+        if !(self.rtol > 0.0 && self.rtol < 1.0) {
+            return Err(invalid("rtol", self.rtol, "in (0, 1)"));
+        }
+        match &self.atol {
+            Tolerance::Scalar(a) => {
+                if !(*a >= 0.0 && a.is_finite()) {
+                    return Err(invalid("atol", *a, "finite and >= 0"));
+                }
+            }
+            Tolerance::Vector(v) => {
+                if v.len() != n {
+                    return Err(invalid(
+                        "atol (length)",
+                        v.len() as f64,
+                        "equal to the system dimension",
+                    ));
+                }
+                if let Some(a) = v.iter().find(|a| !(**a >= 0.0 && a.is_finite())) {
+                    return Err(invalid("atol", *a, "finite and >= 0 in every component"));
+                }
+            }
+        }
+        if let Some(h) = self.initial_step {
+            if !(h > 0.0 && h.is_finite()) {
+                return Err(invalid("initial_step", h, "finite and > 0"));
+            }
+        }
+        if !(self.max_step > 0.0) {
+            return Err(invalid("max_step", self.max_step, "> 0"));
+        }
+        if !(self.min_step >= 0.0 && self.min_step < self.max_step) {
+            return Err(invalid("min_step", self.min_step, ">= 0 and < max_step"));
+        }
+        if self.max_steps == 0 {
+            return Err(invalid("max_steps", 0.0, ">= 1"));
+        }
+        if let Some(h) = self.fixed_step {
+            if !(h > 0.0 && h.is_finite()) {
+                return Err(invalid("fixed_step", h, "finite and > 0"));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn invalid_options_name_the_field() {
+        let bad = Options::with_tolerances(0.0, 1e-8);
+        match bad.validate(3) {
+            Err(SolverError::InvalidOption { name, value, .. }) => {
+                assert_eq!(name, "rtol");
+                assert_eq!(value, 0.0);
+            }
+            other => panic!("expected InvalidOption, got {other:?}"),
+        }
+        let bad = Options {
+            atol: Tolerance::Vector(vec![1e-8; 2]),
+            ..Options::default()
+        };
+        assert!(matches!(
+            bad.validate(3),
+            Err(SolverError::InvalidOption { name: "atol (length)", .. })
+        ));
+        let bad = Options {
+            fixed_step: Some(-1.0),
+            ..Options::default()
+        };
+        assert!(bad.validate(3).is_err());
+        assert!(Options::default().validate(3).is_ok());
+    }
+}

@@ -1,0 +1,1 @@
+//! Radau IIA, 3 stages, order 5.

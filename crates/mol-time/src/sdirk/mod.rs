@@ -1,0 +1,1 @@
+//! Singly diagonally implicit Runge–Kutta methods driven by tableaus as data.

@@ -1,0 +1,1 @@
+//! # poroelastic: periodic loading of a soft porous layer
