@@ -17,7 +17,7 @@ use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
 const REFERENCE: [f64; 3] = [
     0.208_334_014_970_125_5e-7,
     0.833_336_077_033_471_3e-13,
-    0.999_999_979_166_505_0,
+    0.999_999_979_166_505,
 ];
 
 /// Robertson's problem as an ODE.
