@@ -31,5 +31,9 @@ pub enum StructureError {
     DimensionMismatch { expected: usize, found: usize },
     /// A band width larger than the matrix allows.
     #[error("band widths lower = {lower}, upper = {upper} exceed dimension {n}")]
-    BandTooWide { n: usize, lower: usize, upper: usize },
+    BandTooWide {
+        n: usize,
+        lower: usize,
+        upper: usize,
+    },
 }

@@ -144,7 +144,13 @@ mod tests {
         let mut results = Vec::new();
         for s in &structures {
             let mut a = Matrix::zeros(n, s);
-            for (r, c, v) in [(0, 0, 1.0), (1, 0, 2.0), (1, 1, 3.0), (2, 2, 4.0), (3, 2, 5.0)] {
+            for (r, c, v) in [
+                (0, 0, 1.0),
+                (1, 0, 2.0),
+                (1, 1, 3.0),
+                (2, 2, 4.0),
+                (3, 2, 5.0),
+            ] {
                 a.set(r, c, v).unwrap();
             }
             a.add(3, 3, 6.0).unwrap();

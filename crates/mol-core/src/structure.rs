@@ -159,10 +159,7 @@ impl SparsityPattern {
     /// Storage position of entry `(row, col)`, if the pattern holds it.
     pub fn position(&self, row: usize, col: usize) -> Option<usize> {
         let start = self.col_ptr[col];
-        self.column(col)
-            .binary_search(&row)
-            .ok()
-            .map(|k| start + k)
+        self.column(col).binary_search(&row).ok().map(|k| start + k)
     }
 
     /// All positions `(row, col)`, column by column.

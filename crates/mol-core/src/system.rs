@@ -54,12 +54,7 @@ pub trait OdeSystem {
     /// [`jacobian_structure`](OdeSystem::jacobian_structure) and is zero on entry. Returns `None`
     /// (the default) when there is no analytic Jacobian; the integrator then builds a coloured
     /// finite-difference one.
-    fn jacobian(
-        &self,
-        _t: f64,
-        _y: &[f64],
-        _jac: &mut Matrix,
-    ) -> Option<Result<(), StateRefused>> {
+    fn jacobian(&self, _t: f64, _y: &[f64], _jac: &mut Matrix) -> Option<Result<(), StateRefused>> {
         None
     }
 }

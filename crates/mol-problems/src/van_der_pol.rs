@@ -5,7 +5,8 @@
 //! ```
 //!
 //! `y(0) = (2, 0)`, integrated to `t = 2`. With `ε = 1e-6` the problem is very stiff; the Test
-//! Set's reference at `t = 2` is `(1.706167732170469, −8.928097010248125e-4)`.
+//! Set's reference at `t = 2` is `(1.706167732170483, −0.8928097010247975)` (on the slow
+//! manifold `y2 ≈ y1/(1 − y1²)`, which this satisfies to `O(ε)`).
 
 use crate::ReferenceProblem;
 use mol_core::{Matrix, OdeSystem, StateRefused};
@@ -65,6 +66,6 @@ impl ReferenceProblem for VanDerPol {
         vec![2.0, 0.0]
     }
     fn reference(&self) -> Vec<f64> {
-        vec![1.706_167_732_170_469, -0.892_809_701_024_812_5e-3]
+        vec![1.706_167_732_170_483, -0.892_809_701_024_797_5]
     }
 }

@@ -21,12 +21,7 @@ impl<P: OdeSystem> OdeSystem for WithoutJacobian<P> {
     fn jacobian_structure(&self) -> JacobianStructure {
         self.0.jacobian_structure()
     }
-    fn jacobian(
-        &self,
-        _t: f64,
-        _y: &[f64],
-        _jac: &mut Matrix,
-    ) -> Option<Result<(), StateRefused>> {
+    fn jacobian(&self, _t: f64, _y: &[f64], _jac: &mut Matrix) -> Option<Result<(), StateRefused>> {
         None
     }
 }

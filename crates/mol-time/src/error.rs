@@ -28,7 +28,9 @@ pub enum SolverError {
     #[error("non-finite value in component {index} at t = {t}")]
     NonFinite { t: f64, index: usize },
     /// The right-hand side refused every retried state.
-    #[error("the right-hand side refused the state {refusals} times in a row at t = {t}: {refusal}")]
+    #[error(
+        "the right-hand side refused the state {refusals} times in a row at t = {t}: {refusal}"
+    )]
     PersistentRefusal {
         t: f64,
         refusals: usize,

@@ -186,7 +186,9 @@ mod tests {
         let mut stats = Stats::default();
         let mut weights = ErrorWeights::new(1e-6, crate::Tolerance::Scalar(1e-8), n);
         weights.update(&y);
-        cache.evaluate(&sys, 0.0, &y, &f0, &weights, &mut stats).unwrap();
+        cache
+            .evaluate(&sys, 0.0, &y, &f0, &weights, &mut stats)
+            .unwrap();
         assert_eq!(stats.jacobian_rhs_evals, 3);
         let j = cache.matrix();
         for i in 0..n {

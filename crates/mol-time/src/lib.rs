@@ -16,9 +16,11 @@
 pub mod bdf;
 pub mod colouring;
 pub mod controller;
+pub mod cycles;
 mod error;
 pub mod initial_step;
 pub mod jacobian;
+mod method;
 pub mod newton;
 pub mod norm;
 mod options;
@@ -29,6 +31,7 @@ mod stats;
 mod stepper;
 
 pub use error::SolverError;
+pub use method::{AnyStepper, Method, UnknownMethod, METHOD_NAMES};
 pub use options::{Options, Tolerance};
 pub use output::{integrate, solve, OutputSpec, Solution};
 pub use stats::Stats;

@@ -58,12 +58,19 @@ impl ErrorWeights {
     }
 }
 
-/// `sqrt((1/n) Σ (e_i/w_i)²)`; zero for `n = 0`. A zero weight with a nonzero entry gives `∞`.
+/// `sqrt((1/n) Σ (e_i/w_i)²)`; zero for `n = 0`. A zero entry contributes nothing whatever its
+/// weight (so `atol_i = 0` on a component that stays exactly zero is harmless); a zero weight
+/// with a nonzero entry gives `∞`.
 pub fn rms_weighted(e: &[f64], w: &[f64]) -> f64 {
     if e.is_empty() {
         return 0.0;
     }
-    let s: f64 = e.iter().zip(w).map(|(&ei, &wi)| (ei / wi).powi(2)).sum();
+    let s: f64 = e
+        .iter()
+        .zip(w)
+        .filter(|(&ei, _)| ei != 0.0)
+        .map(|(&ei, &wi)| (ei / wi).powi(2))
+        .sum();
     (s / e.len() as f64).sqrt()
 }
 
@@ -80,5 +87,8 @@ mod tests {
         assert!((w.norm(&e) - 1.0).abs() < 1e-12);
         w.update_max(&[0.0, 0.0], &[1.0, -2.0]);
         assert!((w.norm(&e) - 1.0).abs() < 1e-12);
+        // Zero weight: harmless for a zero entry, infinite for a nonzero one.
+        assert_eq!(rms_weighted(&[0.0, 3.0], &[0.0, 1.0]), (4.5f64).sqrt());
+        assert_eq!(rms_weighted(&[1e-300, 0.0], &[0.0, 1.0]), f64::INFINITY);
     }
 }

@@ -163,7 +163,10 @@ mod tests {
         };
         assert!(matches!(
             bad.validate(3),
-            Err(SolverError::InvalidOption { name: "atol (length)", .. })
+            Err(SolverError::InvalidOption {
+                name: "atol (length)",
+                ..
+            })
         ));
         let bad = Options {
             fixed_step: Some(-1.0),

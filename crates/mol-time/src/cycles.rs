@@ -1,0 +1,173 @@
+//! Periodically forced problems, integrated cycle by cycle until the periodic regime.
+//!
+//! For a system forced with period `T`, cycle `c` covers `[t0 + cT, t0 + (c+1)T]`. The state is
+//! sampled (by dense output, never by forcing steps) at fixed phases `θ_k ∈ [0, 1]` of every
+//! cycle, and the cycle-to-cycle difference
+//!
+//! ```text
+//!     δ_c = sqrt( mean_{k, i} ((y_i(θ_k, c) − y_i(θ_k, c−1)) / y_i(θ_k, c−1))² )
+//! ```
+//!
+//! (the RMS relative difference between a state at `t` and at `t + T`; Fiori, Pramanik &
+//! MacMinn, appendix C) is compared with a tolerance. Only two cycles of samples are kept, so
+//! memory does not grow with the number of cycles. A user-supplied measure can replace the
+//! plain relative difference (e.g. to compare derived fields instead of the raw state).
+
+use crate::{SolverError, Stepper};
+use mol_core::OdeSystem;
+
+/// When to stop integrating cycles.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CycleStop {
+    /// Exactly this many cycles.
+    Fixed(usize),
+    /// Until `δ_c < tolerance`, at most `max_cycles`.
+    Periodic { tolerance: f64, max_cycles: usize },
+}
+
+/// What [`run_cycles`] reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleReport {
+    /// Number of cycles integrated.
+    pub cycles: usize,
+    /// `δ_c` of the last cycle (`NaN` after a single cycle: nothing to compare with).
+    pub periodic_rms: f64,
+    /// `δ_c` of every cycle from the second on.
+    pub history: Vec<f64>,
+    /// Whether the periodic criterion was met (always `false` for [`CycleStop::Fixed`]).
+    pub converged: bool,
+    /// Times of the samples of the last cycle.
+    pub times: Vec<f64>,
+    /// States at those times.
+    pub states: Vec<Vec<f64>>,
+}
+
+/// RMS relative difference between two lists of states (see the module documentation).
+/// Components whose reference is zero are compared absolutely.
+pub fn rms_relative_difference(current: &[Vec<f64>], previous: &[Vec<f64>]) -> f64 {
+    let mut sum = 0.0;
+    let mut count = 0usize;
+    for (a, b) in current.iter().zip(previous) {
+        for (&ai, &bi) in a.iter().zip(b) {
+            let d = if bi != 0.0 { (ai - bi) / bi } else { ai - bi };
+            sum += d * d;
+            count += 1;
+        }
+    }
+    if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).sqrt()
+    }
+}
+
+/// Integrates cycle after cycle from the stepper's current time, sampling at `phases`
+/// (fractions of the period in `[0, 1]`, increasing) and stopping by `stop`. `measure` gives the
+/// cycle-to-cycle difference of two sample lists ([`rms_relative_difference`] by default).
+pub fn run_cycles<St, S, M>(
+    stepper: &mut St,
+    sys: &S,
+    period: f64,
+    phases: &[f64],
+    stop: CycleStop,
+    measure: M,
+) -> Result<CycleReport, SolverError>
+where
+    St: Stepper,
+    S: OdeSystem + ?Sized,
+    M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
+{
+    if !(period > 0.0 && period.is_finite()) {
+        return Err(SolverError::InvalidOption {
+            name: "period",
+            value: period,
+            allowed: "finite and > 0",
+        });
+    }
+    if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
+        return Err(SolverError::InvalidOption {
+            name: "phase",
+            value: bad,
+            allowed: "in [0, 1]",
+        });
+    }
+    if phases.windows(2).any(|w| w[1] < w[0]) {
+        return Err(SolverError::InvalidOption {
+            name: "phases",
+            value: f64::NAN,
+            allowed: "increasing",
+        });
+    }
+    let (max_cycles, tolerance) = match stop {
+        CycleStop::Fixed(n) => (n, None),
+        CycleStop::Periodic {
+            tolerance,
+            max_cycles,
+        } => (max_cycles, Some(tolerance)),
+    };
+    if max_cycles == 0 {
+        return Err(SolverError::InvalidOption {
+            name: "cycles",
+            value: 0.0,
+            allowed: ">= 1",
+        });
+    }
+    let n = stepper.y().len();
+    let t0 = stepper.t();
+    let mut previous: Vec<Vec<f64>> = Vec::new();
+    let mut current: Vec<Vec<f64>> = vec![vec![0.0; n]; phases.len()];
+    let mut times = vec![0.0; phases.len()];
+    let mut history = Vec::new();
+    let mut converged = false;
+    let mut cycles = 0;
+    while cycles < max_cycles {
+        let start = t0 + cycles as f64 * period;
+        let end = t0 + (cycles + 1) as f64 * period;
+        for (k, &phase) in phases.iter().enumerate() {
+            // The last phase of a cycle is computed from the cycle's own start so that
+            // t = end exactly at phase 1.
+            let t = if phase == 1.0 {
+                end
+            } else {
+                start + phase * period
+            };
+            times[k] = t;
+            while stepper.t() < t {
+                stepper.step(sys, end)?;
+            }
+            if t == stepper.t() {
+                current[k].copy_from_slice(stepper.y());
+            } else {
+                stepper.interpolate(t, &mut current[k])?;
+            }
+        }
+        while stepper.t() < end {
+            stepper.step(sys, end)?;
+        }
+        cycles += 1;
+        if !previous.is_empty() {
+            let delta = measure(&current, &previous);
+            history.push(delta);
+            if let Some(tol) = tolerance {
+                if delta < tol {
+                    converged = true;
+                    break;
+                }
+            }
+        }
+        std::mem::swap(&mut previous, &mut current);
+        if current.is_empty() {
+            current = vec![vec![0.0; n]; phases.len()];
+        }
+    }
+    // After the loop `current` holds the last cycle unless it was swapped away.
+    let states = if converged { current } else { previous };
+    Ok(CycleReport {
+        cycles,
+        periodic_rms: history.last().copied().unwrap_or(f64::NAN),
+        history,
+        converged,
+        times,
+        states,
+    })
+}
