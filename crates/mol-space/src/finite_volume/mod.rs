@@ -1,0 +1,91 @@
+//! Cell-centred finite volumes on `ξ ∈ [0, 1]`.
+//!
+//! The unknowns are the cell averages `ū_i`; the balance of cell `i` is
+//!
+//! ```text
+//!     d(h ū_i)/dt = −(G_{i+1/2} − G_{i−1/2}) / V_i,
+//! ```
+//!
+//! so `Σ V_i h ū_i` changes only by the boundary fluxes, to round-off (the face fluxes cancel in
+//! pairs). At an interior face between cells `L` and `R`, at distances `d_L`, `d_R` from it
+//! (`Δ = d_L + d_R`),
+//!
+//! ```text
+//!     G_f = −D_f (ū_R − ū_L) / (h Δ) + A(x_f, t, u_f) − v_f u_f,   u_f = (d_R ū_L + d_L ū_R)/Δ,
+//! ```
+//!
+//! with the face diffusivity `D_f` the arithmetic mean `(d_R D_L + d_L D_R)/Δ` or the harmonic
+//! mean `Δ/(d_L/D_L + d_R/D_R)` of the cell diffusivities `D_i = D(x_i, t, ū_i)` ([`FaceMean`];
+//! Patankar, *Numerical Heat Transfer and Fluid Flow* (1980) §4.2-3). Advection is central
+//! (second order; it needs a cell Péclet number `|A_u − v| h Δ / D` below about 2 to stay
+//! oscillation-free, which diffusion-dominated problems such as the poroelastic one satisfy).
+//! Boundary faces carry the prescribed flux exactly; at a Dirichlet end the flux uses the
+//! boundary value and the gradient of the quadratic through `(ξ_b, g)` and the two nearest
+//! centres, second-order accurate and still tridiagonal. Every face flux depends on at most two
+//! neighbouring cells, so `∂r/∂u` is tridiagonal: `JacobianStructure::Banded { lower: 1, upper: 1 }`.
+
+mod grid;
+mod operator;
+pub mod reconstruct;
+
+pub use grid::{Grid, MIN_CELLS};
+
+use crate::{Side, SpaceError};
+
+/// How the face diffusivity is formed from the two adjacent cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FaceMean {
+    /// Distance-weighted arithmetic mean (linear interpolation), the default; the right
+    /// choice for degenerate nonlinear diffusion (`D(u) → 0`, e.g. the porous-medium
+    /// equation), where it lets a front advance into an empty cell.
+    #[default]
+    Arithmetic,
+    /// Distance-weighted harmonic mean: the exact flux of a piecewise-constant diffusivity,
+    /// for coefficients that jump in space. A cell with `D = 0` makes its faces
+    /// impermeable, so it freezes the front of a degenerate diffusion (measured on the
+    /// Barenblatt solution: the error does not decrease under refinement).
+    Harmonic,
+}
+
+/// Cell-centred finite-volume discretisation of the unit interval.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FiniteVolume {
+    grid: Grid,
+    mean: FaceMean,
+}
+
+impl FiniteVolume {
+    /// Finite volumes on `grid`, arithmetic face mean.
+    pub fn new(grid: Grid) -> Self {
+        Self {
+            grid,
+            mean: FaceMean::default(),
+        }
+    }
+
+    /// `cells` uniform cells.
+    pub fn uniform(cells: usize) -> Result<Self, SpaceError> {
+        Ok(Self::new(Grid::uniform(cells)?))
+    }
+
+    /// `cells` cells clustered towards `side` (see [`Grid::clustered`]).
+    pub fn clustered(cells: usize, towards: Side, beta: f64) -> Result<Self, SpaceError> {
+        Ok(Self::new(Grid::clustered(cells, towards, beta)?))
+    }
+
+    /// The same discretisation with another face mean.
+    pub fn with_face_mean(mut self, mean: FaceMean) -> Self {
+        self.mean = mean;
+        self
+    }
+
+    /// The face mean in use.
+    pub fn face_mean(&self) -> FaceMean {
+        self.mean
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+}

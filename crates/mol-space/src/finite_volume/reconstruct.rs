@@ -1,0 +1,105 @@
+//! Reconstruction of point data from cell averages, for output.
+//!
+//! * Boundary value and gradient: the quadratic `p` whose averages over the three cells next to
+//!   the boundary equal the data (exact for quadratics); `p(ξ_b)` is third-order and `p'(ξ_b)`
+//!   second-order accurate on smooth grids.
+//! * Interior values: linear interpolation between cell centres (second order), extended
+//!   linearly over the two end half-cells.
+
+use super::Grid;
+use crate::Side;
+
+/// `(p(ξ_b), p'(ξ_b))` for the quadratic matching the averages of the three cells at `side`.
+pub fn boundary_value_and_gradient(grid: &Grid, values: &[f64], side: Side) -> (f64, f64) {
+    let n = grid.cells();
+    let f = grid.faces();
+    // Local coordinate s = distance from the boundary; cells [s_k, s_{k+1}], s_0 = 0.
+    let (s, avg, sign) = match side {
+        Side::Left => (
+            [f[0], f[1], f[2], f[3]],
+            [values[0], values[1], values[2]],
+            1.0,
+        ),
+        Side::Right => (
+            [1.0 - f[n], 1.0 - f[n - 1], 1.0 - f[n - 2], 1.0 - f[n - 3]],
+            [values[n - 1], values[n - 2], values[n - 3]],
+            -1.0,
+        ),
+    };
+    // Row k: average over [s_k, s_{k+1}] of (1, s, s²).
+    let mut a = [[0.0; 3]; 3];
+    for k in 0..3 {
+        let (lo, hi) = (s[k], s[k + 1]);
+        a[k] = [1.0, 0.5 * (lo + hi), (lo * lo + lo * hi + hi * hi) / 3.0];
+    }
+    let c = solve3(a, avg);
+    (c[0], sign * c[1])
+}
+
+/// Solves a 3×3 system by Cramer's rule (well conditioned here: the rows are averages over
+/// adjacent cells, scaled by powers of the cell width).
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    let mut x = [0.0; 3];
+    for (col, xc) in x.iter_mut().enumerate() {
+        let mut m = a;
+        for row in 0..3 {
+            m[row][col] = b[row];
+        }
+        *xc = det(m) / d;
+    }
+    x
+}
+
+/// Linear interpolation between cell centres at `xi` (linear extrapolation in the end
+/// half-cells).
+pub fn interpolate(grid: &Grid, values: &[f64], xi: f64) -> f64 {
+    let c = grid.centres();
+    let n = c.len();
+    // Index of the first centre to the right of xi, clamped so that [k − 1, k] is a valid pair.
+    let k = c.partition_point(|&ck| ck < xi).clamp(1, n - 1);
+    let w = (xi - c[k - 1]) / (c[k] - c[k - 1]);
+    (1.0 - w) * values[k - 1] + w * values[k]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quadratics_are_reconstructed_exactly() {
+        // Exact cell averages of q(ξ) = 2 − 3ξ + 5ξ²; the reconstruction is exact for
+        // quadratics, so only round-off (~1e-13 from the 3×3 solve with cells of width ~1e-2)
+        // remains.
+        let big_q = |x: f64| 2.0 * x - 1.5 * x * x + 5.0 / 3.0 * x * x * x;
+        for grid in [
+            Grid::uniform(50).unwrap(),
+            Grid::clustered(50, Side::Left, 2.5).unwrap(),
+        ] {
+            let f = grid.faces();
+            let avg: Vec<f64> = (0..grid.cells())
+                .map(|i| (big_q(f[i + 1]) - big_q(f[i])) / (f[i + 1] - f[i]))
+                .collect();
+            let (v0, g0) = boundary_value_and_gradient(&grid, &avg, Side::Left);
+            let (v1, g1) = boundary_value_and_gradient(&grid, &avg, Side::Right);
+            assert!(
+                (v0 - 2.0).abs() < 1e-11 && (g0 + 3.0).abs() < 1e-9,
+                "{v0} {g0}"
+            );
+            assert!(
+                (v1 - 4.0).abs() < 1e-11 && (g1 - 7.0).abs() < 1e-9,
+                "{v1} {g1}"
+            );
+            // Linear interpolation of centre values of a linear function is exact.
+            let lin: Vec<f64> = grid.centres().iter().map(|&x| 1.0 + 2.0 * x).collect();
+            for x in [0.0, 0.013, 0.5, 0.97, 1.0] {
+                assert!((interpolate(&grid, &lin, x) - (1.0 + 2.0 * x)).abs() < 1e-14);
+            }
+        }
+    }
+}

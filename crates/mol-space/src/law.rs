@@ -1,0 +1,226 @@
+//! Scalar 1D conservation laws on a moving interval, mapped to the fixed domain ξ ∈ [0, 1].
+//!
+//! A [`ConservationLaw`] is stated in the physical coordinate `x` on `a(t) ≤ x ≤ b(t)`:
+//!
+//! ```text
+//!     ∂u/∂t + ∂F/∂x = 0,      F(x, t, u, u_x) = −D(x, t, u) u_x + A(x, t, u),
+//! ```
+//!
+//! with a diffusivity `D ≥ 0` and an advective (non-gradient) flux `A`, each supplied with its
+//! derivative in `u` ([`Dual`]). The map `ξ = (x − a)/(b − a)`, `h = b − a` (the paper's appendix
+//! D, there with `b ≡ 1`) turns it into a conservation law on the fixed domain:
+//!
+//! ```text
+//!     ∂(h u)/∂t |_ξ + ∂G/∂ξ = 0,
+//!     G(ξ, t, u, u_ξ) = F(x(ξ), t, u, u_ξ / h) − v(ξ, t) u,     v = ȧ (1 − ξ) + ḃ ξ,
+//! ```
+//!
+//! derived from `∂_t u|_ξ = ∂_t u|_x + v u_x` and `∂_ξ(v u) = ḣ u + v u_ξ`. `G` is the flux
+//! *through a point moving with the map*; at the ends it is the flux through the moving boundary,
+//! which is what a [`BoundaryKind::Flux`] condition prescribes. The partial derivatives the
+//! analytic Jacobians need follow from the user's:
+//!
+//! ```text
+//!     ∂G/∂u = −D_u u_ξ / h + A_u − v,        ∂G/∂u_ξ = −D / h.
+//! ```
+//!
+//! For the poroelastic model (Formulation E of the model specification), `u = φ`,
+//! `D = D(φ)`, `A = 0`, `a(t)` the piston and `b ≡ 1`, with `G(0) = −ȧ` and `G(1) = 0`.
+//!
+//! Fluxes of a more general form `F(x, t, u, u_x)` nonlinear in `u_x` are not covered: the
+//! finite-volume face diffusivity (arithmetic or harmonic mean) needs the split into `D` and `A`.
+
+use mol_core::StateRefused;
+
+/// A value and its derivative with respect to `u`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Dual {
+    /// The value.
+    pub value: f64,
+    /// Its derivative with respect to `u`.
+    pub du: f64,
+}
+
+impl Dual {
+    /// Zero with zero derivative.
+    pub const ZERO: Dual = Dual {
+        value: 0.0,
+        du: 0.0,
+    };
+
+    /// A value with its derivative.
+    pub fn new(value: f64, du: f64) -> Self {
+        Self { value, du }
+    }
+
+    /// A value independent of `u`.
+    pub fn constant(value: f64) -> Self {
+        Self { value, du: 0.0 }
+    }
+}
+
+/// One end of the domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// `ξ = 0`, `x = a(t)`.
+    Left,
+    /// `ξ = 1`, `x = b(t)`.
+    Right,
+}
+
+/// The kind of boundary condition at one end; its value comes from
+/// [`ConservationLaw::boundary_value`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BoundaryKind {
+    /// Prescribed total flux `G` through the (moving) boundary, positive towards increasing `x`.
+    Flux,
+    /// Prescribed value of `u`.
+    Dirichlet,
+}
+
+/// Positions and velocities of the two ends of the physical domain at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Domain {
+    /// `a(t)`.
+    pub left: f64,
+    /// `ȧ(t)`.
+    pub left_velocity: f64,
+    /// `b(t)`.
+    pub right: f64,
+    /// `ḃ(t)`.
+    pub right_velocity: f64,
+}
+
+impl Domain {
+    /// The fixed unit interval: `x = ξ`, `h = 1`.
+    pub const UNIT: Domain = Domain {
+        left: 0.0,
+        left_velocity: 0.0,
+        right: 1.0,
+        right_velocity: 0.0,
+    };
+
+    /// A fixed interval `[a, b]`.
+    pub fn fixed(left: f64, right: f64) -> Self {
+        Self {
+            left,
+            left_velocity: 0.0,
+            right,
+            right_velocity: 0.0,
+        }
+    }
+
+    /// The interval `[a, 1]` with a moving left end (the piston of the poroelastic model).
+    pub fn piston(a: f64, a_dot: f64) -> Self {
+        Self {
+            left: a,
+            left_velocity: a_dot,
+            right: 1.0,
+            right_velocity: 0.0,
+        }
+    }
+
+    /// `h = b − a`.
+    pub fn width(&self) -> f64 {
+        self.right - self.left
+    }
+
+    /// `ḣ = ḃ − ȧ`.
+    pub fn width_rate(&self) -> f64 {
+        self.right_velocity - self.left_velocity
+    }
+
+    /// `x(ξ) = a + h ξ`.
+    pub fn x(&self, xi: f64) -> f64 {
+        self.left + self.width() * xi
+    }
+
+    /// Velocity of the map, `v(ξ) = ȧ (1 − ξ) + ḃ ξ`.
+    pub fn map_velocity(&self, xi: f64) -> f64 {
+        self.left_velocity * (1.0 - xi) + self.right_velocity * xi
+    }
+}
+
+/// A scalar conservation law `∂u/∂t + ∂/∂x(−D u_x + A) = 0` on `a(t) ≤ x ≤ b(t)`; see the module
+/// documentation. Only [`diffusivity`](Self::diffusivity), [`boundary_kind`](Self::boundary_kind)
+/// and [`boundary_value`](Self::boundary_value) are required.
+///
+/// The constitutive functions may refuse a state (return [`StateRefused`], e.g. a porosity
+/// outside (0, 1)); the spatial layer replaces the refusal's `index` by the state component at
+/// which it occurred.
+pub trait ConservationLaw {
+    /// `D(x, t, u) ≥ 0` and `∂D/∂u`.
+    fn diffusivity(&self, x: f64, t: f64, u: f64) -> Result<Dual, StateRefused>;
+
+    /// `A(x, t, u)` and `∂A/∂u` (zero unless overridden).
+    fn advective_flux(&self, _x: f64, _t: f64, _u: f64) -> Result<Dual, StateRefused> {
+        Ok(Dual::ZERO)
+    }
+
+    /// Kind of condition at `side`; must not change with time.
+    fn boundary_kind(&self, side: Side) -> BoundaryKind;
+
+    /// The prescribed flux `G` or value `u` at `side` at time `t`.
+    fn boundary_value(&self, side: Side, t: f64) -> f64;
+
+    /// The physical domain at time `t` (the fixed unit interval unless overridden).
+    fn domain(&self, _t: f64) -> Domain {
+        Domain::UNIT
+    }
+}
+
+/// The mapped total flux `G` and its partial derivatives at one point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TotalFlux {
+    /// `G(ξ, t, u, u_ξ)`.
+    pub value: f64,
+    /// `∂G/∂u`.
+    pub du: f64,
+    /// `∂G/∂u_ξ`.
+    pub dgrad: f64,
+}
+
+/// Evaluates the mapped flux `G(ξ, t, u, u_ξ)` of `law` on `domain` (the domain at time `t`),
+/// with its partial derivatives; a refusal carries `index`.
+pub fn total_flux<L: ConservationLaw + ?Sized>(
+    law: &L,
+    domain: &Domain,
+    t: f64,
+    xi: f64,
+    u: f64,
+    grad: f64,
+    index: usize,
+) -> Result<TotalFlux, StateRefused> {
+    let h = domain.width();
+    let x = domain.x(xi);
+    let d = law.diffusivity(x, t, u).map_err(|e| at(e, index))?;
+    let a = law.advective_flux(x, t, u).map_err(|e| at(e, index))?;
+    let v = domain.map_velocity(xi);
+    Ok(TotalFlux {
+        value: -d.value * grad / h + a.value - v * u,
+        du: -d.du * grad / h + a.du - v,
+        dgrad: -d.value / h,
+    })
+}
+
+/// A refusal re-labelled with the state component it happened at.
+pub(crate) fn at(refused: StateRefused, index: usize) -> StateRefused {
+    StateRefused { index, ..refused }
+}
+
+/// The domain at `t`, refused if its width is not positive.
+pub(crate) fn checked_domain<L: ConservationLaw + ?Sized>(
+    law: &L,
+    t: f64,
+) -> Result<Domain, StateRefused> {
+    let domain = law.domain(t);
+    let h = domain.width();
+    if !(h > 0.0) || !h.is_finite() {
+        return Err(StateRefused {
+            index: 0,
+            value: h,
+            reason: "domain width b(t) − a(t) must be positive",
+        });
+    }
+    Ok(domain)
+}
