@@ -1,0 +1,90 @@
+//! A user-defined permeability law plugged into the model's constitutive pair.
+//!
+//! Holmes & Mow (1990, J. Biomech. 23, 1145–1156) proposed for soft hydrated tissues
+//! the strain-dependent permeability
+//!
+//! ```text
+//! k/k0 = [(J − φ_s0)/(1 − φ_s0)]^κ · exp[M (J² − 1)/2],
+//! ```
+//!
+//! with φ_s0 = 1 − φ0 the relaxed solid fraction and J = (1 − φ0)/(1 − φ) the volume ratio.
+//! Since (J − φ_s0)/(1 − φ_s0) = (1 − φ0)φ/(φ0(1 − φ)) =: r, we have
+//! k(φ) = r^κ e^{M(J² − 1)/2} and dk/dφ = k [κ/(φ(1 − φ)) + M J³/(1 − φ0)]; k(φ0) = 1.
+//! The values κ = 1, M = 4 below are illustrative.
+//!
+//! Run with `cargo run -p poroelastic --example custom_permeability`.
+
+use poroelastic::constitutive::{Derivatives1, Hencky};
+use poroelastic::{Constitutive, Elasticity, Permeability, PoroError};
+
+/// Holmes–Mow exponential permeability.
+struct HolmesMow {
+    phi0: f64,
+    kappa: f64,
+    m: f64,
+}
+
+impl Permeability for HolmesMow {
+    fn name(&self) -> &str {
+        "holmes-mow"
+    }
+
+    fn relaxed_porosity(&self) -> f64 {
+        self.phi0
+    }
+
+    fn evaluate(&self, phi: f64) -> Derivatives1 {
+        let solid0 = 1.0 - self.phi0;
+        let j = solid0 / (1.0 - phi);
+        let r = solid0 * phi / (self.phi0 * (1.0 - phi));
+        let value = r.powf(self.kappa) * (0.5 * self.m * (j * j - 1.0)).exp();
+        let first = value * (self.kappa / (phi * (1.0 - phi)) + self.m * j * j * j / solid0);
+        Derivatives1 { value, first }
+    }
+}
+
+fn main() -> Result<(), PoroError> {
+    let phi0 = 0.75;
+    let laws = Constitutive::new(
+        Hencky::new(phi0)?,
+        HolmesMow {
+            phi0,
+            kappa: 1.0,
+            m: 4.0,
+        },
+    )?;
+
+    // The normalisation every law must satisfy (round-off level).
+    let k0 = laws.permeability().permeability(phi0)?;
+    let d0 = laws.diffusivity(phi0)?;
+    assert!((k0 - 1.0).abs() < 1e-15, "k(φ0) = {k0}");
+    assert!((d0 - 1.0).abs() < 1e-14, "D(φ0) = {d0}");
+    println!("Holmes–Mow with Hencky, φ0 = {phi0}: k(φ0) = {k0}, D(φ0) = {d0}");
+
+    // dk/dφ against a central difference (h = 1e-6: truncation and rounding ~1e-10).
+    let phi = 0.6;
+    let h = 1e-6;
+    let k = |p: f64| laws.permeability().permeability(p);
+    let fd = (k(phi + h)? - k(phi - h)?) / (2.0 * h);
+    let exact = laws.permeability().permeability_derivative(phi)?;
+    assert!((fd - exact).abs() < 1e-7 * exact.abs());
+
+    println!("{:>6} {:>14} {:>14} {:>14}", "φ", "σ'(φ)", "k(φ)", "D(φ)");
+    for i in 1..=8 {
+        let phi = 0.1 * i as f64;
+        let d = laws.diffusivity(phi)?;
+        assert!(d > 0.0);
+        println!(
+            "{phi:>6.2} {:>14.6e} {:>14.6e} {d:>14.6e}",
+            laws.elasticity().stress(phi)?,
+            laws.permeability().permeability(phi)?
+        );
+    }
+
+    // A porosity outside (0, 1) is a typed error naming the law, not a NaN.
+    match laws.diffusivity(1.2) {
+        Err(e) => println!("φ = 1.2 refused: {e}"),
+        Ok(d) => panic!("φ = 1.2 accepted: D = {d}"),
+    }
+    Ok(())
+}

@@ -1,0 +1,190 @@
+//! The four elasticity laws of the paper (eqs 2.16, 2.22 and A.1–A.2), written in the
+//! volume ratio J = (1 − φ0)/(1 − φ) and scaled by the oedometric modulus M = Λ + 2G:
+//!
+//! | law | σ'(J) | σ'_J | σ'_JJ |
+//! |---|---|---|---|
+//! | linear | 1 − 1/J = (φ − φ0)/(1 − φ0) | 1/J² | −2/J³ |
+//! | Hencky | ln J / J | (1 − ln J)/J² | (2 ln J − 3)/J³ |
+//! | Neo-Hookean | [(J − 1/J) + r(J − 1)]/(r + 2) | [1 + 1/J² + r]/(r + 2) | −2/(J³(r + 2)) |
+//! | log-Neo-Hookean | [(J − 1/J) + r ln J/J]/(r + 2) | [1 + 1/J² + r(1 − ln J)/J²]/(r + 2) | [−2 + r(2 ln J − 3)]/(J³(r + 2)) |
+//!
+//! with r = Λ/G (the paper's appendix A uses r = 0.515 after Ferguson et al. 2004). Every law
+//! has σ'(1) = 0 and σ'_J(1) = 1. Hencky's σ'_J changes sign at J = e (the stress peaks at
+//! σ' = 1/e in tension), so its diffusivity is positive only for φ < 1 − (1 − φ0)/e.
+
+use super::{check_phi0, Derivatives2, Elasticity};
+use crate::error::PoroError;
+
+/// Λ/G used for both Neo-Hookean laws in the paper's appendix A.
+pub const DEFAULT_LAME_RATIO: f64 = 0.515;
+
+fn check_lame_ratio(ratio: f64) -> Result<f64, PoroError> {
+    if ratio >= 0.0 && ratio.is_finite() {
+        Ok(ratio)
+    } else {
+        Err(PoroError::invalid(
+            "Λ/G (Lamé ratio)",
+            ratio,
+            "[0, ∞) (Poisson ratio ≥ 0)",
+        ))
+    }
+}
+
+/// Linear elasticity σ' = (φ − φ0)/(1 − φ0) (paper eq. 2.22).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearElastic {
+    phi0: f64,
+}
+
+impl LinearElastic {
+    /// The law for relaxed porosity φ0 ∈ (0, 1).
+    pub fn new(phi0: f64) -> Result<Self, PoroError> {
+        Ok(Self {
+            phi0: check_phi0(phi0)?,
+        })
+    }
+}
+
+impl Elasticity for LinearElastic {
+    fn name(&self) -> &str {
+        "linear"
+    }
+    fn relaxed_porosity(&self) -> f64 {
+        self.phi0
+    }
+    fn evaluate_j(&self, j: f64) -> Derivatives2 {
+        let inv = 1.0 / j;
+        Derivatives2 {
+            value: 1.0 - inv,
+            first: inv * inv,
+            second: -2.0 * inv * inv * inv,
+        }
+    }
+}
+
+/// Hencky elasticity σ' = ln J / J (paper eq. 2.16).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hencky {
+    phi0: f64,
+}
+
+impl Hencky {
+    /// The law for relaxed porosity φ0 ∈ (0, 1).
+    pub fn new(phi0: f64) -> Result<Self, PoroError> {
+        Ok(Self {
+            phi0: check_phi0(phi0)?,
+        })
+    }
+}
+
+impl Elasticity for Hencky {
+    fn name(&self) -> &str {
+        "hencky"
+    }
+    fn relaxed_porosity(&self) -> f64 {
+        self.phi0
+    }
+    fn evaluate_j(&self, j: f64) -> Derivatives2 {
+        let l = j.ln();
+        let inv = 1.0 / j;
+        Derivatives2 {
+            value: l * inv,
+            first: (1.0 - l) * inv * inv,
+            second: (2.0 * l - 3.0) * inv * inv * inv,
+        }
+    }
+}
+
+/// Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ(J − 1)]/(Λ + 2G) (paper appendix A).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NeoHookean {
+    phi0: f64,
+    ratio: f64,
+}
+
+impl NeoHookean {
+    /// The law with the paper's Λ/G = 0.515.
+    pub fn new(phi0: f64) -> Result<Self, PoroError> {
+        Self::with_lame_ratio(phi0, DEFAULT_LAME_RATIO)
+    }
+
+    /// The law with Lamé ratio Λ/G ∈ [0, ∞).
+    pub fn with_lame_ratio(phi0: f64, lame_ratio: f64) -> Result<Self, PoroError> {
+        Ok(Self {
+            phi0: check_phi0(phi0)?,
+            ratio: check_lame_ratio(lame_ratio)?,
+        })
+    }
+
+    /// Λ/G.
+    pub fn lame_ratio(&self) -> f64 {
+        self.ratio
+    }
+}
+
+impl Elasticity for NeoHookean {
+    fn name(&self) -> &str {
+        "neo-hookean"
+    }
+    fn relaxed_porosity(&self) -> f64 {
+        self.phi0
+    }
+    fn evaluate_j(&self, j: f64) -> Derivatives2 {
+        let r = self.ratio;
+        let inv = 1.0 / j;
+        let scale = 1.0 / (r + 2.0);
+        Derivatives2 {
+            value: ((j - inv) + r * (j - 1.0)) * scale,
+            first: (1.0 + inv * inv + r) * scale,
+            second: -2.0 * inv * inv * inv * scale,
+        }
+    }
+}
+
+/// Logarithmic Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ ln J / J]/(Λ + 2G)
+/// (paper appendix A).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LogNeoHookean {
+    phi0: f64,
+    ratio: f64,
+}
+
+impl LogNeoHookean {
+    /// The law with the paper's Λ/G = 0.515.
+    pub fn new(phi0: f64) -> Result<Self, PoroError> {
+        Self::with_lame_ratio(phi0, DEFAULT_LAME_RATIO)
+    }
+
+    /// The law with Lamé ratio Λ/G ∈ [0, ∞).
+    pub fn with_lame_ratio(phi0: f64, lame_ratio: f64) -> Result<Self, PoroError> {
+        Ok(Self {
+            phi0: check_phi0(phi0)?,
+            ratio: check_lame_ratio(lame_ratio)?,
+        })
+    }
+
+    /// Λ/G.
+    pub fn lame_ratio(&self) -> f64 {
+        self.ratio
+    }
+}
+
+impl Elasticity for LogNeoHookean {
+    fn name(&self) -> &str {
+        "log-neo-hookean"
+    }
+    fn relaxed_porosity(&self) -> f64 {
+        self.phi0
+    }
+    fn evaluate_j(&self, j: f64) -> Derivatives2 {
+        let r = self.ratio;
+        let l = j.ln();
+        let inv = 1.0 / j;
+        let scale = 1.0 / (r + 2.0);
+        Derivatives2 {
+            value: ((j - inv) + r * l * inv) * scale,
+            first: (1.0 + inv * inv + r * (1.0 - l) * inv * inv) * scale,
+            second: (-2.0 + r * (2.0 * l - 3.0)) * inv * inv * inv * scale,
+        }
+    }
+}

@@ -1,0 +1,144 @@
+//! Typed errors of the framework-independent half of the model.
+//!
+//! Every error names what was wrong (the parameter or law), the offending value and the
+//! allowed range or names, so that a command-line user can correct the input without reading
+//! the source.
+
+use thiserror::Error;
+
+/// Errors of the constitutive laws, loadings, parameters and analytical solutions.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PoroError {
+    /// A porosity outside the open interval (0, 1) passed to a constitutive law.
+    #[error("porosity φ = {phi} is outside the domain (0, 1) of the {law} law")]
+    PorosityOutOfDomain {
+        /// Name of the law that refused the value.
+        law: String,
+        /// The offending porosity.
+        phi: f64,
+    },
+    /// A volume ratio J outside (1 − φ0, ∞), i.e. a porosity outside (0, 1).
+    #[error(
+        "volume ratio J = {j} is outside the domain ({min}, ∞) of the {law} law (φ in (0, 1))"
+    )]
+    VolumeRatioOutOfDomain {
+        /// Name of the law that refused the value.
+        law: String,
+        /// The offending volume ratio.
+        j: f64,
+        /// The lower end 1 − φ0 of the domain.
+        min: f64,
+    },
+    /// The poroelastic diffusivity is not positive: the flow equation would be backward
+    /// diffusion (ill-posed). Happens for Hencky elasticity beyond J = e (see docs/theory.md).
+    #[error(
+        "poroelastic diffusivity D({phi}) = {value} is not positive for {elasticity} elasticity \
+         with {permeability} permeability: the flow equation is ill-posed there"
+    )]
+    NonPositiveDiffusivity {
+        /// Porosity at which D was evaluated.
+        phi: f64,
+        /// The value of D.
+        value: f64,
+        /// Name of the elasticity law.
+        elasticity: String,
+        /// Name of the permeability law.
+        permeability: String,
+    },
+    /// An unknown law name.
+    #[error("unknown {kind} law `{value}`; allowed: {}", .allowed.join(", "))]
+    UnknownLaw {
+        /// "elasticity" or "permeability".
+        kind: &'static str,
+        /// The name that was given.
+        value: String,
+        /// The names that are accepted.
+        allowed: &'static [&'static str],
+    },
+    /// A parameter outside its allowed range.
+    #[error("parameter {name} = {value} is outside its allowed range {allowed}")]
+    InvalidParameter {
+        /// Parameter name, e.g. `"A (loading amplitude)"`.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The allowed range, e.g. `"(0, φ0 = 0.75)"`.
+        allowed: String,
+    },
+    /// The elasticity and permeability laws were built with different relaxed porosities.
+    #[error(
+        "elasticity law has φ0 = {elasticity} but permeability law has φ0 = {permeability}; \
+         both must use the same relaxed porosity"
+    )]
+    MismatchedPorosity {
+        /// φ0 of the elasticity law.
+        elasticity: f64,
+        /// φ0 of the permeability law.
+        permeability: f64,
+    },
+    /// A series or quadrature did not reach its tolerance within its work limit.
+    #[error("{what} did not converge to {tolerance:e} within {limit} {unit}")]
+    NotConverged {
+        /// What was being computed.
+        what: &'static str,
+        /// The requested tolerance.
+        tolerance: f64,
+        /// The work limit that was hit.
+        limit: usize,
+        /// Unit of the limit ("terms", "subintervals").
+        unit: &'static str,
+    },
+    /// The spatial layer rejected a discretisation or an initial state.
+    #[error("discretisation: {0}")]
+    Discretisation(#[from] mol_space::SpaceError),
+    /// The time integration failed (a typed error with the time and the reason).
+    #[error("time integration: {0}")]
+    Integration(#[from] mol_time::SolverError),
+    /// A run to the periodic regime needs a periodic loading.
+    #[error("the loading is not periodic: a cycle-by-cycle run needs a period")]
+    NotPeriodic,
+    /// A run setting outside its allowed range.
+    #[error("run setting {name} = {value} is outside its allowed range {allowed}")]
+    InvalidSetting {
+        /// The setting.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The allowed range.
+        allowed: &'static str,
+    },
+}
+
+impl PoroError {
+    /// Shorthand for [`PoroError::InvalidParameter`].
+    pub(crate) fn invalid(name: &'static str, value: f64, allowed: impl Into<String>) -> Self {
+        Self::InvalidParameter {
+            name,
+            value,
+            allowed: allowed.into(),
+        }
+    }
+}
+
+/// Checks `lo < value < hi` (NaN fails), naming the parameter on failure.
+pub(crate) fn check_open(
+    name: &'static str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, PoroError> {
+    if value > lo && value < hi {
+        Ok(value)
+    } else {
+        Err(PoroError::invalid(name, value, format!("({lo}, {hi})")))
+    }
+}
+
+/// Checks that `value` is finite and positive.
+pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<f64, PoroError> {
+    if value > 0.0 && value.is_finite() {
+        Ok(value)
+    } else {
+        Err(PoroError::invalid(name, value, "(0, ∞)"))
+    }
+}

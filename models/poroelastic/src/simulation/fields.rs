@@ -1,0 +1,296 @@
+//! Derived fields of one computed state, on the Lagrangian coordinate `X` (spec "Derived
+//! fields"; paper §2 and §3.6).
+//!
+//! From the porosity (or, in the Lagrangian form, `J`) at time `t`:
+//!
+//! ```text
+//!     x(X): Eulerian  X(ξ) = h ∫₀^ξ (1 − φ)/(1 − φ0) dξ'     (dX/dx = (1 − φ)/(1 − φ0), X(a) = 0)
+//!           Lagrangian x(X) = a + ∫₀^X J dX'
+//!           Linearised X = x
+//!     u_s = x − X          (so u_s(a) = a; equals −∫_x^1 (φ − φ0)/(1 − φ0) dx')
+//!     σ' = σ'(φ),  p = σ' − σ'(φ(a, t)),  Δφ = φ − ⟨φ̄⟩
+//!     v_s = k(φ) σ'_φ ∂φ/∂x  (Lagrangian: D_L(J) ∂J/∂X;  linearised: (∂φ/∂x)/(1 − φ0))
+//!     v_f = −(1 − φ) v_s / φ,   q_f = φ v_f = −(1 − φ) v_s   (linearised: φ0, 1 − φ0 in place of φ, 1 − φ)
+//! ```
+//!
+//! At the piston the boundary condition gives `v_s = ȧ` exactly and at the wall `v_s = 0`; those
+//! values are used there instead of the reconstructed gradient. Gradients elsewhere are central
+//! differences (`δ = 1e-6`) of the discretisation's interpolant: exact inside a linear piece of
+//! the finite-volume reconstruction, and within `δ²|u'''| ≈ 1e-12` for the Chebyshev polynomial.
+//!
+//! Also: `∫ φ dx` (mass; `φ0 − a` exactly for E and L, `φ0 − (1 − φ0) a` for the linearised
+//! model) and the Darcy dissipation rate `∫ v_s²/k dx` (the energy balance
+//! `−σ'(a) ȧ = dE/dt + ∫ v_s²/k dx`).
+
+use super::cumulative::Cumulative;
+use super::formulation::{Formulation, PoroLaw};
+use crate::constitutive::{Elasticity, Permeability};
+use crate::loading::Loading;
+use crate::PoroError;
+use mol_space::{Discretisation, Side};
+
+/// All derived fields at one point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PointFields {
+    /// Lagrangian coordinate X.
+    pub lagrangian: f64,
+    /// Eulerian position x.
+    pub x: f64,
+    /// Porosity φ.
+    pub phi: f64,
+    /// Δφ = φ − ⟨φ̄⟩.
+    pub dphi: f64,
+    /// Solid displacement u_s.
+    pub u_s: f64,
+    /// Solid velocity v_s.
+    pub v_s: f64,
+    /// Fluid velocity v_f.
+    pub v_f: f64,
+    /// Fluid flux q_f.
+    pub q_f: f64,
+    /// Effective stress σ'.
+    pub sigma: f64,
+    /// Pore pressure p.
+    pub p: f64,
+}
+
+/// The state at one time, ready to evaluate derived fields.
+pub struct Profile<'a, E, K, L, D> {
+    law: &'a PoroLaw<E, K, L>,
+    disc: &'a D,
+    values: &'a [f64],
+    a: f64,
+    a_dot: f64,
+    mean_porosity: f64,
+    sigma_piston: f64,
+}
+
+const GRADIENT_STEP: f64 = 1e-6;
+
+impl<'a, E, K, L, D> Profile<'a, E, K, L, D>
+where
+    E: Elasticity,
+    K: Permeability,
+    L: Loading,
+    D: Discretisation,
+{
+    /// The profile of field `values` (φ, or J in the Lagrangian form) at time `t`.
+    /// `mean_porosity` is ⟨φ̄⟩, the reference of Δφ.
+    pub fn new(
+        law: &'a PoroLaw<E, K, L>,
+        disc: &'a D,
+        values: &'a [f64],
+        t: f64,
+        mean_porosity: f64,
+    ) -> Result<Self, PoroError> {
+        let loading = law.loading();
+        let mut profile = Self {
+            law,
+            disc,
+            values,
+            a: loading.position(t),
+            a_dot: loading.velocity(t),
+            mean_porosity,
+            sigma_piston: 0.0,
+        };
+        let phi_piston = profile.porosity(disc.boundary_value(values, Side::Left));
+        profile.sigma_piston = profile.stress(phi_piston)?;
+        Ok(profile)
+    }
+
+    fn phi0(&self) -> f64 {
+        self.law.phi0()
+    }
+
+    fn porosity(&self, u: f64) -> f64 {
+        match self.law.formulation() {
+            Formulation::Lagrangian => 1.0 - (1.0 - self.phi0()) / u,
+            _ => u,
+        }
+    }
+
+    fn stress(&self, phi: f64) -> Result<f64, PoroError> {
+        match self.law.formulation() {
+            Formulation::Linearised => Ok((phi - self.phi0()) / (1.0 - self.phi0())),
+            _ => self.law.constitutive().elasticity().stress(phi),
+        }
+    }
+
+    fn value(&self, xi: f64) -> f64 {
+        self.disc.interpolate(self.values, xi)
+    }
+
+    fn gradient(&self, xi: f64) -> f64 {
+        if xi <= GRADIENT_STEP {
+            self.disc.boundary_gradient(self.values, Side::Left)
+        } else if xi >= 1.0 - GRADIENT_STEP {
+            self.disc.boundary_gradient(self.values, Side::Right)
+        } else {
+            (self.value(xi + GRADIENT_STEP) - self.value(xi - GRADIENT_STEP))
+                / (2.0 * GRADIENT_STEP)
+        }
+    }
+
+    /// Width of the physical domain, h = 1 − a (Eulerian) or 1.
+    fn width(&self) -> f64 {
+        match self.law.formulation() {
+            Formulation::Eulerian => 1.0 - self.a,
+            _ => 1.0,
+        }
+    }
+
+    /// σ'(a, t), the stress at the piston (equal to the uniform total stress).
+    pub fn piston_stress(&self) -> f64 {
+        self.sigma_piston
+    }
+
+    /// Piston position a(t).
+    pub fn piston_position(&self) -> f64 {
+        self.a
+    }
+
+    /// Solid velocity at node coordinate `xi`, exact at the two ends.
+    fn solid_velocity(&self, xi: f64, u: f64) -> Result<f64, PoroError> {
+        if xi <= 0.0 {
+            return Ok(self.a_dot);
+        }
+        if xi >= 1.0 {
+            return Ok(0.0);
+        }
+        let grad = self.gradient(xi);
+        let c = self.law.constitutive();
+        match self.law.formulation() {
+            Formulation::Eulerian => {
+                let s = c.elasticity().response(u)?;
+                let k = c.permeability().permeability(u)?;
+                Ok(k * s.first * grad / self.width())
+            }
+            Formulation::Lagrangian => Ok(c.lagrangian_diffusivity(u)?.value * grad),
+            Formulation::Linearised => Ok(grad / (1.0 - self.phi0())),
+        }
+    }
+
+    fn fields_at_node(&self, xi: f64, lagrangian: f64, x: f64) -> Result<PointFields, PoroError> {
+        let u = self.value(xi);
+        let phi = self.porosity(u);
+        let v_s = self.solid_velocity(xi, u)?;
+        let (solid, fluid) = match self.law.formulation() {
+            Formulation::Linearised => (1.0 - self.phi0(), self.phi0()),
+            _ => (1.0 - phi, phi),
+        };
+        let sigma = self.stress(phi)?;
+        Ok(PointFields {
+            lagrangian,
+            x,
+            phi,
+            dphi: phi - self.mean_porosity,
+            u_s: x - lagrangian,
+            v_s,
+            v_f: -solid * v_s / fluid,
+            q_f: -solid * v_s,
+            sigma,
+            p: sigma - self.sigma_piston,
+        })
+    }
+
+    /// Fields at the piston, X = 0.
+    pub fn piston(&self) -> Result<PointFields, PoroError> {
+        self.fields_at_node(0.0, 0.0, self.a_position_of_piston())
+    }
+
+    fn a_position_of_piston(&self) -> f64 {
+        match self.law.formulation() {
+            Formulation::Linearised => 0.0,
+            _ => self.a,
+        }
+    }
+
+    /// Fields at the wall, X = 1.
+    pub fn wall(&self) -> Result<PointFields, PoroError> {
+        self.fields_at_node(1.0, 1.0, 1.0)
+    }
+
+    /// Fields at each Lagrangian coordinate of `targets` (each in [0, 1]).
+    pub fn at_lagrangian(&self, targets: &[f64]) -> Result<Vec<PointFields>, PoroError> {
+        let intervals = (8 * self.disc.len()).max(1024);
+        let phi0 = self.phi0();
+        match self.law.formulation() {
+            Formulation::Eulerian => {
+                let h = self.width();
+                let map =
+                    Cumulative::new(|xi| h * (1.0 - self.value(xi)) / (1.0 - phi0), intervals);
+                targets
+                    .iter()
+                    .map(|&big_x| {
+                        let xi = map.inverse(big_x);
+                        self.fields_at_node(xi, big_x, self.a + h * xi)
+                    })
+                    .collect()
+            }
+            Formulation::Lagrangian => {
+                let positions = Cumulative::new(|big_x| self.value(big_x), intervals);
+                targets
+                    .iter()
+                    .map(|&big_x| {
+                        self.fields_at_node(big_x, big_x, self.a + positions.value(big_x))
+                    })
+                    .collect()
+            }
+            Formulation::Linearised => {
+                // Linear theory: X = x; u_s = −∫_x^1 (φ − φ0)/(1 − φ0) dx'.
+                let strain = Cumulative::new(|x| (self.value(x) - phi0) / (1.0 - phi0), intervals);
+                targets
+                    .iter()
+                    .map(|&x| {
+                        let mut f = self.fields_at_node(x, x, x)?;
+                        f.u_s = -(strain.total() - strain.value(x));
+                        Ok(f)
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    /// `∫ φ dx` over the layer, by the discretisation's quadrature.
+    pub fn porosity_integral(&self) -> f64 {
+        let w = self.disc.weights();
+        let phi0 = self.phi0();
+        let sum: f64 = match self.law.formulation() {
+            // φ dx = (J − (1 − φ0)) dX.
+            Formulation::Lagrangian => w
+                .iter()
+                .zip(self.values)
+                .map(|(wk, jk)| wk * (jk - (1.0 - phi0)))
+                .sum(),
+            _ => w.iter().zip(self.values).map(|(wk, uk)| wk * uk).sum(),
+        };
+        sum * self.width()
+    }
+
+    /// The exact value of [`porosity_integral`](Self::porosity_integral) implied by mass
+    /// conservation.
+    pub fn porosity_integral_exact(&self) -> f64 {
+        match self.law.formulation() {
+            Formulation::Linearised => self.phi0() - (1.0 - self.phi0()) * self.a,
+            _ => self.phi0() - self.a,
+        }
+    }
+
+    /// Darcy dissipation rate `∫ v_s²/k dx`, by the discretisation's quadrature.
+    pub fn dissipation_rate(&self) -> Result<f64, PoroError> {
+        let nodes = self.disc.nodes();
+        let weights = self.disc.weights();
+        let c = self.law.constitutive();
+        let mut sum = 0.0;
+        for ((&xi, &w), &u) in nodes.iter().zip(weights).zip(self.values) {
+            let v_s = self.solid_velocity(xi, u)?;
+            let (k, dx_dnode) = match self.law.formulation() {
+                Formulation::Eulerian => (c.permeability().permeability(u)?, self.width()),
+                Formulation::Lagrangian => (c.permeability().permeability(self.porosity(u))?, u),
+                Formulation::Linearised => (1.0, 1.0),
+            };
+            sum += w * dx_dnode * v_s * v_s / k;
+        }
+        Ok(sum)
+    }
+}

@@ -1,0 +1,161 @@
+//! The three formulations of the model as conservation laws of the spatial layer
+//! (`mol_space::ConservationLaw`), on a fixed or moving interval.
+//!
+//! * **Eulerian** (E, the paper's; `docs/theory.md`): `u = φ` on `a(t) ≤ x ≤ 1`,
+//!   `∂φ/∂t + ∂F/∂x = 0`, `F = −D(φ) ∂φ/∂x`. Mapped to `ξ = (x − a)/(1 − a)` by the spatial
+//!   layer, its total flux through the moving piston is `G(0) = F − ȧφ = −(1 − φ)ȧ − ȧφ = −ȧ`
+//!   and `G(1) = 0` at the wall, so `∫ φ dx = φ0 − a(t)` exactly.
+//! * **Lagrangian** (L): `u = J = ∂x/∂X` on the fixed reference interval `0 ≤ X ≤ 1`,
+//!   `∂J/∂t = ∂v_s/∂X`, `v_s = D_L(J) ∂J/∂X`, i.e. a conservation law with flux
+//!   `F = −v_s = −D_L(J) J_X`, `F(0) = −ȧ` (the solid moves with the piston) and `F(1) = 0`;
+//!   `∫ J dX = 1 − a(t)`.
+//! * **Linearised**: `u = φ` on the fixed interval `0 ≤ x ≤ 1`, `∂φ/∂t = ∂²φ/∂x²`,
+//!   `∂φ/∂x(0) = (1 − φ0) ȧ` (flux `F(0) = −(1 − φ0)ȧ`), `∂φ/∂x(1) = 0`; linear elasticity and
+//!   constant permeability (paper §2.7), `∫ φ dx = φ0 − (1 − φ0) a(t)`.
+//!
+//! A constitutive law refusing a state (porosity outside (0, 1), `J ≤ 1 − φ0`, a non-positive
+//! diffusivity) becomes a `StateRefused`, which makes the integrator reject the step.
+
+use crate::constitutive::{Constitutive, Elasticity, Permeability};
+use crate::loading::Loading;
+use mol_core::StateRefused;
+use mol_space::{BoundaryKind, ConservationLaw, Domain, Dual, Side};
+
+/// Which form of the model is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Formulation {
+    /// Eulerian, moving boundary mapped to `ξ` (the paper's).
+    #[default]
+    Eulerian,
+    /// Lagrangian, fixed reference domain, unknown `J`.
+    Lagrangian,
+    /// Linear poroelasticity on the fixed domain.
+    Linearised,
+}
+
+/// The names [`Formulation::parse`] accepts.
+pub const FORMULATION_NAMES: [&str; 3] = ["eulerian", "lagrangian", "linearised"];
+
+impl Formulation {
+    /// Kebab-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Formulation::Eulerian => "eulerian",
+            Formulation::Lagrangian => "lagrangian",
+            Formulation::Linearised => "linearised",
+        }
+    }
+
+    /// The formulation of a name in [`FORMULATION_NAMES`].
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "eulerian" => Some(Formulation::Eulerian),
+            "lagrangian" => Some(Formulation::Lagrangian),
+            "linearised" => Some(Formulation::Linearised),
+            _ => None,
+        }
+    }
+}
+
+/// The model as a conservation law: a formulation, the constitutive pair and the loading.
+#[derive(Debug, Clone)]
+pub struct PoroLaw<E, K, L> {
+    formulation: Formulation,
+    constitutive: Constitutive<E, K>,
+    loading: L,
+}
+
+const REFUSAL: &str =
+    "porosity must stay in (0, 1) with a positive diffusivity (J > 1 − φ0 in the Lagrangian form)";
+
+impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
+    /// The law of `formulation` with the given constitutive pair and loading.
+    pub fn new(formulation: Formulation, constitutive: Constitutive<E, K>, loading: L) -> Self {
+        Self {
+            formulation,
+            constitutive,
+            loading,
+        }
+    }
+
+    /// The formulation.
+    pub fn formulation(&self) -> Formulation {
+        self.formulation
+    }
+
+    /// The constitutive pair.
+    pub fn constitutive(&self) -> &Constitutive<E, K> {
+        &self.constitutive
+    }
+
+    /// The loading.
+    pub fn loading(&self) -> &L {
+        &self.loading
+    }
+
+    /// Relaxed porosity φ0.
+    pub fn phi0(&self) -> f64 {
+        self.constitutive.relaxed_porosity()
+    }
+
+    /// The initial (relaxed) value of the unknown: φ0, or J = 1.
+    pub fn relaxed_value(&self) -> f64 {
+        match self.formulation {
+            Formulation::Lagrangian => 1.0,
+            _ => self.phi0(),
+        }
+    }
+}
+
+impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, K, L> {
+    fn diffusivity(&self, _x: f64, _t: f64, u: f64) -> Result<Dual, StateRefused> {
+        let refuse = |_| StateRefused {
+            index: 0,
+            value: u,
+            reason: REFUSAL,
+        };
+        match self.formulation {
+            Formulation::Eulerian => {
+                let d = self
+                    .constitutive
+                    .diffusivity_with_derivative(u)
+                    .map_err(refuse)?;
+                Ok(Dual::new(d.value, d.first))
+            }
+            Formulation::Lagrangian => {
+                let d = self
+                    .constitutive
+                    .lagrangian_diffusivity(u)
+                    .map_err(refuse)?;
+                Ok(Dual::new(d.value, d.first))
+            }
+            Formulation::Linearised => Ok(Dual::constant(1.0)),
+        }
+    }
+
+    fn boundary_kind(&self, _side: Side) -> BoundaryKind {
+        BoundaryKind::Flux
+    }
+
+    fn boundary_value(&self, side: Side, t: f64) -> f64 {
+        match side {
+            Side::Right => 0.0,
+            Side::Left => {
+                let a_dot = self.loading.velocity(t);
+                match self.formulation {
+                    Formulation::Eulerian | Formulation::Lagrangian => -a_dot,
+                    Formulation::Linearised => -(1.0 - self.phi0()) * a_dot,
+                }
+            }
+        }
+    }
+
+    fn domain(&self, t: f64) -> Domain {
+        match self.formulation {
+            Formulation::Eulerian => {
+                Domain::piston(self.loading.position(t), self.loading.velocity(t))
+            }
+            _ => Domain::UNIT,
+        }
+    }
+}

@@ -1,0 +1,20 @@
+//! Running the model: the formulations as conservation laws of the spatial layer
+//! ([`formulation`]), the derived fields of a computed state ([`fields`]), and a run to the
+//! periodic regime with what is measured on its last cycle ([`run`]).
+//!
+//! Swapping a layer is one value in [`RunSettings`]: the formulation, the grid
+//! ([`Grid::Chebyshev`] or finite volumes), the integrator (`mol_time::Method`), the
+//! constitutive pair (any `Elasticity` × `Permeability`, including a user's own) and the loading.
+
+mod cumulative;
+pub mod fields;
+pub mod formulation;
+pub mod run;
+mod shifted;
+
+pub use fields::{PointFields, Profile};
+pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
+pub use run::{
+    run, CycleSample, Energy, Extremes, Grid, Outputs, ProfileSnapshot, Range, RunResult,
+    RunSettings,
+};

@@ -1,0 +1,383 @@
+//! One run of the model to the periodic regime (or for a fixed number of cycles), and what is
+//! measured on its last cycle.
+//!
+//! The system is the chosen formulation ([`Formulation`]) on the chosen discretisation, built by
+//! the spatial layer (`mol_space::MethodOfLines`, conserved state `h φ` for the Eulerian form so
+//! that `∫ φ dx = φ0 − a` holds to round-off, and in the deviation from the exact total
+//! (`shifted`) so that it holds in time as well), integrated from the relaxed state by the chosen
+//! integrator cycle by cycle (`mol_time::cycles::run_cycles`). The state is sampled by dense
+//! output at `samples` equally spaced phases of each cycle (first and last at the cycle's
+//! ends); only two cycles of samples are kept. Periodicity is the RMS relative cycle-to-cycle
+//! difference of the sampled states (at equal phase `h` is equal, so this is that of φ).
+//!
+//! On the last cycle: the piston and probe series (`cycle.csv`), the profiles at
+//! `t_frac = 0, 0.1, …, 1` on evenly spaced `X` (`profiles.csv`, only when asked for), the
+//! extremes, the mass error and the energy balance
+//!
+//! ```text
+//!     W = −∮ σ'(a, t) ȧ dt,      Φ = ∮ ∫ v_s²/k dx dt,
+//! ```
+//!
+//! both by the trapezoidal rule on the equally spaced samples of the cycle, which converges
+//! spectrally for a periodic integrand. In the periodic regime `W = Φ`.
+
+use super::fields::{PointFields, Profile};
+use super::formulation::{Formulation, PoroLaw};
+use super::shifted::ShiftedTotal;
+use crate::analytic::Scales;
+use crate::constitutive::{Constitutive, Elasticity, Permeability};
+use crate::loading::Loading;
+use crate::{Parameters, PoroError};
+use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, MethodOfLines, Side, StateForm};
+use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
+use mol_time::{Method, Options, Stats, Stepper};
+use std::time::Instant;
+
+/// Spatial discretisation of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grid {
+    /// Chebyshev collocation of this degree (`n + 1` points).
+    Chebyshev(usize),
+    /// Uniform finite volumes, this many cells.
+    FiniteVolume(usize),
+    /// Finite volumes clustered toward the piston (cells, clustering strength β).
+    FiniteVolumeClustered(usize, f64),
+}
+
+impl Grid {
+    /// Builds the discretisation.
+    pub fn build(&self) -> Result<AnyDiscretisation, PoroError> {
+        Ok(match *self {
+            Grid::Chebyshev(n) => Chebyshev::new(n)?.into(),
+            Grid::FiniteVolume(n) => FiniteVolume::uniform(n)?.into(),
+            Grid::FiniteVolumeClustered(n, beta) => {
+                FiniteVolume::clustered(n, Side::Left, beta)?.into()
+            }
+        })
+    }
+}
+
+/// Which outputs of the last cycle to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Outputs {
+    /// Profiles at t_frac = 0, 0.1, …, 1 on `profile_points` evenly spaced X.
+    pub profiles: bool,
+    /// Number of X points of each profile.
+    pub profile_points: usize,
+}
+
+impl Default for Outputs {
+    fn default() -> Self {
+        Self {
+            profiles: true,
+            profile_points: 101,
+        }
+    }
+}
+
+/// Everything that defines a run besides the constitutive laws.
+#[derive(Debug, Clone)]
+pub struct RunSettings {
+    /// φ0, A, T.
+    pub parameters: Parameters,
+    /// The formulation.
+    pub formulation: Formulation,
+    /// The grid.
+    pub grid: Grid,
+    /// The integrator.
+    pub method: Method,
+    /// Integrator tolerances.
+    pub options: Options,
+    /// Fixed number of cycles or until periodic.
+    pub stop: CycleStop,
+    /// Samples of the last cycle (≥ 2; first and last at its ends).
+    pub samples: usize,
+    /// What else to compute.
+    pub outputs: Outputs,
+}
+
+/// One sample of the last cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleSample {
+    /// Time.
+    pub t: f64,
+    /// Piston position a(t).
+    pub a: f64,
+    /// Fields at the piston (X = 0).
+    pub piston: PointFields,
+    /// Fields at X = 0.5.
+    pub middle: PointFields,
+    /// Fields at the wall (X = 1).
+    pub wall: PointFields,
+    /// ∫ φ dx − its exact value.
+    pub mass_defect: f64,
+    /// ∫ v_s²/k dx.
+    pub dissipation_rate: f64,
+}
+
+/// A profile of the last cycle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileSnapshot {
+    /// Fraction of the cycle, 0 to 1.
+    pub t_frac: f64,
+    /// Time.
+    pub t: f64,
+    /// Fields at evenly spaced X.
+    pub points: Vec<PointFields>,
+}
+
+/// Minimum and maximum of a series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Minimum.
+    pub min: f64,
+    /// Maximum.
+    pub max: f64,
+}
+
+impl Range {
+    fn of(values: impl Iterator<Item = f64>) -> Self {
+        values.fold(
+            Range {
+                min: f64::INFINITY,
+                max: f64::NEG_INFINITY,
+            },
+            |r, v| Range {
+                min: r.min.min(v),
+                max: r.max.max(v),
+            },
+        )
+    }
+}
+
+/// Extremes over the last cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremes {
+    /// Δφ(a, t).
+    pub dphi_piston: Range,
+    /// q_f(a, t).
+    pub qf_piston: Range,
+    /// σ'(a, t).
+    pub sigma_piston: Range,
+    /// Δφ at the wall.
+    pub dphi_right: Range,
+    /// q_f at X = 0.5.
+    pub qf_mid: Range,
+    /// σ' at the wall.
+    pub sigma_right: Range,
+}
+
+/// Energy balance over the last cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    /// Piston work −∮ σ'(a, t) da.
+    pub work_per_cycle: f64,
+    /// Darcy dissipation ∮∫ v_s²/k dx dt.
+    pub dissipation_per_cycle: f64,
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// Cycles integrated.
+    pub cycles: usize,
+    /// Cycle-to-cycle RMS relative difference of the last cycle (NaN after one cycle).
+    pub periodic_rms: f64,
+    /// Whether the periodic criterion was met.
+    pub converged: bool,
+    /// Cycle-to-cycle differences of every cycle from the second.
+    pub history: Vec<f64>,
+    /// Integrator statistics.
+    pub stats: Stats,
+    /// Wall-clock time of the integration and post-processing.
+    pub wall_seconds: f64,
+    /// Samples of the last cycle.
+    pub samples: Vec<CycleSample>,
+    /// Profiles of the last cycle (empty unless asked for).
+    pub profiles: Vec<ProfileSnapshot>,
+    /// Extremes over the last cycle.
+    pub extremes: Extremes,
+    /// max |∫ φ dx − exact| over the samples of the last cycle.
+    pub mass_error: f64,
+    /// Energy balance over the last cycle.
+    pub energy: Energy,
+}
+
+const PROFILE_FRACTIONS: usize = 10;
+
+/// The step cap is `T / MAX_STEPS_PER_PERIOD_FLOOR`.
+const MAX_STEPS_PER_PERIOD_FLOOR: f64 = 10.0;
+
+/// Runs the model with the constitutive pair `constitutive` and loading `loading`.
+pub fn run<E, K, L>(
+    constitutive: Constitutive<E, K>,
+    loading: L,
+    settings: &RunSettings,
+) -> Result<RunResult, PoroError>
+where
+    E: Elasticity,
+    K: Permeability,
+    L: Loading + Clone,
+{
+    let start = Instant::now();
+    let period = loading.period().ok_or(PoroError::NotPeriodic)?;
+    if settings.samples < 2 {
+        return Err(PoroError::InvalidSetting {
+            name: "samples",
+            value: settings.samples as f64,
+            allowed: ">= 2",
+        });
+    }
+    let law = PoroLaw::new(settings.formulation, constitutive, loading);
+    let disc = settings.grid.build()?;
+    let form = match settings.formulation {
+        Formulation::Eulerian => StateForm::Conserved,
+        _ => StateForm::Primitive,
+    };
+    let mol = MethodOfLines::new(law, disc).with_state_form(form);
+    let relaxed = mol.law().relaxed_value();
+    let y0 = mol.initial_state(0.0, |_| relaxed)?;
+    let exact_total = {
+        let law = mol.law();
+        let (phi0, formulation) = (law.phi0(), law.formulation());
+        let loading = law.loading().clone();
+        move |t: f64| exact_total(formulation, phi0, &loading, t)
+    };
+    let sys = ShiftedTotal::new(mol, exact_total.clone());
+    let z0 = sys.shift(0.0, &y0);
+    // The forcing enters only through ȧ(t), which vanishes at every cycle boundary: an
+    // integrator whose first steps see f = 0 could step over whole cycles without noticing
+    // them. Steps are therefore capped at a tenth of the period (far above the steps the error
+    // test chooses at the tolerances of interest).
+    let mut options = settings.options.clone();
+    options.max_step = options.max_step.min(period / MAX_STEPS_PER_PERIOD_FLOOR);
+    let mut stepper = settings.method.build(&sys, 0.0, &z0, &options)?;
+    let m = settings.samples;
+    let sample_phases: Vec<f64> = (0..m).map(|k| k as f64 / (m - 1) as f64).collect();
+    let profile_phases: Vec<f64> = if settings.outputs.profiles {
+        (0..=PROFILE_FRACTIONS)
+            .map(|j| j as f64 / PROFILE_FRACTIONS as f64)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let phases = merge_phases(&sample_phases, &profile_phases);
+    // Cycle-to-cycle differences relative to y = z + m, m taken at each sample's phase.
+    let offsets: Vec<f64> = phases.iter().map(|p| exact_total(p * period).0).collect();
+    let report = run_cycles(
+        &mut stepper,
+        &sys,
+        period,
+        &phases,
+        settings.stop,
+        |current: &[Vec<f64>], previous: &[Vec<f64>]| {
+            let unshift = |states: &[Vec<f64>]| -> Vec<Vec<f64>> {
+                states
+                    .iter()
+                    .zip(&offsets)
+                    .map(|(z, m)| z.iter().map(|v| v + m).collect())
+                    .collect()
+            };
+            rms_relative_difference(&unshift(current), &unshift(previous))
+        },
+    )?;
+
+    let scales = Scales::new(&settings.parameters);
+    let mol = sys.inner();
+    let law = mol.law();
+    let disc = mol.discretisation();
+    let profile_points = settings.outputs.profile_points.max(2);
+    let x_points: Vec<f64> = (0..profile_points)
+        .map(|i| i as f64 / (profile_points - 1) as f64)
+        .collect();
+    let mut samples = Vec::with_capacity(m);
+    let mut profiles = Vec::with_capacity(profile_phases.len());
+    for ((&phase, &t), y) in phases.iter().zip(&report.times).zip(&report.states) {
+        let u = mol.field(t, &sys.unshift(t, y));
+        let profile = Profile::new(law, disc, &u, t, scales.mean_porosity)?;
+        if contains_phase(&sample_phases, phase) {
+            samples.push(CycleSample {
+                t,
+                a: profile.piston_position(),
+                piston: profile.piston()?,
+                middle: profile.at_lagrangian(&[0.5])?[0],
+                wall: profile.wall()?,
+                mass_defect: profile.porosity_integral() - profile.porosity_integral_exact(),
+                dissipation_rate: profile.dissipation_rate()?,
+            });
+        }
+        if contains_phase(&profile_phases, phase) {
+            profiles.push(ProfileSnapshot {
+                t_frac: phase,
+                t,
+                points: profile.at_lagrangian(&x_points)?,
+            });
+        }
+    }
+    let extremes = Extremes {
+        dphi_piston: Range::of(samples.iter().map(|s| s.piston.dphi)),
+        qf_piston: Range::of(samples.iter().map(|s| s.piston.q_f)),
+        sigma_piston: Range::of(samples.iter().map(|s| s.piston.sigma)),
+        dphi_right: Range::of(samples.iter().map(|s| s.wall.dphi)),
+        qf_mid: Range::of(samples.iter().map(|s| s.middle.q_f)),
+        sigma_right: Range::of(samples.iter().map(|s| s.wall.sigma)),
+    };
+    let mass_error = samples
+        .iter()
+        .map(|s| s.mass_defect.abs())
+        .fold(0.0, f64::max);
+    let loading = law.loading();
+    let dt = period / (m - 1) as f64;
+    // Periodic trapezoidal rule: the samples 0..m−1 cover the cycle once (the last repeats the first).
+    let work_per_cycle = -samples[..m - 1]
+        .iter()
+        .map(|s| s.piston.sigma * loading.velocity(s.t))
+        .sum::<f64>()
+        * dt;
+    let dissipation_per_cycle = samples[..m - 1]
+        .iter()
+        .map(|s| s.dissipation_rate)
+        .sum::<f64>()
+        * dt;
+    Ok(RunResult {
+        cycles: report.cycles,
+        periodic_rms: report.periodic_rms,
+        converged: report.converged,
+        history: report.history,
+        stats: *stepper.stats(),
+        wall_seconds: start.elapsed().as_secs_f64(),
+        samples,
+        profiles,
+        extremes,
+        mass_error,
+        energy: Energy {
+            work_per_cycle,
+            dissipation_per_cycle,
+        },
+    })
+}
+
+/// The exact `Σ w_k y_k` and its rate (see [`super::shifted`]).
+fn exact_total<L: Loading>(formulation: Formulation, phi0: f64, loading: &L, t: f64) -> (f64, f64) {
+    let (a, a_dot) = (loading.position(t), loading.velocity(t));
+    match formulation {
+        Formulation::Eulerian => (phi0 - a, -a_dot),
+        Formulation::Lagrangian => (1.0 - a, -a_dot),
+        Formulation::Linearised => (phi0 - (1.0 - phi0) * a, -(1.0 - phi0) * a_dot),
+    }
+}
+
+/// Phases closer than this are the same phase.
+const PHASE_MATCH: f64 = 1e-12;
+
+fn contains_phase(list: &[f64], phase: f64) -> bool {
+    list.iter().any(|&p| (p - phase).abs() < PHASE_MATCH)
+}
+
+/// The sorted union of two increasing phase lists.
+fn merge_phases(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut all: Vec<f64> = a.iter().chain(b).copied().collect();
+    all.sort_by(f64::total_cmp);
+    all.dedup_by(|x, y| (*x - *y).abs() < PHASE_MATCH);
+    all
+}
