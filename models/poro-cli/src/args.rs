@@ -1,0 +1,149 @@
+//! Command-line syntax of `poro` (clap). Option names are a contract with users' scripts:
+//! add, never rename.
+
+use crate::scenario::{PiNumber, ScenarioFile};
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Periodic loading of a soft porous layer (large-deformation poroelasticity).
+///
+/// Without a subcommand, runs the paper's figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky,
+/// Kozeny–Carman) to the periodic regime and writes its outputs to ./poro-out/.
+#[derive(Debug, Parser)]
+#[command(name = "poro", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scenario to the periodic regime (or a fixed number of cycles).
+    Run(RunArgs),
+    /// Write an analytical solution (lpe, et, vf, qs) in the columns of a run.
+    Analytic(AnalyticArgs),
+    /// Print the poroelastic time T_pe and the dimensionless A and T of SI inputs.
+    Units(UnitsArgs),
+}
+
+/// Options shared by the commands that define a scenario.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ScenarioArgs {
+    /// Relaxed porosity φ0, in (0, 1).
+    #[arg(long, allow_hyphen_values = true)]
+    pub phi0: Option<f64>,
+    /// Loading amplitude A, in (0, φ0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub amplitude: Option<f64>,
+    /// Loading period T > 0; accepts multiples of π such as `0.3pi`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub period: Option<String>,
+    /// Elasticity law: linear, hencky, neo-hookean, log-neo-hookean.
+    #[arg(long)]
+    pub elasticity: Option<String>,
+    /// Permeability law: kozeny-carman, power-law, constant.
+    #[arg(long)]
+    pub permeability: Option<String>,
+    /// Formulation: eulerian, lagrangian, linearised.
+    #[arg(long)]
+    pub formulation: Option<String>,
+    /// Discretisation: chebyshev, finite-volume.
+    #[arg(long)]
+    pub discretisation: Option<String>,
+    /// Resolution: Chebyshev degree, or number of finite-volume cells.
+    #[arg(long)]
+    pub n: Option<usize>,
+    /// Integrator: bdf, radau5, sdirk.
+    #[arg(long)]
+    pub integrator: Option<String>,
+    /// Relative tolerance of the time integration.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of the time integration.
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
+    /// Number of cycles; 0 (default) integrates until the periodic regime.
+    #[arg(long)]
+    pub cycles: Option<usize>,
+    /// Rows of cycle.csv, evenly over the last cycle (default 101).
+    #[arg(long)]
+    pub samples: Option<usize>,
+}
+
+impl ScenarioArgs {
+    /// The options as a partial scenario (unset options stay unset).
+    pub fn to_file(&self) -> ScenarioFile {
+        ScenarioFile {
+            phi0: self.phi0,
+            amplitude: self.amplitude,
+            period: self.period.clone().map(PiNumber::Text),
+            elasticity: self.elasticity.clone(),
+            permeability: self.permeability.clone(),
+            formulation: self.formulation.clone(),
+            discretisation: self.discretisation.clone(),
+            n: self.n,
+            integrator: self.integrator.clone(),
+            rtol: self.rtol,
+            atol: self.atol,
+            cycles: self.cycles,
+            samples: self.samples,
+            periodic_tol: None,
+            max_cycles: None,
+        }
+    }
+}
+
+/// `poro run [SCENARIO.toml] [options] --out DIR`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct RunArgs {
+    /// Scenario file (TOML); options given on the command line override it.
+    pub scenario: Option<PathBuf>,
+    #[command(flatten)]
+    pub options: ScenarioArgs,
+    /// Output directory.
+    #[arg(long, default_value = "poro-out")]
+    pub out: PathBuf,
+}
+
+/// `poro analytic {lpe,et,vf,qs} [options] --out DIR`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct AnalyticArgs {
+    /// Which solution.
+    #[arg(value_enum)]
+    pub solution: crate::analytic::Solution,
+    #[command(flatten)]
+    pub options: ScenarioArgs,
+    /// Output directory.
+    #[arg(long, default_value = "poro-out")]
+    pub out: PathBuf,
+}
+
+/// `poro units` (SI inputs).
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct UnitsArgs {
+    /// Relaxed length of the layer L [m].
+    #[arg(long)]
+    pub length: f64,
+    /// Reference permeability k0 [m²].
+    #[arg(long)]
+    pub permeability: f64,
+    /// Oedometric modulus M [Pa].
+    #[arg(long)]
+    pub modulus: f64,
+    /// Fluid viscosity μ [Pa s] (default: water, 1e-3).
+    #[arg(long, default_value_t = 1e-3)]
+    pub viscosity: f64,
+    /// Loading frequency f [Hz].
+    #[arg(long)]
+    pub frequency: f64,
+    /// Piston amplitude [m].
+    #[arg(long)]
+    pub amplitude: f64,
+    /// Relaxed porosity φ0.
+    #[arg(long)]
+    pub porosity: f64,
+}

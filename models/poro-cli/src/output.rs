@@ -1,0 +1,120 @@
+//! The files a run writes (names and columns are documented in `docs/cli.md` and are a contract):
+//!
+//! * `summary.json`: parameters as run, cycles, periodic_rms, stats, extremes, mass_error,
+//!   energy;
+//! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
+//!   last cycle;
+//! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1.
+//!
+//! Every file is written atomically ([`crate::atomic`]).
+
+use crate::atomic::write_atomic;
+use crate::scenario::Scenario;
+use poroelastic::simulation::RunResult;
+use serde_json::json;
+use std::fmt::Write as _;
+use std::io;
+use std::path::Path;
+
+/// Header of `cycle.csv`.
+pub const CYCLE_HEADER: &str = "t,a,phi_piston,sigma_piston,qf_piston,qf_mid";
+/// Header of `profiles.csv`.
+pub const PROFILES_HEADER: &str = "t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p";
+
+/// `summary.json` of a run.
+pub fn summary_json(scenario: &Scenario, result: &RunResult) -> serde_json::Value {
+    let s = &result.stats;
+    let e = &result.extremes;
+    json!({
+        "parameters": scenario,
+        "cycles": result.cycles,
+        "converged": result.converged,
+        "periodic_rms": finite_or_null(result.periodic_rms),
+        "stats": {
+            "steps": s.accepted_steps,
+            "rejected_steps": s.rejected_steps,
+            "rhs_evals": s.total_rhs_evals(),
+            "jacobian_evals": s.jacobian_evals,
+            "factorizations": s.lu_factorisations,
+            "newton_iterations": s.newton_iterations,
+            "wall_seconds": result.wall_seconds,
+        },
+        "extremes": {
+            "dphi_piston_min": e.dphi_piston.min,
+            "dphi_piston_max": e.dphi_piston.max,
+            "qf_piston_min": e.qf_piston.min,
+            "qf_piston_max": e.qf_piston.max,
+            "sigma_piston_min": e.sigma_piston.min,
+            "sigma_piston_max": e.sigma_piston.max,
+            "dphi_right_min": e.dphi_right.min,
+            "dphi_right_max": e.dphi_right.max,
+            "qf_mid_min": e.qf_mid.min,
+            "qf_mid_max": e.qf_mid.max,
+            "sigma_right_min": e.sigma_right.min,
+            "sigma_right_max": e.sigma_right.max,
+        },
+        "mass_error": result.mass_error,
+        "energy": {
+            "work_per_cycle": result.energy.work_per_cycle,
+            "dissipation_per_cycle": result.energy.dissipation_per_cycle,
+        },
+    })
+}
+
+fn finite_or_null(x: f64) -> serde_json::Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+/// `cycle.csv` of a run.
+pub fn cycle_csv(result: &RunResult) -> String {
+    let mut out = String::from(CYCLE_HEADER);
+    out.push('\n');
+    for s in &result.samples {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{}",
+            s.t, s.a, s.piston.phi, s.piston.sigma, s.piston.q_f, s.middle.q_f
+        );
+    }
+    out
+}
+
+/// `profiles.csv` of a run.
+pub fn profiles_csv(result: &RunResult) -> String {
+    let mut out = String::from(PROFILES_HEADER);
+    out.push('\n');
+    for snapshot in &result.profiles {
+        for p in &snapshot.points {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{}",
+                snapshot.t_frac,
+                p.lagrangian,
+                p.x,
+                p.phi,
+                p.dphi,
+                p.u_s,
+                p.v_s,
+                p.v_f,
+                p.q_f,
+                p.sigma,
+                p.p
+            );
+        }
+    }
+    out
+}
+
+/// Writes the three files of a run into `dir` (created if needed).
+pub fn write_run(dir: &Path, scenario: &Scenario, result: &RunResult) -> io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let summary =
+        serde_json::to_string_pretty(&summary_json(scenario, result)).map_err(io::Error::other)?;
+    write_atomic(&dir.join("cycle.csv"), cycle_csv(result).as_bytes())?;
+    write_atomic(&dir.join("profiles.csv"), profiles_csv(result).as_bytes())?;
+    write_atomic(&dir.join("summary.json"), summary.as_bytes())
+}

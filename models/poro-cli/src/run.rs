@@ -1,0 +1,133 @@
+//! `poro run`: resolve the scenario, run the model, write the outputs, print a summary.
+
+use crate::args::{RunArgs, ScenarioArgs};
+use crate::output::write_run;
+use crate::scenario::{Scenario, ScenarioFile};
+use crate::CliError;
+use mol_time::cycles::CycleStop;
+use mol_time::{Method, Options};
+use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::{Parameters, StandardConstitutive};
+
+/// Reads the scenario file (if any) and merges the command-line options over it.
+pub fn resolve_scenario(args: &RunArgs) -> Result<Scenario, CliError> {
+    let file = match &args.scenario {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                CliError::Input(format!("cannot read scenario file {}: {e}", path.display()))
+            })?;
+            ScenarioFile::from_toml(&path.display().to_string(), &text)
+                .map_err(|e| CliError::Input(e.to_string()))?
+        }
+        None => ScenarioFile::default(),
+    };
+    file.overridden_by(args.options.to_file())
+        .resolve()
+        .map_err(|e| CliError::Input(e.to_string()))
+}
+
+/// The scenario of command-line options alone.
+pub fn resolve_scenario_options(options: &ScenarioArgs) -> Result<Scenario, CliError> {
+    options
+        .to_file()
+        .resolve()
+        .map_err(|e| CliError::Input(e.to_string()))
+}
+
+/// The model's settings for a validated scenario.
+pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutive), CliError> {
+    let input = |e: &dyn std::fmt::Display| CliError::Input(e.to_string());
+    let parameters = Parameters::new(scenario.phi0, scenario.amplitude, scenario.period)
+        .map_err(|e| input(&e))?;
+    let constitutive = StandardConstitutive::from_names(
+        &scenario.elasticity,
+        &scenario.permeability,
+        scenario.phi0,
+    )
+    .map_err(|e| input(&e))?;
+    let formulation = Formulation::parse(&scenario.formulation).ok_or_else(|| {
+        CliError::Input(format!("unknown formulation `{}`", scenario.formulation))
+    })?;
+    let grid = match scenario.discretisation.as_str() {
+        "chebyshev" => Grid::Chebyshev(scenario.n),
+        _ => Grid::FiniteVolume(scenario.n),
+    };
+    let method = Method::from_name(&scenario.integrator).map_err(|e| input(&e))?;
+    let stop = if scenario.cycles == 0 {
+        CycleStop::Periodic {
+            tolerance: scenario.periodic_tol,
+            max_cycles: scenario.max_cycles,
+        }
+    } else {
+        CycleStop::Fixed(scenario.cycles)
+    };
+    Ok((
+        RunSettings {
+            parameters,
+            formulation,
+            grid,
+            method,
+            options: Options::with_tolerances(scenario.rtol, scenario.atol),
+            stop,
+            samples: scenario.samples,
+            outputs: Outputs::default(),
+        },
+        constitutive,
+    ))
+}
+
+/// Runs `poro run`.
+pub fn execute(args: &RunArgs) -> Result<(), CliError> {
+    let scenario = resolve_scenario(args)?;
+    let (settings, constitutive) = settings(&scenario)?;
+    let loading = settings.parameters.loading();
+    let result =
+        run(constitutive, loading, &settings).map_err(|e| CliError::Numerical(e.to_string()))?;
+    write_run(&args.out, &scenario, &result)?;
+    let e = &result.extremes;
+    println!(
+        "poro: φ0 = {}, A = {}, T = {:.6} ({} elasticity, {} permeability, {} on {} n = {}, {})",
+        scenario.phi0,
+        scenario.amplitude,
+        scenario.period,
+        scenario.elasticity,
+        scenario.permeability,
+        scenario.formulation,
+        scenario.discretisation,
+        scenario.n,
+        scenario.integrator
+    );
+    let regime = if result.converged {
+        format!("periodic regime after {} cycles", result.cycles)
+    } else if scenario.cycles == 0 {
+        format!("NOT periodic after {} cycles (budget)", result.cycles)
+    } else {
+        format!("{} cycles", result.cycles)
+    };
+    println!(
+        "  {regime}; cycle-to-cycle RMS difference {:.2e}",
+        result.periodic_rms
+    );
+    println!(
+        "  piston: Δφ in [{:.5}, {:.5}], σ' in [{:.5}, {:.5}], q_f in [{:.5}, {:.5}]",
+        e.dphi_piston.min,
+        e.dphi_piston.max,
+        e.sigma_piston.min,
+        e.sigma_piston.max,
+        e.qf_piston.min,
+        e.qf_piston.max
+    );
+    println!(
+        "  mass error {:.1e}; work per cycle {:.6e}, dissipation {:.6e}",
+        result.mass_error, result.energy.work_per_cycle, result.energy.dissipation_per_cycle
+    );
+    println!(
+        "  {} steps, {} rejected, {:.2} s",
+        result.stats.accepted_steps, result.stats.rejected_steps, result.wall_seconds
+    );
+    println!(
+        "  wrote {}/summary.json, cycle.csv, profiles.csv",
+        args.out.display()
+    );
+    Ok(())
+}

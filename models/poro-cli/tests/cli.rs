@@ -1,0 +1,167 @@
+//! The `poro` binary: bad input exits 2 with a message naming the parameter and writes nothing;
+//! a run writes the documented files with the documented header and row counts.
+
+use std::path::Path;
+use std::process::Command;
+
+fn poro(args: &[&str], cwd: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_poro"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("poro runs")
+}
+
+#[test]
+fn bad_input_exits_2_names_the_parameter_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&[&str], &str); 11] = [
+        (&["run", "--phi0", "1.2"], "phi0"),
+        (&["run", "--phi0", "0.5", "--amplitude", "0.6"], "amplitude"),
+        (&["run", "--amplitude", "-0.1"], "amplitude"),
+        (&["run", "--period", "0"], "period"),
+        (&["run", "--period", "fast"], "period"),
+        (&["run", "--n", "1"], "n"),
+        (&["run", "--rtol", "0"], "rtol"),
+        (&["run", "--atol", "-1e-9"], "atol"),
+        (&["run", "--elasticity", "rubber"], "elasticity"),
+        (&["run", "--integrator", "euler"], "integrator"),
+        (&["run", "--discretisation", "spectral"], "discretisation"),
+    ];
+    for (args, name) in cases {
+        let out_dir = dir.path().join(format!("out-{name}"));
+        let mut full: Vec<&str> = args.to_vec();
+        let out = out_dir.to_string_lossy().to_string();
+        full.extend(["--out", &out]);
+        let result = poro(&full, dir.path());
+        assert_eq!(result.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(stderr.contains(&format!("`{name}`")), "{args:?}: {stderr}");
+        assert!(!out_dir.exists(), "{args:?} created {}", out_dir.display());
+    }
+    // Malformed TOML and unknown keys.
+    let scenario = dir.path().join("bad.toml");
+    std::fs::write(&scenario, "phi0 = \n").unwrap();
+    let result = poro(
+        &["run", scenario.to_str().unwrap(), "--out", "x"],
+        dir.path(),
+    );
+    assert_eq!(result.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&result.stderr).contains("bad.toml"));
+    assert!(!dir.path().join("x").exists());
+}
+
+#[test]
+fn a_run_writes_the_documented_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("fast.toml");
+    std::fs::write(
+        &scenario,
+        "phi0 = 0.5\namplitude = 0.05\nperiod = \"0.3pi\"\nn = 16\nrtol = 1e-6\natol = 1e-8\ncycles = 2\n",
+    )
+    .unwrap();
+    let result = poro(
+        &[
+            "run",
+            scenario.to_str().unwrap(),
+            "--samples",
+            "21",
+            "--out",
+            "out",
+        ],
+        dir.path(),
+    );
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let out = dir.path().join("out");
+    let cycle = std::fs::read_to_string(out.join("cycle.csv")).unwrap();
+    let mut lines = cycle.lines();
+    assert_eq!(
+        lines.next(),
+        Some("t,a,phi_piston,sigma_piston,qf_piston,qf_mid")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 21);
+    // First and last rows at the ends of the second cycle: t = T and t = 2T, a = 0 there.
+    let period = 0.3 * std::f64::consts::PI;
+    assert!((rows[0][0] - period).abs() < 1e-12 && (rows[20][0] - 2.0 * period).abs() < 1e-12);
+    assert!(rows[0][1].abs() < 1e-15 && rows[20][1].abs() < 1e-15);
+    let profiles = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
+    assert_eq!(
+        profiles.lines().next(),
+        Some("t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p")
+    );
+    assert_eq!(profiles.lines().count(), 1 + 11 * 101);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["cycles"], 2);
+    assert!(summary["mass_error"].as_f64().unwrap() < 1e-13);
+    for key in [
+        "steps",
+        "rejected_steps",
+        "rhs_evals",
+        "jacobian_evals",
+        "factorizations",
+        "wall_seconds",
+    ] {
+        assert!(summary["stats"][key].is_number(), "stats.{key}");
+    }
+    assert!(summary["extremes"]["sigma_piston_min"].as_f64().unwrap() < 0.0);
+}
+
+#[test]
+fn units_converts_si_inputs() {
+    // T_pe = μL²/(k0 M) = 1e-3·1e-6/(1e-15·1e4) = 100 s; A = 1e-4/1e-3 = 0.1; T = (1/0.01)/100 = 1.
+    let dir = tempfile::tempdir().unwrap();
+    let result = poro(
+        &[
+            "units",
+            "--length",
+            "1e-3",
+            "--permeability",
+            "1e-15",
+            "--modulus",
+            "1e4",
+            "--frequency",
+            "0.01",
+            "--amplitude",
+            "1e-4",
+            "--porosity",
+            "0.5",
+        ],
+        dir.path(),
+    );
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&result.stdout);
+    assert!(stdout.contains("T_pe = 1.000000e2 s"), "{stdout}");
+    assert!(stdout.contains("A = 1.000000e-1"), "{stdout}");
+    assert!(stdout.contains("T = 1.000000e0"), "{stdout}");
+    let bad = poro(
+        &[
+            "units",
+            "--length",
+            "-1",
+            "--permeability",
+            "1e-15",
+            "--modulus",
+            "1e4",
+            "--frequency",
+            "0.01",
+            "--amplitude",
+            "1e-4",
+            "--porosity",
+            "0.5",
+        ],
+        dir.path(),
+    );
+    assert_eq!(bad.status.code(), Some(2));
+}
