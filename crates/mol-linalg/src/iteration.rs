@@ -1,24 +1,56 @@
-//! Assembly and LU factorisation of `E = c·M − J`.
+//! Assembly and LU factorisation of `E = c·M − J`, in the storage the Jacobian's structure
+//! calls for.
+//!
+//! | structure | storage and factorisation | cost of one factorisation |
+//! |---|---|---|
+//! | `Dense` | `n × n` matrix, faer's blocked LU with partial pivoting, in place | `2n³/3` flops |
+//! | `Banded { lower, upper }` | compact band LU with partial pivoting, `lower` extra rows for the fill-in of `U` (LAPACK `dgbtrf` storage) | `O(n·lower·(lower + upper))` |
+//! | `Sparse(pattern)` | pattern ∪ diagonal, faer's simplicial sparse LU after a COLAMD column ordering computed once per pattern | depends on the fill |
+//!
+//! For a band the compact band LU was measured against faer's sparse LU (on the band's pattern)
+//! and the dense LU, for tridiagonal and pentadiagonal `E` at `n = 64, 300, 1000`, real and
+//! complex (`benches/band_vs_sparse.rs`, figures in `docs/benchmarks.md`): its factorisation
+//! (assembly included) is 2–4× faster than the sparse one and 8–1500× faster than the dense
+//! one; its solves are 2–2.8× faster than the sparse ones in complex arithmetic and level with
+//! them (within ±20 %, the noise of the measurement) in real arithmetic. `Banded` therefore
+//! always selects the band LU.
 
+use crate::banded::BandedLu;
+use crate::dense::DenseLu;
+use crate::sparse::SparseLu;
 use crate::{LinalgError, LuScalar};
-use faer::linalg::solvers::{PartialPivLu, Solve};
-use faer::Mat;
-use mol_core::{JacobianStructure, MassMatrix, Matrix};
+use mol_core::{JacobianStructure, MassMatrix, Matrix, StructureError};
 
 /// The factorised iteration matrix `E = c·M − J` over the scalar `T`.
 pub struct IterationMatrix<T: LuScalar> {
     n: usize,
-    dense: Mat<T>,
-    lu: Option<PartialPivLu<T>>,
+    backend: Backend<T>,
+    factorised: bool,
+}
+
+enum Backend<T: LuScalar> {
+    Dense(DenseLu<T>),
+    Banded(BandedLu<T>),
+    Sparse(Box<SparseLu<T>>),
 }
 
 impl<T: LuScalar> IterationMatrix<T> {
-    /// Workspace for systems of dimension `n` whose Jacobian has `structure`.
-    pub fn new(n: usize, _structure: &JacobianStructure) -> Self {
+    /// Workspace for systems of dimension `n` whose Jacobian has `structure`. All storage is
+    /// allocated here (for a sparse structure, the ordering and the factors' storage are
+    /// allocated at the first [`factor`](Self::factor)); a structure inconsistent with `n` is
+    /// reported by `factor`.
+    pub fn new(n: usize, structure: &JacobianStructure) -> Self {
+        let backend = match structure {
+            JacobianStructure::Dense => Backend::Dense(DenseLu::new(n)),
+            JacobianStructure::Banded { lower, upper } => {
+                Backend::Banded(BandedLu::new(n, *lower, *upper))
+            }
+            JacobianStructure::Sparse(p) => Backend::Sparse(Box::new(SparseLu::new(n, p))),
+        };
         Self {
             n,
-            dense: Mat::zeros(n, n),
-            lu: None,
+            backend,
+            factorised: false,
         }
     }
 
@@ -27,37 +59,47 @@ impl<T: LuScalar> IterationMatrix<T> {
         self.n
     }
 
-    /// Assembles `E = c·M − J` and factorises it.
+    /// Which storage `E` is factorised in: `"dense"`, `"banded"` or `"sparse"`.
+    pub fn storage_name(&self) -> &'static str {
+        match self.backend {
+            Backend::Dense(_) => "dense",
+            Backend::Banded(_) => "banded",
+            Backend::Sparse(_) => "sparse",
+        }
+    }
+
+    /// Assembles `E = c·M − J` and factorises it. `jac` is normally in the storage of the
+    /// structure given to [`new`](Self::new); another storage is accepted provided its nonzeros
+    /// (and those of a general `mass`) lie inside that structure. On error the previous
+    /// factorisation is discarded.
     pub fn factor(&mut self, c: T, mass: &MassMatrix, jac: &Matrix) -> Result<(), LinalgError> {
-        self.lu = None;
-        let n = self.n;
-        for j in 0..n {
-            for i in 0..n {
-                let m = mass.get(i, j);
-                let e = T::from_f64(m) * c - T::from_f64(jac.get(i, j));
-                self.dense[(i, j)] = e;
-            }
+        self.factorised = false;
+        match &mut self.backend {
+            Backend::Dense(lu) => lu.factor(c, mass, jac)?,
+            Backend::Banded(lu) => lu.factor(c, mass, jac)?,
+            Backend::Sparse(lu) => lu.factor(c, mass, jac)?,
         }
-        let lu = self.dense.partial_piv_lu();
-        let u = lu.U();
-        for k in 0..n {
-            let p = u[(k, k)];
-            if !p.finite() || p.modulus() == 0.0 {
-                return Err(LinalgError::Singular {
-                    column: k,
-                    pivot: p.modulus(),
-                });
-            }
-        }
-        self.lu = Some(lu);
+        self.factorised = true;
         Ok(())
     }
 
     /// Solves `E x = b` in place.
     pub fn solve_in_place(&self, b: &mut [T]) -> Result<(), LinalgError> {
-        let lu = self.lu.as_ref().ok_or(LinalgError::NotFactorised)?;
-        let mut col = faer::MatMut::from_column_major_slice_mut(b, self.n, 1);
-        lu.solve_in_place(col.as_mut());
+        if !self.factorised {
+            return Err(LinalgError::NotFactorised);
+        }
+        if b.len() != self.n {
+            return Err(StructureError::DimensionMismatch {
+                expected: self.n,
+                found: b.len(),
+            }
+            .into());
+        }
+        match &self.backend {
+            Backend::Dense(lu) => lu.solve_in_place(b),
+            Backend::Banded(lu) => lu.solve_in_place(b),
+            Backend::Sparse(lu) => lu.solve_in_place(b),
+        }
         Ok(())
     }
 }

@@ -1,0 +1,6 @@
+//! Integration tests of `IterationMatrix`: residuals of every storage over both scalars,
+//! agreement between storages, and the failure modes.
+
+mod common;
+mod failures;
+mod residuals;
