@@ -69,6 +69,9 @@ pub struct ScenarioArgs {
     /// Rows of cycle.csv, evenly over the last cycle (default 101).
     #[arg(long)]
     pub samples: Option<usize>,
+    /// Lagrangian coordinates X for time series in probes.csv, comma-separated (e.g. 0.25,0.5).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub probes: Option<Vec<f64>>,
 }
 
 impl ScenarioArgs {
@@ -90,6 +93,7 @@ impl ScenarioArgs {
             samples: self.samples,
             periodic_tol: None,
             max_cycles: None,
+            probes: self.probes.clone(),
         }
     }
 }

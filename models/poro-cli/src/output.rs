@@ -4,7 +4,9 @@
 //!   energy;
 //! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
 //!   last cycle;
-//! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1.
+//! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
+//! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
+//!   every probe.
 //!
 //! Every file is written atomically ([`crate::atomic`]).
 
@@ -20,6 +22,25 @@ use std::path::Path;
 pub const CYCLE_HEADER: &str = "t,a,phi_piston,sigma_piston,qf_piston,qf_mid";
 /// Header of `profiles.csv`.
 pub const PROFILES_HEADER: &str = "t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p";
+
+/// Header of `probes.csv`.
+pub const PROBES_HEADER: &str = "t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p";
+
+/// `probes.csv` of a run: every sample of the last cycle at every probe.
+pub fn probes_csv(result: &RunResult) -> String {
+    let mut out = String::from(PROBES_HEADER);
+    out.push('\n');
+    for s in &result.samples {
+        for p in &s.probes {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{}",
+                s.t, p.lagrangian, p.x, p.phi, p.dphi, p.u_s, p.v_s, p.v_f, p.q_f, p.sigma, p.p
+            );
+        }
+    }
+    out
+}
 
 /// `summary.json` of a run.
 pub fn summary_json(scenario: &Scenario, result: &RunResult) -> serde_json::Value {
@@ -116,5 +137,8 @@ pub fn write_run(dir: &Path, scenario: &Scenario, result: &RunResult) -> io::Res
         serde_json::to_string_pretty(&summary_json(scenario, result)).map_err(io::Error::other)?;
     write_atomic(&dir.join("cycle.csv"), cycle_csv(result).as_bytes())?;
     write_atomic(&dir.join("profiles.csv"), profiles_csv(result).as_bytes())?;
+    if !scenario.probes.is_empty() {
+        write_atomic(&dir.join("probes.csv"), probes_csv(result).as_bytes())?;
+    }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

@@ -70,7 +70,10 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
             options: Options::with_tolerances(scenario.rtol, scenario.atol),
             stop,
             samples: scenario.samples,
-            outputs: Outputs::default(),
+            outputs: Outputs {
+                probes: scenario.probes.clone(),
+                ..Outputs::default()
+            },
         },
         constitutive,
     ))
@@ -126,8 +129,13 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         result.stats.accepted_steps, result.stats.rejected_steps, result.wall_seconds
     );
     println!(
-        "  wrote {}/summary.json, cycle.csv, profiles.csv",
-        args.out.display()
+        "  wrote {}/summary.json, cycle.csv, profiles.csv{}",
+        args.out.display(),
+        if scenario.probes.is_empty() {
+            ""
+        } else {
+            ", probes.csv"
+        }
     );
     Ok(())
 }

@@ -15,6 +15,7 @@
 //! atol = 1e-10
 //! cycles = 0               # 0: until periodic (cycle-to-cycle RMS < periodic_tol); else exactly
 //! samples = 101            # rows of cycle.csv
+//! probes = [0.25, 0.5]     # X of the time series in probes.csv (optional)
 //! ```
 
 use crate::period::parse_pi_number;
@@ -50,6 +51,7 @@ pub struct ScenarioFile {
     pub samples: Option<usize>,
     pub periodic_tol: Option<f64>,
     pub max_cycles: Option<usize>,
+    pub probes: Option<Vec<f64>>,
 }
 
 /// Bad input: names the parameter, its value and the allowed range.
@@ -102,6 +104,8 @@ pub struct Scenario {
     pub periodic_tol: f64,
     /// Cycle budget when integrating until periodic.
     pub max_cycles: usize,
+    /// Lagrangian coordinates of the time series in `probes.csv` (none by default).
+    pub probes: Vec<f64>,
 }
 
 impl Default for Scenario {
@@ -123,6 +127,7 @@ impl Default for Scenario {
             samples: 101,
             periodic_tol: 1e-8,
             max_cycles: 10_000,
+            probes: Vec::new(),
         }
     }
 }
@@ -174,6 +179,7 @@ impl ScenarioFile {
             samples: other.samples.or(self.samples),
             periodic_tol: other.periodic_tol.or(self.periodic_tol),
             max_cycles: other.max_cycles.or(self.max_cycles),
+            probes: other.probes.or(self.probes),
         }
     }
 
@@ -244,7 +250,16 @@ impl ScenarioFile {
         if max_cycles == 0 {
             return Err(out_of_range("max_cycles", 0, "[1, inf)"));
         }
+        let probes = self.probes.unwrap_or_default();
+        if let Some(bad) = probes.iter().find(|x| !(0.0..=1.0).contains(*x)) {
+            return Err(out_of_range(
+                "probes",
+                bad,
+                "[0, 1] (Lagrangian coordinates X)",
+            ));
+        }
         Ok(Scenario {
+            probes,
             phi0,
             amplitude,
             period,

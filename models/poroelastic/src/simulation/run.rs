@@ -58,12 +58,15 @@ impl Grid {
 }
 
 /// Which outputs of the last cycle to compute.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Outputs {
     /// Profiles at t_frac = 0, 0.1, …, 1 on `profile_points` evenly spaced X.
     pub profiles: bool,
     /// Number of X points of each profile.
     pub profile_points: usize,
+    /// Lagrangian coordinates X ∈ [0, 1] at which every sample also records all fields
+    /// (time series at fixed material points).
+    pub probes: Vec<f64>,
 }
 
 impl Default for Outputs {
@@ -71,6 +74,7 @@ impl Default for Outputs {
         Self {
             profiles: true,
             profile_points: 101,
+            probes: Vec::new(),
         }
     }
 }
@@ -97,7 +101,7 @@ pub struct RunSettings {
 }
 
 /// One sample of the last cycle.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CycleSample {
     /// Time.
     pub t: f64,
@@ -113,6 +117,8 @@ pub struct CycleSample {
     pub mass_defect: f64,
     /// ∫ v_s²/k dx.
     pub dissipation_rate: f64,
+    /// Fields at each of [`Outputs::probes`].
+    pub probes: Vec<PointFields>,
 }
 
 /// A profile of the last cycle.
@@ -221,6 +227,18 @@ where
 {
     let start = Instant::now();
     let period = loading.period().ok_or(PoroError::NotPeriodic)?;
+    if let Some(&bad) = settings
+        .outputs
+        .probes
+        .iter()
+        .find(|x| !(0.0..=1.0).contains(*x))
+    {
+        return Err(PoroError::InvalidSetting {
+            name: "probe X",
+            value: bad,
+            allowed: "[0, 1]",
+        });
+    }
     if settings.samples < 2 {
         return Err(PoroError::InvalidSetting {
             name: "samples",
@@ -304,6 +322,11 @@ where
                 wall: profile.wall()?,
                 mass_defect: profile.porosity_integral() - profile.porosity_integral_exact(),
                 dissipation_rate: profile.dissipation_rate()?,
+                probes: if settings.outputs.probes.is_empty() {
+                    Vec::new()
+                } else {
+                    profile.at_lagrangian(&settings.outputs.probes)?
+                },
             });
         }
         if contains_phase(&profile_phases, phase) {
