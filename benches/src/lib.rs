@@ -2,15 +2,89 @@
 //!
 //! [`run_reference`] integrates a [`ReferenceProblem`] with a [`Method`] at a tolerance and
 //! returns the scaled error at the end time together with the statistics; the criterion
-//! benches and the work-precision listing (`src/bin/work_precision.rs`) both use it, so they
-//! measure exactly the same computation.
+//! benches and the work-precision listing (`src/bin/work_precision.rs`) both use it, with the
+//! same [`methods`] and the same [`AtolRule`]s, so they measure exactly the same computation.
+//!
+//! Absolute tolerances (the choices of the integrator tests in `crates/mol-time`, after
+//! Hairer & Wanner, *Solving ODEs II*, §IV.10):
+//! * HIRES: `atol = 1e-4·rtol`; the components at the end time are 6e-5…1e-2, so the control
+//!   stays relative.
+//! * Robertson (ODE): `atol = 1e-6·rtol`; `y2` peaks at 3.7e-5 and must be controlled relatively.
+//! * Robertson (DAE, `y1 + y2 + y3 = 1`): `atol = max(1e-6·rtol, 1e-14)`; the algebraic row is
+//!   evaluated with an absolute round-off of a few `ε`, which BDF's Newton stopping test
+//!   `κ·atol` must exceed.
+//! * Van der Pol (ε = 1e-6): `atol = rtol` (the Test Set's choice; the components are O(1)).
+
+#[cfg(test)]
+mod jacobian_cost;
 
 use mol_problems::{scaled_error, ReferenceProblem};
-use mol_time::{Method, Options, OutputSpec, SolverError, Stats};
+use mol_time::sdirk::{all_tableaus, SdirkOptions};
+use mol_time::{Method, Options, OutputSpec, SolverError, Stats, METHOD_NAMES};
 
-/// Tolerances used for a reference problem at a given `rtol`: `atol = rtol · atol_factor`.
-pub fn options_for(rtol: f64, atol_factor: f64) -> Options {
-    Options::with_tolerances(rtol, rtol * atol_factor)
+/// How `atol` follows `rtol`: `atol = max(factor·rtol, floor)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AtolRule {
+    /// `atol/rtol`.
+    pub factor: f64,
+    /// Lower bound of `atol` (`0` for none).
+    pub floor: f64,
+}
+
+impl AtolRule {
+    /// `atol = factor·rtol`.
+    pub const fn relative(factor: f64) -> Self {
+        Self { factor, floor: 0.0 }
+    }
+
+    /// `atol = max(factor·rtol, floor)`.
+    pub const fn floored(factor: f64, floor: f64) -> Self {
+        Self { factor, floor }
+    }
+
+    /// The absolute tolerance at `rtol`.
+    pub fn atol(&self, rtol: f64) -> f64 {
+        (self.factor * rtol).max(self.floor)
+    }
+
+    /// Readable form for table headings.
+    pub fn describe(&self) -> String {
+        if self.floor > 0.0 {
+            format!("atol = max({:e}·rtol, {:e})", self.factor, self.floor)
+        } else {
+            format!("atol = {:e}·rtol", self.factor)
+        }
+    }
+}
+
+/// HIRES: `atol = 1e-4·rtol`.
+pub const HIRES_ATOL: AtolRule = AtolRule::relative(1e-4);
+/// Robertson as an ODE: `atol = 1e-6·rtol`.
+pub const ROBERTSON_ATOL: AtolRule = AtolRule::relative(1e-6);
+/// Robertson as an index-1 DAE: `atol = max(1e-6·rtol, 1e-14)`.
+pub const ROBERTSON_DAE_ATOL: AtolRule = AtolRule::floored(1e-6, 1e-14);
+/// Van der Pol: `atol = rtol`.
+pub const VAN_DER_POL_ATOL: AtolRule = AtolRule::relative(1.0);
+
+/// Tolerances used for a reference problem at a given `rtol`.
+pub fn options_for(rtol: f64, rule: AtolRule) -> Options {
+    Options::with_tolerances(rtol, rule.atol(rtol))
+}
+
+/// The integrators benchmarked, with a label each: `bdf`, `radau5` (default options, as
+/// [`Method::from_name`] gives them) and every registered SDIRK tableau (`sdirk:<name>`, default
+/// options with that tableau; plain `sdirk` would give only the default `sdirk4`).
+pub fn methods() -> Vec<(String, Method)> {
+    let mut list: Vec<(String, Method)> = METHOD_NAMES
+        .iter()
+        .filter(|name| **name != "sdirk")
+        .filter_map(|name| Method::from_name(name).ok().map(|m| (name.to_string(), m)))
+        .collect();
+    list.extend(all_tableaus().into_iter().map(|tableau| {
+        let label = format!("sdirk:{}", tableau.name());
+        (label, Method::Sdirk(SdirkOptions::with_tableau(tableau)))
+    }));
+    list
 }
 
 /// Result of one run.

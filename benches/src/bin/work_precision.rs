@@ -1,15 +1,21 @@
 //! Work-precision listing of the integrators on the Test Set problems: for each problem, method
-//! and rtol from 1e-4 to 1e-10, the scaled and relative end-point errors, the median wall time of
-//! five runs, and the work counters, as a Markdown table on standard output.
+//! (BDF, Radau IIA and every registered SDIRK tableau, see [`mol_benches::methods`]) and rtol
+//! from 1e-4 to 1e-10, the scaled and relative end-point errors, the median wall time of five
+//! runs, and the work counters, as Markdown tables on standard output, followed per problem by
+//! the wall times relative to the fastest method at each rtol (ratios measured in the same run,
+//! which survive the noise of a shared machine better than absolute times).
 //!
 //! `cargo run --release -p mol-benches --bin work-precision > listing.md`
 
-use mol_benches::{options_for, run_reference, RunResult};
-use mol_problems::{Hires, ReferenceProblem, Robertson, VanDerPol};
-use mol_time::{Method, METHOD_NAMES};
+use mol_benches::{
+    methods, options_for, run_reference, AtolRule, HIRES_ATOL, ROBERTSON_ATOL, ROBERTSON_DAE_ATOL,
+    VAN_DER_POL_ATOL,
+};
+use mol_problems::{Hires, ReferenceProblem, Robertson, RobertsonDae, VanDerPol};
 use std::time::Instant;
 
 const RUNS: usize = 5;
+const EXPONENTS: std::ops::RangeInclusive<i32> = 4..=10;
 
 fn median_seconds<F: FnMut()>(mut f: F) -> f64 {
     let mut times: Vec<f64> = (0..RUNS)
@@ -23,46 +29,81 @@ fn median_seconds<F: FnMut()>(mut f: F) -> f64 {
     times[RUNS / 2]
 }
 
-fn listing<P: ReferenceProblem>(name: &str, problem: &P, atol_factor: f64) {
-    println!("\n### {name} (atol = {atol_factor:e}·rtol)\n");
-    println!("| method | rtol | scaled error | max rel. error | time [ms] | steps | rejected | f evals | Jacobians | LUs |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for method_name in METHOD_NAMES {
-        let Ok(method) = Method::from_name(method_name) else {
-            continue;
-        };
-        for k in 4..=10 {
+fn listing<P: ReferenceProblem>(name: &str, problem: &P, rule: AtolRule) {
+    println!("\n### {name} ({})\n", rule.describe());
+    println!("| method | rtol | scaled error | max rel. error | time [ms] | steps | rejected | f evals | f evals (Jac.) | Jacobians | LUs |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    let methods = methods();
+    // times[method][rtol index]; `None` for a failed run.
+    let mut times: Vec<Vec<Option<f64>>> = Vec::new();
+    for (label, method) in &methods {
+        let mut row = Vec::new();
+        for k in EXPONENTS {
             let rtol = 10f64.powi(-k);
-            let options = options_for(rtol, atol_factor);
-            let result: Result<RunResult, _> = run_reference(problem, &method, &options);
-            match result {
+            let options = options_for(rtol, rule);
+            match run_reference(problem, method, &options) {
                 Ok(r) => {
                     let seconds = median_seconds(|| {
-                        let _ = run_reference(problem, &method, &options);
+                        let _ = run_reference(problem, method, &options);
                     });
+                    row.push(Some(seconds));
                     let s = r.stats;
                     println!(
-                        "| {method_name} | {rtol:.0e} | {:.2e} | {:.2e} | {:.3} | {} | {} | {} | {} | {} |",
+                        "| {label} | {rtol:.0e} | {:.2e} | {:.2e} | {:.3} | {} | {} | {} | {} | {} | {} |",
                         r.scaled_error,
                         r.max_relative_error,
                         seconds * 1e3,
                         s.accepted_steps,
                         s.rejected_steps,
                         s.total_rhs_evals(),
+                        s.jacobian_rhs_evals,
                         s.jacobian_evals,
                         s.lu_factorisations
                     );
                 }
-                Err(e) => println!("| {method_name} | {rtol:.0e} | failed: {e} | | | | | | | |"),
+                Err(e) => {
+                    row.push(None);
+                    println!("| {label} | {rtol:.0e} | failed: {e} | | | | | | | | |");
+                }
             }
         }
+        times.push(row);
+    }
+    println!("\nTime relative to the fastest method at each rtol ({name}):\n");
+    let header: Vec<String> = EXPONENTS.map(|k| format!("1e-{k}")).collect();
+    println!("| method | {} |", header.join(" | "));
+    println!("|---|{}", "---|".repeat(header.len()));
+    for (j, (label, _)) in methods.iter().enumerate() {
+        let cells: Vec<String> = (0..header.len())
+            .map(|i| {
+                let best = times
+                    .iter()
+                    .filter_map(|row| row[i])
+                    .fold(f64::INFINITY, f64::min);
+                match times[j][i] {
+                    Some(t) => format!("{:.2}", t / best),
+                    None => "failed".to_string(),
+                }
+            })
+            .collect();
+        println!("| {label} | {} |", cells.join(" | "));
     }
 }
 
 fn main() {
     println!("## Work-precision on the Test Set problems\n");
     println!("Median of {RUNS} runs per configuration; errors at the end time against the Test Set references.");
-    listing("HIRES", &Hires, 1.0);
-    listing("Robertson", &Robertson, 1e-6);
-    listing("van der Pol, ε = 1e-6", &VanDerPol::new(1e-6), 1.0);
+    println!("`f evals` includes those spent on finite-difference Jacobians (listed apart; 0 with analytic Jacobians).");
+    listing("HIRES", &Hires, HIRES_ATOL);
+    listing("Robertson (ODE)", &Robertson, ROBERTSON_ATOL);
+    listing(
+        "Robertson (DAE)",
+        &RobertsonDae::default(),
+        ROBERTSON_DAE_ATOL,
+    );
+    listing(
+        "van der Pol, ε = 1e-6",
+        &VanDerPol::new(1e-6),
+        VAN_DER_POL_ATOL,
+    );
 }

@@ -12,10 +12,14 @@
 //! k(φ) = r^κ e^{M(J² − 1)/2} and dk/dφ = k [κ/(φ(1 − φ)) + M J³/(1 − φ0)]; k(φ0) = 1.
 //! The values κ = 1, M = 4 below are illustrative.
 //!
-//! Run with `cargo run -p poroelastic --example custom_permeability`.
+//! Run with `cargo run -p mol-examples --example custom_permeability`.
 
+use mol_time::bdf::BdfOptions;
+use mol_time::cycles::CycleStop;
+use mol_time::{Method, Options};
 use poroelastic::constitutive::{Derivatives1, Hencky};
-use poroelastic::{Constitutive, Elasticity, Permeability, PoroError};
+use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::{Constitutive, Elasticity, Parameters, Permeability, PoroError};
 
 /// Holmes–Mow exponential permeability.
 struct HolmesMow {
@@ -86,5 +90,32 @@ fn main() -> Result<(), PoroError> {
         Err(e) => println!("φ = 1.2 refused: {e}"),
         Ok(d) => panic!("φ = 1.2 accepted: D = {d}"),
     }
+
+    // The same model run with the user's law in place of Kozeny–Carman: nothing else changes.
+    let parameters = Parameters::new(phi0, 0.1, 0.3 * std::f64::consts::PI)?;
+    let settings = RunSettings {
+        parameters,
+        formulation: Formulation::Eulerian,
+        grid: Grid::Chebyshev(32),
+        method: Method::Bdf(BdfOptions::default()),
+        options: Options::with_tolerances(1e-8, 1e-10),
+        stop: CycleStop::Fixed(3),
+        samples: 101,
+        outputs: Outputs::default(),
+    };
+    let result = run(laws, parameters.loading(), &settings)?;
+    let e = result.energy;
+    println!(
+        "3 cycles with Holmes–Mow: σ'(a) in [{:.5}, {:.5}], mass error {:.1e}, work {:.6e}, dissipation {:.6e}",
+        result.extremes.sigma_piston.min,
+        result.extremes.sigma_piston.max,
+        result.mass_error,
+        e.work_per_cycle,
+        e.dissipation_per_cycle
+    );
+    // Mass is exact to round-off whatever the law; work and dissipation agree once the
+    // transient (e^{−π² t}, t = 3T ≈ 2.8: 1e-12) has gone, to the time tolerance.
+    assert!(result.mass_error < 1e-12);
+    assert!((e.work_per_cycle - e.dissipation_per_cycle).abs() < 1e-6 * e.work_per_cycle);
     Ok(())
 }

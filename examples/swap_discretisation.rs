@@ -2,7 +2,7 @@
 //! travelling front as exact solution, solved with Chebyshev collocation and with finite
 //! volumes by the same generic function. Swapping is changing one value.
 //!
-//! `cargo run -p mol-space --example swap_discretisation`
+//! `cargo run -p mol-examples --example swap_discretisation`
 
 use mol_core::StateRefused;
 use mol_space::{

@@ -1,0 +1,76 @@
+//! Every layer swapped by one value: each integrator on each discretisation and formulation runs
+//! the figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky, Kozeny–Carman) for two cycles and
+//! reproduces the piston porosity φ(a, t) of a tight reference run.
+//!
+//! Expected agreement: Chebyshev of degree 32 is converged far below the tolerance
+//! (`shared/spec` numerical notes: ~1e-14 by N ≈ 64, and the transient of two cycles is smooth),
+//! so Chebyshev runs at rtol 1e-9 agree with the reference to the time-integration error, a few
+//! 1e-9 relative (bound 5e-8, i.e. 50 rtol, since global errors accumulate over ~800 steps).
+//! Finite volumes carry their second-order error in the reconstructed piston value, measured
+//! against the same reference over these two cycles as 3.19e-5, 8.11e-6, 2.05e-6, 5.14e-7,
+//! 1.29e-7 at N = 100…1600 (order 1.98–2.00, constant 0.32 N⁻²): 2.05e-6 at N = 400, bound
+//! 3e-6. (The spec's note quotes 1.3e-2 N⁻² for another implementation's piston value; ours
+//! reconstructs it by extrapolation from the cell averages without using the flux condition,
+//! see docs/discretisations.md.)
+
+use mol_time::cycles::CycleStop;
+use mol_time::{Method, Options, METHOD_NAMES};
+use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunResult, RunSettings};
+use poroelastic::{Parameters, StandardConstitutive};
+
+fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> RunResult {
+    let parameters = Parameters::figure2();
+    let laws = StandardConstitutive::from_names("hencky", "kozeny-carman", 0.75).unwrap();
+    let settings = RunSettings {
+        parameters,
+        formulation,
+        grid,
+        method: Method::from_name(method).unwrap(),
+        options: Options::with_tolerances(rtol, rtol * 1e-2),
+        stop: CycleStop::Fixed(2),
+        samples: 41,
+        outputs: Outputs {
+            profiles: false,
+            ..Outputs::default()
+        },
+    };
+    run(laws, parameters.loading(), &settings).unwrap()
+}
+
+fn rms_relative(a: &RunResult, b: &RunResult) -> f64 {
+    let s: f64 = a
+        .samples
+        .iter()
+        .zip(&b.samples)
+        .map(|(x, y)| ((x.piston.phi - y.piston.phi) / y.piston.phi).powi(2))
+        .sum();
+    (s / a.samples.len() as f64).sqrt()
+}
+
+#[test]
+fn every_integrator_discretisation_and_formulation_agree() {
+    let reference = figure2(Formulation::Eulerian, Grid::Chebyshev(48), "radau5", 1e-12);
+    assert!(reference.mass_error < 1e-13);
+    let cases = [
+        (Formulation::Eulerian, Grid::Chebyshev(32), 5e-8),
+        (Formulation::Eulerian, Grid::FiniteVolume(400), 3e-6),
+        (Formulation::Lagrangian, Grid::FiniteVolume(400), 3e-6),
+    ];
+    for method in METHOD_NAMES {
+        for (formulation, grid, bound) in cases {
+            let result = figure2(formulation, grid, method, 1e-9);
+            let d = rms_relative(&result, &reference);
+            println!(
+                "{method} {formulation:?} {grid:?}: RMS rel. diff {d:.2e}, {}",
+                result.stats
+            );
+            assert!(d < bound, "{method} {formulation:?} {grid:?}: {d:e}");
+            // The mass identity is a linear invariant of every integrator (to round-off).
+            assert!(
+                result.mass_error < 1e-12,
+                "{method}: mass error {}",
+                result.mass_error
+            );
+        }
+    }
+}
