@@ -35,4 +35,4 @@ pub use method::{AnyStepper, Method, UnknownMethod, METHOD_NAMES};
 pub use options::{Options, Tolerance};
 pub use output::{integrate, solve, OutputSpec, Solution};
 pub use stats::Stats;
-pub use stepper::{check_initial_state, step_floor, Stepper};
+pub use stepper::{check_initial_state, check_state, check_stop_time, step_floor, Stepper};

@@ -49,6 +49,34 @@ pub fn check_initial_state(n: usize, y0: &[f64]) -> Result<(), SolverError> {
     Ok(())
 }
 
+/// Checks a state `(t, y)` given to a constructor or to [`Stepper::reset`]: `y` as
+/// [`check_initial_state`], and `t` finite (reported under the option name `name`).
+pub fn check_state(name: &'static str, n: usize, t: f64, y: &[f64]) -> Result<(), SolverError> {
+    check_initial_state(n, y)?;
+    if t.is_finite() {
+        Ok(())
+    } else {
+        Err(SolverError::InvalidOption {
+            name,
+            value: t,
+            allowed: "finite",
+        })
+    }
+}
+
+/// Checks that a stop time lies ahead of the current time `t`.
+pub fn check_stop_time(t: f64, t_stop: f64) -> Result<(), SolverError> {
+    if t_stop > t {
+        Ok(())
+    } else {
+        Err(SolverError::InvalidOption {
+            name: "t_stop",
+            value: t_stop,
+            allowed: "greater than the current time",
+        })
+    }
+}
+
 /// Smallest step allowed at time `t`: the user's floor or round-off, `16 ε |t|`.
 pub fn step_floor(min_step: f64, t: f64) -> f64 {
     min_step.max(16.0 * f64::EPSILON * t.abs())

@@ -105,7 +105,7 @@ pub use options::BdfOptions;
 use crate::jacobian::JacobianCache;
 use crate::newton::NewtonWork;
 use crate::norm::ErrorWeights;
-use crate::{check_initial_state, Options, SolverError, Stats, Stepper};
+use crate::{check_initial_state, check_state, Options, SolverError, Stats, Stepper};
 use coefficients::Coefficients;
 use differences::{DenseOutput, Differences};
 use mol_core::OdeSystem;
@@ -305,14 +305,7 @@ impl Stepper for Bdf {
         &self.stats
     }
     fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
-        check_initial_state(self.work.z.len(), y)?;
-        if !t.is_finite() {
-            return Err(SolverError::InvalidOption {
-                name: "t",
-                value: t,
-                allowed: "finite",
-            });
-        }
+        check_state("t", self.work.z.len(), t, y)?;
         self.t = t;
         self.t_prev = t;
         self.diffs.start(y, 0.0, y);

@@ -9,7 +9,7 @@ use super::RadauOptions;
 use crate::initial_step::initial_step;
 use crate::jacobian::JacobianCache;
 use crate::norm::ErrorWeights;
-use crate::{check_initial_state, Options, SolverError, Stats, Stepper};
+use crate::{check_initial_state, check_state, Options, SolverError, Stats, Stepper};
 use mol_core::{OdeSystem, StructureError};
 
 /// Radau IIA of order 5 (see the [module documentation](super)).
@@ -148,14 +148,7 @@ impl Radau5 {
     /// Installs `(t, y)` and discards the step history; `f(t, y)` and the first step size are
     /// evaluated by [`prepare`](Self::prepare), which needs the system.
     fn install(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
-        check_initial_state(self.f0.len(), y)?;
-        if !t.is_finite() {
-            return Err(SolverError::InvalidOption {
-                name: "t",
-                value: t,
-                allowed: "finite",
-            });
-        }
+        check_state("t", self.f0.len(), t, y)?;
         self.t = t;
         self.t_previous = t;
         self.y.copy_from_slice(y);

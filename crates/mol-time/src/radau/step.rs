@@ -44,13 +44,7 @@ impl Radau5 {
         sys: &S,
         t_stop: f64,
     ) -> Result<(), SolverError> {
-        if !(t_stop > self.t) {
-            return Err(SolverError::InvalidOption {
-                name: "t_stop",
-                value: t_stop,
-                allowed: "greater than the current time",
-            });
-        }
+        crate::check_stop_time(self.t, t_stop)?;
         if !self.prepared {
             self.prepare(sys)?;
         }

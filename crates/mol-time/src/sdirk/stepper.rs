@@ -35,7 +35,7 @@ use crate::initial_step::initial_step;
 use crate::jacobian::JacobianCache;
 use crate::newton::NewtonWork;
 use crate::norm::ErrorWeights;
-use crate::{check_initial_state, step_floor, Options, SolverError, Stats, Stepper};
+use crate::{check_state, step_floor, Options, SolverError, Stats, Stepper};
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::IterationMatrix;
 
@@ -160,14 +160,7 @@ impl Sdirk {
     /// Sets the state `(t0, y0)` and forgets the step history; the start proper (which needs
     /// the system) follows in [`start`](Self::start).
     fn set_state(&mut self, t0: f64, y0: &[f64]) -> Result<(), SolverError> {
-        check_initial_state(self.y.len(), y0)?;
-        if !t0.is_finite() {
-            return Err(SolverError::InvalidOption {
-                name: "t0",
-                value: t0,
-                allowed: "finite",
-            });
-        }
+        check_state("t0", self.y.len(), t0, y0)?;
         self.t = t0;
         self.t_prev = t0;
         self.y.copy_from_slice(y0);
@@ -330,13 +323,7 @@ impl Stepper for Sdirk {
     }
 
     fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        if !(t_stop > self.t) {
-            return Err(SolverError::InvalidOption {
-                name: "t_stop",
-                value: t_stop,
-                allowed: "greater than the current time",
-            });
-        }
+        crate::check_stop_time(self.t, t_stop)?;
         if self.pending_start {
             self.start(sys)?;
         }
