@@ -19,8 +19,19 @@ pub enum SolverError {
     #[error("invalid initial state: {reason} (component {index})")]
     InvalidInitialState { index: usize, reason: &'static str },
     /// The step size fell below the floor `h_min` (or below round-off relative to `t`).
-    #[error("step size {h:e} below the floor {h_min:e} at t = {t}")]
-    StepSizeTooSmall { t: f64, h: f64, h_min: f64 },
+    /// `last_refusal` is the state refusal of the latest failed attempt, when the steps were
+    /// being shrunk because the right-hand side refused the trial states (e.g. a porosity
+    /// leaving (0, 1)): then it is the reason.
+    #[error("step size {h:e} below the floor {h_min:e} at t = {t}{}", match last_refusal {
+        Some(r) => format!(" while the right-hand side kept refusing the state: {r}"),
+        None => String::new(),
+    })]
+    StepSizeTooSmall {
+        t: f64,
+        h: f64,
+        h_min: f64,
+        last_refusal: Option<StateRefused>,
+    },
     /// Newton's iteration failed repeatedly, even with a fresh Jacobian and smaller steps.
     #[error("Newton iteration failed {failures} times in a row at t = {t} (last step h = {h:e})")]
     NewtonFailure { t: f64, h: f64, failures: usize },

@@ -192,7 +192,7 @@ fn step_size_below_the_floor() {
         ..Options::default()
     };
     match integrate(&BlowUp, &[1.0], &options, 2.0) {
-        SolverError::StepSizeTooSmall { t, h, h_min } => {
+        SolverError::StepSizeTooSmall { t, h, h_min, .. } => {
             assert_eq!(h_min, 1e-4);
             assert!(h < 1e-4);
             assert!(t > 0.9 && t < 1.0, "t = {t}");

@@ -43,6 +43,7 @@ impl Bdf {
         }
         let fixed = self.options.fixed_step;
         let mut refusals = 0;
+        let mut last_refusal = None;
         let mut failures = 0;
         let mut error_test_failures = 0;
         loop {
@@ -65,6 +66,7 @@ impl Bdf {
                     t: self.t,
                     h,
                     h_min: floor,
+                    last_refusal,
                 });
             }
             self.attempts += 1;
@@ -119,6 +121,7 @@ impl Bdf {
                 }
             };
             refusals += 1;
+            last_refusal = Some(refusal);
             if fixed.is_some() || refusals > self.options.max_refusals {
                 return Err(SolverError::PersistentRefusal {
                     t: self.t,

@@ -33,6 +33,7 @@ enum Failure {
 #[derive(Default)]
 struct Streak {
     refusals: usize,
+    last_refusal: Option<mol_core::StateRefused>,
     newton: usize,
     singular: usize,
 }
@@ -68,6 +69,7 @@ impl Radau5 {
                     t,
                     h: h_try,
                     h_min: floor,
+                    last_refusal: streak.last_refusal,
                 });
             }
             let failure = match self.attempt(sys, h_try)? {
@@ -92,6 +94,7 @@ impl Radau5 {
             match failure {
                 Failure::Refused(refusal) => {
                     streak.refusals += 1;
+                    streak.last_refusal = Some(refusal);
                     if fixed || streak.refusals > self.options.max_refusals {
                         return Err(SolverError::PersistentRefusal {
                             t,

@@ -329,6 +329,7 @@ impl Stepper for Sdirk {
         }
         let fixed = self.options.fixed_step.is_some();
         let (mut newton_failures, mut refusals) = (0, 0);
+        let mut last_refusal = None;
         loop {
             if self.stats.accepted_steps + self.stats.rejected_steps >= self.options.max_steps {
                 return Err(SolverError::TooManySteps {
@@ -343,6 +344,7 @@ impl Stepper for Sdirk {
                     t: self.t,
                     h,
                     h_min: floor,
+                    last_refusal,
                 });
             }
             if self.jacobian_due {
@@ -443,6 +445,7 @@ impl Stepper for Sdirk {
                 }
                 Attempt::Refused(refusal) => {
                     refusals += 1;
+                    last_refusal = Some(refusal);
                     if fixed || refusals > self.options.max_refusals {
                         return Err(persistent(self.t, refusals, refusal));
                     }

@@ -116,7 +116,7 @@ fn blow_up_ends_in_step_size_too_small() {
     };
     let mut s = Bdf::new(&BlowUp, 0.0, &[1.0], &options, BdfOptions::default()).unwrap();
     match run_to(&mut s, &BlowUp, 2.0) {
-        Err(SolverError::StepSizeTooSmall { t, h, h_min }) => {
+        Err(SolverError::StepSizeTooSmall { t, h, h_min, .. }) => {
             assert_eq!(h_min, 1e-6);
             assert!(h < h_min);
             // The steps shrink as the singularity approaches: it is reached close to t = 1.
