@@ -19,6 +19,9 @@ pub trait Loading {
     fn period(&self) -> Option<f64>;
     /// sup over t of a(t) (must stay below φ0 for the pores to stay open).
     fn max_position(&self) -> f64;
+    /// The time over which the loading changes appreciably (the period, or a ramp time); the
+    /// model caps its time steps at a tenth of it.
+    fn time_scale(&self) -> f64;
 }
 
 /// The paper's cosine loading a = (A/2)(1 − cos 2πt/T).
@@ -62,6 +65,9 @@ impl Loading for CosineLoading {
     }
     fn period(&self) -> Option<f64> {
         Some(self.period)
+    }
+    fn time_scale(&self) -> f64 {
+        self.period
     }
     fn max_position(&self) -> f64 {
         self.amplitude
@@ -107,6 +113,9 @@ impl Loading for RampHold {
     }
     fn period(&self) -> Option<f64> {
         None
+    }
+    fn time_scale(&self) -> f64 {
+        self.ramp_time
     }
     fn max_position(&self) -> f64 {
         self.amplitude

@@ -9,8 +9,10 @@
 mod cumulative;
 pub mod fields;
 pub mod formulation;
+pub mod history;
+pub mod model;
 pub mod run;
-mod shifted;
+pub mod shifted;
 
 pub use fields::{PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};

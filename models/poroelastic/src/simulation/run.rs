@@ -21,14 +21,14 @@
 //! both by the trapezoidal rule on the equally spaced samples of the cycle, which converges
 //! spectrally for a periodic integrand. In the periodic regime `W = Φ`.
 
-use super::fields::{PointFields, Profile};
-use super::formulation::{Formulation, PoroLaw};
-use super::shifted::ShiftedTotal;
+use super::fields::PointFields;
+use super::formulation::Formulation;
+use super::model::{check_probes, Model, Sample};
 use crate::analytic::Scales;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::{Parameters, PoroError};
-use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, MethodOfLines, Side, StateForm};
+use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, Side};
 use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
 use mol_time::{Method, Options, Stats, Stepper};
 use std::time::Instant;
@@ -101,25 +101,7 @@ pub struct RunSettings {
 }
 
 /// One sample of the last cycle.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CycleSample {
-    /// Time.
-    pub t: f64,
-    /// Piston position a(t).
-    pub a: f64,
-    /// Fields at the piston (X = 0).
-    pub piston: PointFields,
-    /// Fields at X = 0.5.
-    pub middle: PointFields,
-    /// Fields at the wall (X = 1).
-    pub wall: PointFields,
-    /// ∫ φ dx − its exact value.
-    pub mass_defect: f64,
-    /// ∫ v_s²/k dx.
-    pub dissipation_rate: f64,
-    /// Fields at each of [`Outputs::probes`].
-    pub probes: Vec<PointFields>,
-}
+pub type CycleSample = Sample;
 
 /// A profile of the last cycle.
 #[derive(Debug, Clone, PartialEq)]
@@ -211,9 +193,6 @@ pub struct RunResult {
 
 const PROFILE_FRACTIONS: usize = 10;
 
-/// The step cap is `T / MAX_STEPS_PER_PERIOD_FLOOR`.
-const MAX_STEPS_PER_PERIOD_FLOOR: f64 = 10.0;
-
 /// Runs the model with the constitutive pair `constitutive` and loading `loading`.
 pub fn run<E, K, L>(
     constitutive: Constitutive<E, K>,
@@ -227,18 +206,7 @@ where
 {
     let start = Instant::now();
     let period = loading.period().ok_or(PoroError::NotPeriodic)?;
-    if let Some(&bad) = settings
-        .outputs
-        .probes
-        .iter()
-        .find(|x| !(0.0..=1.0).contains(*x))
-    {
-        return Err(PoroError::InvalidSetting {
-            name: "probe X",
-            value: bad,
-            allowed: "[0, 1]",
-        });
-    }
+    check_probes(&settings.outputs.probes)?;
     if settings.samples < 2 {
         return Err(PoroError::InvalidSetting {
             name: "samples",
@@ -246,30 +214,12 @@ where
             allowed: ">= 2",
         });
     }
-    let law = PoroLaw::new(settings.formulation, constitutive, loading);
-    let disc = settings.grid.build()?;
-    let form = match settings.formulation {
-        Formulation::Eulerian => StateForm::Conserved,
-        _ => StateForm::Primitive,
-    };
-    let mol = MethodOfLines::new(law, disc).with_state_form(form);
-    let relaxed = mol.law().relaxed_value();
-    let y0 = mol.initial_state(0.0, |_| relaxed)?;
-    let exact_total = {
-        let law = mol.law();
-        let (phi0, formulation) = (law.phi0(), law.formulation());
-        let loading = law.loading().clone();
-        move |t: f64| exact_total(formulation, phi0, &loading, t)
-    };
-    let sys = ShiftedTotal::new(mol, exact_total.clone());
-    let z0 = sys.shift(0.0, &y0);
-    // The forcing enters only through ȧ(t), which vanishes at every cycle boundary: an
-    // integrator whose first steps see f = 0 could step over whole cycles without noticing
-    // them. Steps are therefore capped at a tenth of the period (far above the steps the error
-    // test chooses at the tolerances of interest).
-    let mut options = settings.options.clone();
-    options.max_step = options.max_step.min(period / MAX_STEPS_PER_PERIOD_FLOOR);
-    let mut stepper = settings.method.build(&sys, 0.0, &z0, &options)?;
+    let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;
+    let sys = model.system();
+    let options = model.options(&settings.options);
+    let mut stepper = settings
+        .method
+        .build(sys, 0.0, model.initial_state(), &options)?;
     let m = settings.samples;
     let sample_phases: Vec<f64> = (0..m).map(|k| k as f64 / (m - 1) as f64).collect();
     let profile_phases: Vec<f64> = if settings.outputs.profiles {
@@ -281,10 +231,10 @@ where
     };
     let phases = merge_phases(&sample_phases, &profile_phases);
     // Cycle-to-cycle differences relative to y = z + m, m taken at each sample's phase.
-    let offsets: Vec<f64> = phases.iter().map(|p| exact_total(p * period).0).collect();
+    let offsets: Vec<f64> = phases.iter().map(|p| model.offset(p * period)).collect();
     let report = run_cycles(
         &mut stepper,
-        &sys,
+        sys,
         period,
         &phases,
         settings.stop,
@@ -301,39 +251,23 @@ where
     )?;
 
     let scales = Scales::new(&settings.parameters);
-    let mol = sys.inner();
-    let law = mol.law();
-    let disc = mol.discretisation();
     let profile_points = settings.outputs.profile_points.max(2);
     let x_points: Vec<f64> = (0..profile_points)
         .map(|i| i as f64 / (profile_points - 1) as f64)
         .collect();
+    let mean = scales.mean_porosity;
     let mut samples = Vec::with_capacity(m);
     let mut profiles = Vec::with_capacity(profile_phases.len());
-    for ((&phase, &t), y) in phases.iter().zip(&report.times).zip(&report.states) {
-        let u = mol.field(t, &sys.unshift(t, y));
-        let profile = Profile::new(law, disc, &u, t, scales.mean_porosity)?;
+    for ((&phase, &t), z) in phases.iter().zip(&report.times).zip(&report.states) {
         if contains_phase(&sample_phases, phase) {
-            samples.push(CycleSample {
-                t,
-                a: profile.piston_position(),
-                piston: profile.piston()?,
-                middle: profile.at_lagrangian(&[0.5])?[0],
-                wall: profile.wall()?,
-                mass_defect: profile.porosity_integral() - profile.porosity_integral_exact(),
-                dissipation_rate: profile.dissipation_rate()?,
-                probes: if settings.outputs.probes.is_empty() {
-                    Vec::new()
-                } else {
-                    profile.at_lagrangian(&settings.outputs.probes)?
-                },
-            });
+            samples.push(model.sample(t, z, mean, &settings.outputs.probes)?);
         }
         if contains_phase(&profile_phases, phase) {
+            let points = model.with_profile(t, z, mean, |p| p.at_lagrangian(&x_points))?;
             profiles.push(ProfileSnapshot {
                 t_frac: phase,
                 t,
-                points: profile.at_lagrangian(&x_points)?,
+                points,
             });
         }
     }
@@ -349,7 +283,7 @@ where
         .iter()
         .map(|s| s.mass_defect.abs())
         .fold(0.0, f64::max);
-    let loading = law.loading();
+    let loading = sys.inner().law().loading();
     let dt = period / (m - 1) as f64;
     // Periodic trapezoidal rule: the samples 0..m−1 cover the cycle once (the last repeats the first).
     let work_per_cycle = -samples[..m - 1]
@@ -378,16 +312,6 @@ where
             dissipation_per_cycle,
         },
     })
-}
-
-/// The exact `Σ w_k y_k` and its rate (see [`super::shifted`]).
-fn exact_total<L: Loading>(formulation: Formulation, phi0: f64, loading: &L, t: f64) -> (f64, f64) {
-    let (a, a_dot) = (loading.position(t), loading.velocity(t));
-    match formulation {
-        Formulation::Eulerian => (phi0 - a, -a_dot),
-        Formulation::Lagrangian => (1.0 - a, -a_dot),
-        Formulation::Linearised => (phi0 - (1.0 - phi0) * a, -(1.0 - phi0) * a_dot),
-    }
 }
 
 /// Phases closer than this are the same phase.

@@ -17,14 +17,20 @@
 
 use mol_core::{JacobianStructure, MassMatrix, Matrix, OdeSystem, StateRefused};
 
-/// `sys` integrated in the variable `z = y − m(t)`; `total(t) = (m(t), ṁ(t))`.
+/// A prescribed total `m(t) = Σ_k w_k y_k` and its rate `ṁ(t)`.
+pub trait KnownTotal {
+    /// `(m(t), ṁ(t))`.
+    fn total(&self, t: f64) -> (f64, f64);
+}
+
+/// `sys` integrated in the variable `z = y − m(t)`.
 pub struct ShiftedTotal<S, F> {
     inner: S,
     total: F,
     buffer: std::cell::RefCell<Vec<f64>>,
 }
 
-impl<S: OdeSystem, F: Fn(f64) -> (f64, f64)> ShiftedTotal<S, F> {
+impl<S: OdeSystem, F: KnownTotal> ShiftedTotal<S, F> {
     /// Wraps `inner`.
     pub fn new(inner: S, total: F) -> Self {
         let n = inner.dim();
@@ -40,15 +46,20 @@ impl<S: OdeSystem, F: Fn(f64) -> (f64, f64)> ShiftedTotal<S, F> {
         &self.inner
     }
 
+    /// The prescribed total.
+    pub fn known_total(&self) -> &F {
+        &self.total
+    }
+
     /// `y = z + m(t)`.
     pub fn unshift(&self, t: f64, z: &[f64]) -> Vec<f64> {
-        let m = (self.total)(t).0;
+        let m = self.total.total(t).0;
         z.iter().map(|v| v + m).collect()
     }
 
     /// `z = y − m(t)`.
     pub fn shift(&self, t: f64, y: &[f64]) -> Vec<f64> {
-        let m = (self.total)(t).0;
+        let m = self.total.total(t).0;
         y.iter().map(|v| v - m).collect()
     }
 
@@ -60,13 +71,13 @@ impl<S: OdeSystem, F: Fn(f64) -> (f64, f64)> ShiftedTotal<S, F> {
     }
 }
 
-impl<S: OdeSystem, F: Fn(f64) -> (f64, f64)> OdeSystem for ShiftedTotal<S, F> {
+impl<S: OdeSystem, F: KnownTotal> OdeSystem for ShiftedTotal<S, F> {
     fn dim(&self) -> usize {
         self.inner.dim()
     }
 
     fn rhs(&self, t: f64, z: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        let (m, m_dot) = (self.total)(t);
+        let (m, m_dot) = self.total.total(t);
         let mut y = self.buffer.borrow_mut();
         for (yk, zk) in y.iter_mut().zip(z) {
             *yk = zk + m;

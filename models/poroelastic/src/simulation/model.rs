@@ -1,0 +1,176 @@
+//! The model assembled for the time layer, shared by the cycle runner ([`super::run`]) and the
+//! load-history runner ([`super::history`]): a formulation on a grid as a `MethodOfLines`
+//! system (conserved state `h φ` for the Eulerian form), integrated in the deviation from its
+//! exact total ([`super::shifted`]), and the measurements taken on a state.
+
+use super::fields::{PointFields, Profile};
+use super::formulation::{Formulation, PoroLaw};
+use super::run::Grid;
+use super::shifted::{KnownTotal, ShiftedTotal};
+use crate::constitutive::{Constitutive, Elasticity, Permeability};
+use crate::loading::Loading;
+use crate::PoroError;
+use mol_space::{AnyDiscretisation, MethodOfLines, StateForm};
+use mol_time::Options;
+
+/// The exact `Σ w_k y_k` of a formulation: `φ0 − a` (Eulerian, conserved), `1 − a`
+/// (Lagrangian), `φ0 − (1 − φ0) a` (linearised).
+#[derive(Debug, Clone)]
+pub struct ExactTotal<L> {
+    formulation: Formulation,
+    phi0: f64,
+    loading: L,
+}
+
+impl<L: Loading> KnownTotal for ExactTotal<L> {
+    fn total(&self, t: f64) -> (f64, f64) {
+        let (a, a_dot) = (self.loading.position(t), self.loading.velocity(t));
+        let phi0 = self.phi0;
+        match self.formulation {
+            Formulation::Eulerian => (phi0 - a, -a_dot),
+            Formulation::Lagrangian => (1.0 - a, -a_dot),
+            Formulation::Linearised => (phi0 - (1.0 - phi0) * a, -(1.0 - phi0) * a_dot),
+        }
+    }
+}
+
+/// The semi-discrete model the integrators see.
+pub type System<E, K, L> =
+    ShiftedTotal<MethodOfLines<PoroLaw<E, K, L>, AnyDiscretisation>, ExactTotal<L>>;
+
+/// Measurements at one time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// Time.
+    pub t: f64,
+    /// Piston position a(t).
+    pub a: f64,
+    /// Fields at the piston (X = 0).
+    pub piston: PointFields,
+    /// Fields at X = 0.5.
+    pub middle: PointFields,
+    /// Fields at the wall (X = 1).
+    pub wall: PointFields,
+    /// ∫ φ dx − its exact value.
+    pub mass_defect: f64,
+    /// ∫ v_s²/k dx.
+    pub dissipation_rate: f64,
+    /// Fields at each requested probe X.
+    pub probes: Vec<PointFields>,
+}
+
+/// Steps are capped at `time_scale / STEP_CAP_DIVISOR`: the forcing enters only through ȧ(t),
+/// which vanishes at every cycle boundary (and at the start of a smooth ramp), so an integrator
+/// whose first steps see f = 0 could otherwise step over the loading without noticing it. The
+/// cap is far above the steps the error test chooses at the tolerances of interest.
+const STEP_CAP_DIVISOR: f64 = 10.0;
+
+/// The system, its initial (relaxed) state and the integrator options for it.
+pub struct Model<E, K, L> {
+    sys: System<E, K, L>,
+    z0: Vec<f64>,
+}
+
+impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
+    /// The model of `formulation` on `grid`, relaxed at t = 0.
+    pub fn new(
+        constitutive: Constitutive<E, K>,
+        loading: L,
+        formulation: Formulation,
+        grid: &Grid,
+    ) -> Result<Self, PoroError> {
+        let phi0 = constitutive.relaxed_porosity();
+        let total = ExactTotal {
+            formulation,
+            phi0,
+            loading: loading.clone(),
+        };
+        let law = PoroLaw::new(formulation, constitutive, loading);
+        let form = match formulation {
+            Formulation::Eulerian => StateForm::Conserved,
+            _ => StateForm::Primitive,
+        };
+        let mol = MethodOfLines::new(law, grid.build()?).with_state_form(form);
+        let relaxed = mol.law().relaxed_value();
+        let y0 = mol.initial_state(0.0, |_| relaxed)?;
+        let sys = ShiftedTotal::new(mol, total);
+        let z0 = sys.shift(0.0, &y0);
+        Ok(Self { sys, z0 })
+    }
+
+    /// The system to integrate.
+    pub fn system(&self) -> &System<E, K, L> {
+        &self.sys
+    }
+
+    /// The initial state of [`system`](Self::system).
+    pub fn initial_state(&self) -> &[f64] {
+        &self.z0
+    }
+
+    /// `base` with the step cap of the loading's time scale.
+    pub fn options(&self, base: &Options) -> Options {
+        let mut options = base.clone();
+        let scale = self.sys.inner().law().loading().time_scale();
+        options.max_step = options.max_step.min(scale / STEP_CAP_DIVISOR);
+        options
+    }
+
+    /// `m(t)`, the offset between the integrated state and `y`.
+    pub fn offset(&self, t: f64) -> f64 {
+        self.sys.known_total().total(t).0
+    }
+
+    /// The derived fields of the state `z` at time `t` (Δφ relative to `mean_porosity`), passed
+    /// to `f`.
+    pub fn with_profile<R>(
+        &self,
+        t: f64,
+        z: &[f64],
+        mean_porosity: f64,
+        f: impl FnOnce(&Profile<'_, E, K, L, AnyDiscretisation>) -> Result<R, PoroError>,
+    ) -> Result<R, PoroError> {
+        let mol = self.sys.inner();
+        let u = mol.field(t, &self.sys.unshift(t, z));
+        let profile = Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?;
+        f(&profile)
+    }
+
+    /// The measurements of the state `z` at time `t`.
+    pub fn sample(
+        &self,
+        t: f64,
+        z: &[f64],
+        mean_porosity: f64,
+        probes: &[f64],
+    ) -> Result<Sample, PoroError> {
+        self.with_profile(t, z, mean_porosity, |profile| {
+            Ok(Sample {
+                t,
+                a: profile.piston_position(),
+                piston: profile.piston()?,
+                middle: profile.at_lagrangian(&[0.5])?[0],
+                wall: profile.wall()?,
+                mass_defect: profile.porosity_integral() - profile.porosity_integral_exact(),
+                dissipation_rate: profile.dissipation_rate()?,
+                probes: if probes.is_empty() {
+                    Vec::new()
+                } else {
+                    profile.at_lagrangian(probes)?
+                },
+            })
+        })
+    }
+}
+
+/// Checks that every probe lies in [0, 1].
+pub fn check_probes(probes: &[f64]) -> Result<(), PoroError> {
+    match probes.iter().find(|x| !(0.0..=1.0).contains(*x)) {
+        Some(&bad) => Err(PoroError::InvalidSetting {
+            name: "probe X",
+            value: bad,
+            allowed: "[0, 1]",
+        }),
+        None => Ok(()),
+    }
+}
