@@ -165,3 +165,40 @@ fn units_converts_si_inputs() {
     );
     assert_eq!(bad.status.code(), Some(2));
 }
+
+#[test]
+fn numerical_failure_exits_3_names_the_cause_and_keeps_earlier_outputs() {
+    // A = 0.25 against φ0 = 0.3 at T = 0.01π: the compression localises at the piston and the
+    // pores close there (φ(a) → 0) within the first cycle; the run must end in exit code 3 with
+    // the refused porosity in the message, leaving the earlier run's files as they were.
+    let dir = tempfile::tempdir().unwrap();
+    let ok = poro(
+        &[
+            "run", "--n", "16", "--rtol", "1e-6", "--cycles", "1", "--out", "out",
+        ],
+        dir.path(),
+    );
+    assert!(ok.status.success());
+    let before = std::fs::read_to_string(dir.path().join("out/cycle.csv")).unwrap();
+    let failed = poro(
+        &[
+            "run",
+            "--phi0",
+            "0.3",
+            "--amplitude",
+            "0.25",
+            "--period",
+            "0.01pi",
+            "--cycles",
+            "1",
+            "--out",
+            "out",
+        ],
+        dir.path(),
+    );
+    assert_eq!(failed.status.code(), Some(3));
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert!(stderr.contains("porosity"), "{stderr}");
+    let after = std::fs::read_to_string(dir.path().join("out/cycle.csv")).unwrap();
+    assert_eq!(before, after);
+}
