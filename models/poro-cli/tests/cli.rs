@@ -202,3 +202,61 @@ fn numerical_failure_exits_3_names_the_cause_and_keeps_earlier_outputs() {
     let after = std::fs::read_to_string(dir.path().join("out/cycle.csv")).unwrap();
     assert_eq!(before, after);
 }
+
+fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_string();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn analytic_solutions_are_written_in_the_run_columns() {
+    // At T = 0.001π the periodic part of the full linear solution is the very-fast (Stokes)
+    // solution up to e^{−1/√T}-small terms (the far wall is ~18 penetration depths away), so
+    // the two files must agree to round-off in the porosity and flux columns.
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["lpe", "vf"] {
+        let result = poro(
+            &[
+                "analytic",
+                name,
+                "--amplitude",
+                "0.01",
+                "--period",
+                "0.001pi",
+                "--samples",
+                "21",
+                "--out",
+                name,
+            ],
+            dir.path(),
+        );
+        assert!(
+            result.status.success(),
+            "{}",
+            String::from_utf8_lossy(&result.stderr)
+        );
+    }
+    let (header, lpe) = read_csv(&dir.path().join("lpe/cycle.csv"));
+    assert_eq!(header, "t,a,phi_piston,sigma_piston,qf_piston,qf_mid");
+    let (_, vf) = read_csv(&dir.path().join("vf/cycle.csv"));
+    assert_eq!(lpe.len(), 21);
+    for (l, v) in lpe.iter().zip(&vf) {
+        assert!((l[1] - v[1]).abs() < 1e-12, "a: {} vs {}", l[1], v[1]);
+        for c in [2, 3, 4] {
+            assert!(
+                (l[c] - v[c]).abs() < 1e-10,
+                "column {c}: {} vs {}",
+                l[c],
+                v[c]
+            );
+        }
+    }
+    let (header, profiles) = read_csv(&dir.path().join("vf/profiles.csv"));
+    assert_eq!(header, "t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p");
+    assert_eq!(profiles.len(), 11 * 101);
+}
