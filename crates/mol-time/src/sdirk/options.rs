@@ -1,8 +1,8 @@
 //! SDIRK-specific options; the common ones (tolerances, step bounds, budgets, fixed-step
 //! mode) are in [`crate::Options`].
 
-use super::tableaus::sdirk4_data;
-use super::{sdirk4, SdirkTableau};
+use super::tableaus::esdirk436l2sa_data;
+use super::{esdirk436l2sa, SdirkTableau};
 use crate::controller::ControllerSettings;
 use crate::newton::NewtonSettings;
 use crate::SolverError;
@@ -22,8 +22,10 @@ pub enum ControllerKind {
 /// Options of [`Sdirk`](super::Sdirk).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SdirkOptions {
-    /// The method. Default [`sdirk4`] (Hairer & Wanner's L-stable order-4 SDIRK). Must be
-    /// stiffly accurate.
+    /// The method. Default [`esdirk436l2sa`] (Kennedy & Carpenter's ESDIRK4(3)6L\[2\]SA): its
+    /// stage order 2 avoids the order reduction of Hairer & Wanner's SDIRK4 (stage order 1) on
+    /// stiff problems, which made SDIRK4 7–44× slower at errors of 1e-7 to 1e-9 on the Test Set
+    /// problems (`docs/benchmarks.md`). Must be stiffly accurate.
     pub tableau: SdirkTableau,
     /// Simplified Newton iteration of each stage. Default 10 iterations, `κ = 0.03`: with a
     /// reused Jacobian, 7 iterations (RADAU5's budget) make the divergence prediction give up on
@@ -61,7 +63,8 @@ impl Default for SdirkOptions {
         Self {
             // The registered data pass the checks (asserted by the registry test), so the
             // unchecked branch is never taken; it keeps `default` infallible without a panic.
-            tableau: sdirk4().unwrap_or_else(|_| SdirkTableau::unchecked(sdirk4_data())),
+            tableau: esdirk436l2sa()
+                .unwrap_or_else(|_| SdirkTableau::unchecked(esdirk436l2sa_data())),
             newton: NewtonSettings {
                 max_iterations: 10,
                 kappa: 0.03,

@@ -65,6 +65,11 @@ pub(super) fn sdirk4_data() -> TableauData {
 /// closed forms in `√2`, with `a_i1 = c_i − Σ_{j>1} a_ij`; `b̂` are the paper's 13-digit
 /// rationals.
 pub fn esdirk436l2sa() -> Result<SdirkTableau, TableauError> {
+    SdirkTableau::new(esdirk436l2sa_data())
+}
+
+/// The data of [`esdirk436l2sa`].
+pub(super) fn esdirk436l2sa_data() -> TableauData {
     let r2 = 2f64.sqrt();
     let g = 0.25;
     let c = vec![0.0, 0.5, (2.0 - r2) / 4.0, 5.0 / 8.0, 26.0 / 25.0, 1.0];
@@ -96,7 +101,7 @@ pub fn esdirk436l2sa() -> Result<SdirkTableau, TableauError> {
         a.push(row);
     }
     a.push(b.clone());
-    SdirkTableau::new(TableauData {
+    TableauData {
         name: "esdirk436l2sa",
         citation: "C. A. Kennedy, M. H. Carpenter, Diagonally implicit Runge-Kutta methods for \
                    ordinary differential equations. A review, NASA/TM-2016-219173, Table 16 \
@@ -116,7 +121,7 @@ pub fn esdirk436l2sa() -> Result<SdirkTableau, TableauError> {
         embedded_order: 3,
         stiffly_accurate: true,
         l_stable: true,
-    })
+    }
 }
 
 /// Kennedy & Carpenter's ESDIRK3(2)4L\[2\]SA: four stages with an explicit first one, order 3,
