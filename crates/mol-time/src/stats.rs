@@ -9,7 +9,10 @@ pub struct Stats {
     pub rejected_steps: usize,
     /// Right-hand side evaluations, excluding those spent on finite-difference Jacobians.
     pub rhs_evals: usize,
-    /// Right-hand side evaluations spent on finite-difference Jacobians.
+    /// Right-hand side evaluations spent on finite-difference Jacobians: one per colour, plus,
+    /// for BDF (which never evaluates `f` at an accepted state), the `f(t_n, y_n)` the
+    /// difference quotients are taken around (so a tridiagonal Jacobian costs 4 there and 3
+    /// in Radau5; `benches/src/jacobian_cost.rs` counts the calls).
     pub jacobian_rhs_evals: usize,
     /// Jacobian evaluations (analytic or finite-difference).
     pub jacobian_evals: usize,
