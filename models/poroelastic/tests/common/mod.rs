@@ -1,0 +1,107 @@
+//! Helpers shared by the `simulation_*` tests: one run of the model with the paper's
+//! constitutive pair (Hencky elasticity, Kozeny–Carman permeability) and comparisons of
+//! sample series. Each test binary uses a subset of them.
+#![allow(dead_code)]
+
+use mol_time::cycles::CycleStop;
+use mol_time::{Method, Options};
+use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunResult, RunSettings};
+use poroelastic::{Parameters, StandardConstitutive};
+
+/// π.
+pub const PI: f64 = std::f64::consts::PI;
+
+/// Numerics of one run.
+#[derive(Debug, Clone, Copy)]
+pub struct Numerics {
+    pub formulation: Formulation,
+    pub grid: Grid,
+    pub rtol: f64,
+    pub atol: f64,
+    pub stop: CycleStop,
+    pub samples: usize,
+    pub profiles: bool,
+}
+
+impl Numerics {
+    /// Eulerian, Chebyshev degree `n`, BDF at (rtol, atol), `cycles` cycles, 101 samples.
+    pub fn chebyshev(n: usize, rtol: f64, atol: f64, cycles: usize) -> Self {
+        Self {
+            formulation: Formulation::Eulerian,
+            grid: Grid::Chebyshev(n),
+            rtol,
+            atol,
+            stop: CycleStop::Fixed(cycles),
+            samples: 101,
+            profiles: false,
+        }
+    }
+
+    /// The same numerics with another formulation.
+    pub fn with_formulation(self, formulation: Formulation) -> Self {
+        Self {
+            formulation,
+            ..self
+        }
+    }
+
+    /// The same numerics on another grid.
+    pub fn with_grid(self, grid: Grid) -> Self {
+        Self { grid, ..self }
+    }
+
+    /// The same numerics, integrated until the cycle-to-cycle RMS difference is below
+    /// `tolerance`.
+    pub fn until_periodic(self, tolerance: f64) -> Self {
+        Self {
+            stop: CycleStop::Periodic {
+                tolerance,
+                max_cycles: 2000,
+            },
+            ..self
+        }
+    }
+}
+
+/// Runs (φ0, A, T) with Hencky / Kozeny–Carman.
+pub fn run_case(phi0: f64, amplitude: f64, period: f64, numerics: Numerics) -> RunResult {
+    let parameters = Parameters::new(phi0, amplitude, period).unwrap();
+    let constitutive = StandardConstitutive::from_names("hencky", "kozeny-carman", phi0).unwrap();
+    let settings = RunSettings {
+        parameters,
+        formulation: numerics.formulation,
+        grid: numerics.grid,
+        method: Method::from_name("bdf").unwrap(),
+        options: Options::with_tolerances(numerics.rtol, numerics.atol),
+        stop: numerics.stop,
+        samples: numerics.samples,
+        outputs: Outputs {
+            profiles: numerics.profiles,
+            ..Outputs::default()
+        },
+    };
+    run(constitutive, parameters.loading(), &settings).unwrap()
+}
+
+/// RMS of (x_k − y_k)/y_k.
+pub fn rms_relative(x: &[f64], y: &[f64]) -> f64 {
+    assert_eq!(x.len(), y.len());
+    let sum: f64 = x.iter().zip(y).map(|(a, b)| ((a - b) / b).powi(2)).sum();
+    (sum / x.len() as f64).sqrt()
+}
+
+/// φ(a, t) at the samples of the last cycle.
+pub fn piston_porosity(result: &RunResult) -> Vec<f64> {
+    result.samples.iter().map(|s| s.piston.phi).collect()
+}
+
+/// Least-squares slope of log y against log x.
+pub fn log_log_slope(x: &[f64], y: &[f64]) -> f64 {
+    let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
+    let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
+    let n = lx.len() as f64;
+    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
+    let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = lx.iter().map(|a| (a - mx).powi(2)).sum();
+    sxy / sxx
+}

@@ -1,0 +1,70 @@
+//! Independent discretisations of the same model agree (issue 4, item 4): the Eulerian and
+//! Lagrangian formulations at matched material points X, and Chebyshev collocation against
+//! finite volumes, whose second-order error is estimated from two resolutions.
+
+mod common;
+
+use common::{piston_porosity, rms_relative, run_case, Numerics};
+use poroelastic::simulation::{Formulation, Grid, RunResult};
+use poroelastic::Parameters;
+
+fn figure2(numerics: Numerics) -> RunResult {
+    let p = Parameters::figure2();
+    run_case(p.phi0(), p.amplitude(), p.period(), numerics)
+}
+
+/// Both formulations from rest for two cycles (the same trajectory, periodicity not needed),
+/// Chebyshev degree 48 (spectrally converged for figure 2: the default-numerics measurement
+/// in docs/model-defaults.md) at rtol 1e-9. The profiles sample φ at 101 evenly spaced X at
+/// 11 phases of the second cycle; the Eulerian X(ξ) map is a Simpson table with error
+/// ~1e-12. What remains is the two integrations' error, a few rtol: measured 5.4e-11 (max
+/// over the 1111 points); bound 1e-6 (the issue's).
+#[test]
+fn eulerian_and_lagrangian_agree_at_matched_material_points() {
+    let base = Numerics {
+        profiles: true,
+        ..Numerics::chebyshev(48, 1e-9, 1e-11, 2)
+    };
+    let e = figure2(base);
+    let l = figure2(base.with_formulation(Formulation::Lagrangian));
+    let mut worst = 0.0_f64;
+    for (pe, pl) in e.profiles.iter().zip(&l.profiles) {
+        assert_eq!(pe.t, pl.t);
+        for (a, b) in pe.points.iter().zip(&pl.points) {
+            assert_eq!(a.lagrangian, b.lagrangian);
+            worst = worst.max(((a.phi - b.phi) / b.phi).abs());
+        }
+    }
+    eprintln!("E vs L: max relative difference of φ at matched X: {worst:e}");
+    assert!(e.profiles.len() == 11 && worst < 1e-6, "{worst:e}");
+}
+
+/// Finite volumes converge at second order: with e_N = φ_FV,N − φ_exact ≈ C N⁻²,
+/// e_100/e_200 → 4, and the Richardson estimate (φ_200 − φ_100)/3 of e_200 matches the
+/// actual difference with the (converged) Chebyshev solution up to the O(N⁻³) remainder,
+/// i.e. to ~1/N₁₀₀ ≈ 1 % of the estimate (asserted: ratio 4 ± 0.5, estimate within 10 %).
+/// Measured: e_100 = 3.2e-5, e_200 = 8.2e-6 (ratio 3.93), estimate 8.0e-6 (2 % low).
+#[test]
+fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
+    let cheb = piston_porosity(&figure2(Numerics::chebyshev(48, 1e-10, 1e-12, 2)));
+    let fv = |n| {
+        piston_porosity(&figure2(
+            Numerics::chebyshev(48, 1e-10, 1e-12, 2).with_grid(Grid::FiniteVolume(n)),
+        ))
+    };
+    let (fv100, fv200) = (fv(100), fv(200));
+    let e100 = rms_relative(&fv100, &cheb);
+    let e200 = rms_relative(&fv200, &cheb);
+    let richardson: Vec<f64> = fv200
+        .iter()
+        .zip(&fv100)
+        .map(|(f2, f1)| f2 + (f2 - f1) / 3.0)
+        .collect();
+    let estimate = rms_relative(&fv200, &richardson);
+    eprintln!("FV vs Chebyshev: e100 {e100:e}, e200 {e200:e}, ratio {}, Richardson estimate of e200 {estimate:e}", e100 / e200);
+    assert!((e100 / e200 - 4.0).abs() < 0.5, "{e100:e} {e200:e}");
+    assert!(
+        (estimate / e200 - 1.0).abs() < 0.1,
+        "{estimate:e} vs {e200:e}"
+    );
+}
