@@ -9,7 +9,7 @@
 //! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant
 //! formulation = "eulerian" # eulerian | lagrangian | linearised
 //! discretisation = "chebyshev"    # chebyshev | finite-volume
-//! n = 48                   # Chebyshev degree (default 48); finite-volume cells (default 400)
+//! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default 800)
 //! integrator = "bdf"       # bdf | radau5 | sdirk
 //! rtol = 1e-8
 //! atol = 1e-10
@@ -78,10 +78,34 @@ pub const DISCRETISATION_NAMES: [&str; 2] = ["chebyshev", "finite-volume"];
 /// Allowed integrators.
 pub const INTEGRATOR_NAMES: [&str; 3] = ["bdf", "radau5", "sdirk"];
 
-/// Default Chebyshev degree (see `docs/cli.md` for the measurement behind it).
+/// Smallest default Chebyshev degree; the default is `max(48, ⌈3.5/√T⌉)`
+/// ([`default_chebyshev_degree`], measured in `docs/model-defaults.md`).
 pub const DEFAULT_CHEBYSHEV_DEGREE: usize = 48;
-/// Default number of finite-volume cells.
-pub const DEFAULT_FINITE_VOLUME_CELLS: usize = 400;
+/// Default number of finite-volume cells: the piston porosity's error is 0.32/N² on the
+/// figure-2 case (`docs/model.md`), 5e-7 at N = 800.
+pub const DEFAULT_FINITE_VOLUME_CELLS: usize = 800;
+
+/// Default Chebyshev degree for period `T`: `max(48, ⌈3.5/√T⌉)`. The piston boundary layer has
+/// width ~√T; degree 48 meets 1e-6 relative in φ(a, t) down to T = 0.01π and misses it at
+/// T = 0.001π (7.6e-6), where degree 64 gives 5.2e-7 (`docs/model-defaults.md`).
+pub fn default_chebyshev_degree(period: f64) -> usize {
+    let rule = (3.5 / period.sqrt()).ceil();
+    if rule.is_finite() && rule > DEFAULT_CHEBYSHEV_DEGREE as f64 {
+        (rule as usize).min(MAX_N)
+    } else {
+        DEFAULT_CHEBYSHEV_DEGREE
+    }
+}
+
+/// Default periodic tolerance: `min(rtol, 3e-6·T)`. The distance to the periodic state left by a
+/// cycle-to-cycle tolerance δ is about δ/(π² T) (the transient decays by e^{−π² T} per cycle), so
+/// fast loading needs a smaller δ for the same accuracy (`docs/model-defaults.md`).
+pub fn default_periodic_tolerance(rtol: f64, period: f64) -> f64 {
+    rtol.min(3e-6 * period)
+}
+
+/// Largest resolution accepted.
+pub const MAX_N: usize = 4096;
 
 /// A validated scenario.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -219,15 +243,15 @@ impl ScenarioFile {
         )?;
         let n_min = if discretisation == "chebyshev" { 4 } else { 8 };
         let n = self.n.unwrap_or(if discretisation == "chebyshev" {
-            DEFAULT_CHEBYSHEV_DEGREE
+            default_chebyshev_degree(period)
         } else {
             DEFAULT_FINITE_VOLUME_CELLS
         });
-        if !(n_min..=4096).contains(&n) {
+        if !(n_min..=MAX_N).contains(&n) {
             return Err(out_of_range(
                 "n",
                 n,
-                format!("[{n_min}, 4096] for {discretisation}"),
+                format!("[{n_min}, {MAX_N}] for {discretisation}"),
             ));
         }
         let rtol = self.rtol.unwrap_or(d.rtol);
@@ -242,7 +266,9 @@ impl ScenarioFile {
         if !(2..=1_000_000).contains(&samples) {
             return Err(out_of_range("samples", samples, "[2, 1000000]"));
         }
-        let periodic_tol = self.periodic_tol.unwrap_or(rtol);
+        let periodic_tol = self
+            .periodic_tol
+            .unwrap_or_else(|| default_periodic_tolerance(rtol, period));
         if !(periodic_tol > 0.0 && periodic_tol < 1.0) {
             return Err(out_of_range("periodic_tol", periodic_tol, "(0, 1)"));
         }
@@ -332,6 +358,25 @@ mod tests {
         }
         assert!(ScenarioFile::from_toml("s.toml", "phi0 = ").is_err());
         assert!(ScenarioFile::from_toml("s.toml", "colour = 3").is_err());
+    }
+
+    #[test]
+    fn defaults_follow_the_measured_rules() {
+        // T = 0.3π: degree 48, periodic tolerance rtol; T = 0.001π: ⌈3.5/√(0.00314)⌉ = 63 and
+        // 3e-6·T = 9.4e-9 < 1e-8.
+        let slow = ScenarioFile::default().resolve().unwrap();
+        assert_eq!((slow.n, slow.periodic_tol), (48, 1e-8));
+        let fast = ScenarioFile::from_toml("s.toml", "period = \"0.001pi\"\namplitude = 0.02")
+            .unwrap()
+            .resolve()
+            .unwrap();
+        assert_eq!(fast.n, 63);
+        assert!((fast.periodic_tol - 3e-6 * 0.001 * std::f64::consts::PI).abs() < 1e-20);
+        let fv = ScenarioFile::from_toml("s.toml", "discretisation = \"finite-volume\"")
+            .unwrap()
+            .resolve()
+            .unwrap();
+        assert_eq!(fv.n, 800);
     }
 
     #[test]
