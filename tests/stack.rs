@@ -7,11 +7,9 @@
 //! so Chebyshev runs at rtol 1e-9 agree with the reference to the time-integration error, a few
 //! 1e-9 relative (bound 5e-8, i.e. 50 rtol, since global errors accumulate over ~800 steps).
 //! Finite volumes carry their second-order error in the reconstructed piston value, measured
-//! against the same reference over these two cycles as 3.19e-5, 8.11e-6, 2.05e-6, 5.14e-7,
-//! 1.29e-7 at N = 100…1600 (order 1.98–2.00, constant 0.32 N⁻²): 2.05e-6 at N = 400, bound
-//! 3e-6. (The spec's note quotes 1.3e-2 N⁻² for another implementation's piston value; ours
-//! reconstructs it by extrapolation from the cell averages without using the flux condition,
-//! see docs/discretisations.md.)
+//! against the same reference over these two cycles as 4.2e-6, 9.3e-7, 2.16e-7, 5.2e-8 at
+//! N = 100…800 (ratios 4.5, 4.3, 4.2: constant ≈ 0.035 N⁻², the spec's note quotes 1.3e-2 N⁻²
+//! for another implementation): 2.2e-7 at N = 400, bound 4e-7.
 
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options, METHOD_NAMES};
@@ -53,8 +51,8 @@ fn every_integrator_discretisation_and_formulation_agree() {
     assert!(reference.mass_error < 1e-13);
     let cases = [
         (Formulation::Eulerian, Grid::Chebyshev(32), 5e-8),
-        (Formulation::Eulerian, Grid::FiniteVolume(400), 3e-6),
-        (Formulation::Lagrangian, Grid::FiniteVolume(400), 3e-6),
+        (Formulation::Eulerian, Grid::FiniteVolume(400), 4e-7),
+        (Formulation::Lagrangian, Grid::FiniteVolume(400), 4e-7),
     ];
     for method in METHOD_NAMES {
         for (formulation, grid, bound) in cases {

@@ -84,6 +84,13 @@ where
             allowed: "finite and > 0",
         });
     }
+    if phases.is_empty() {
+        return Err(SolverError::InvalidOption {
+            name: "phases",
+            value: 0.0,
+            allowed: "at least one phase in [0, 1]",
+        });
+    }
     if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
         return Err(SolverError::InvalidOption {
             name: "phase",
@@ -145,7 +152,7 @@ where
             stepper.step(sys, end)?;
         }
         cycles += 1;
-        if !previous.is_empty() {
+        if cycles > 1 {
             let delta = measure(&current, &previous);
             history.push(delta);
             if let Some(tol) = tolerance {

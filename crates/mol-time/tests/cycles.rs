@@ -150,6 +150,14 @@ fn fixed_cycles_and_invalid_requests() {
             CycleStop::Fixed(0),
             rms_relative_difference,
         ),
+        run_cycles(
+            &mut stepper,
+            &sys,
+            1.0,
+            &[],
+            CycleStop::Fixed(1),
+            rms_relative_difference,
+        ),
     ] {
         assert!(matches!(
             bad,

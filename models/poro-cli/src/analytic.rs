@@ -13,7 +13,7 @@
 
 use crate::args::AnalyticArgs;
 use crate::atomic::write_atomic;
-use crate::output::{CYCLE_HEADER, PROFILES_HEADER};
+use crate::output::{remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
 use crate::run::resolve_scenario_options;
 use crate::CliError;
 use poroelastic::analytic::{
@@ -152,6 +152,9 @@ pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
         }
     }
     std::fs::create_dir_all(&args.out)?;
+    // A run's summary.json and probes.csv in the same directory would not describe these files.
+    remove_if_present(&args.out.join("summary.json"))?;
+    remove_if_present(&args.out.join("probes.csv"))?;
     write_atomic(&args.out.join("cycle.csv"), cycle.as_bytes())?;
     write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
     println!(

@@ -130,15 +130,27 @@ pub fn profiles_csv(result: &RunResult) -> String {
     out
 }
 
-/// Writes the three files of a run into `dir` (created if needed).
+/// Removes `path` if it exists.
+pub fn remove_if_present(path: &Path) -> io::Result<()> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() != io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    }
+}
+
+/// Writes the files of a run into `dir` (created if needed).
 pub fn write_run(dir: &Path, scenario: &Scenario, result: &RunResult) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let summary =
         serde_json::to_string_pretty(&summary_json(scenario, result)).map_err(io::Error::other)?;
     write_atomic(&dir.join("cycle.csv"), cycle_csv(result).as_bytes())?;
     write_atomic(&dir.join("profiles.csv"), profiles_csv(result).as_bytes())?;
-    if !scenario.probes.is_empty() {
-        write_atomic(&dir.join("probes.csv"), probes_csv(result).as_bytes())?;
+    let probes = dir.join("probes.csv");
+    if scenario.probes.is_empty() {
+        // A probes.csv of an earlier run in the same directory would not belong to this one.
+        remove_if_present(&probes)?;
+    } else {
+        write_atomic(&probes, probes_csv(result).as_bytes())?;
     }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

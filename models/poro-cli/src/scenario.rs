@@ -9,7 +9,7 @@
 //! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant
 //! formulation = "eulerian" # eulerian | lagrangian | linearised
 //! discretisation = "chebyshev"    # chebyshev | finite-volume
-//! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default 800)
+//! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default 400)
 //! integrator = "bdf"       # bdf | radau5 | sdirk
 //! rtol = 1e-8
 //! atol = 1e-10
@@ -81,9 +81,9 @@ pub const INTEGRATOR_NAMES: [&str; 3] = ["bdf", "radau5", "sdirk"];
 /// Smallest default Chebyshev degree; the default is `max(48, ⌈3.5/√T⌉)`
 /// ([`default_chebyshev_degree`], measured in `docs/model-defaults.md`).
 pub const DEFAULT_CHEBYSHEV_DEGREE: usize = 48;
-/// Default number of finite-volume cells: the piston porosity's error is 0.32/N² on the
-/// figure-2 case (`docs/model.md`), 5e-7 at N = 800.
-pub const DEFAULT_FINITE_VOLUME_CELLS: usize = 800;
+/// Default number of finite-volume cells: the piston porosity's error is ≈ 0.035/N² on the
+/// figure-2 case (`docs/model.md`), 2.2e-7 at N = 400.
+pub const DEFAULT_FINITE_VOLUME_CELLS: usize = 400;
 
 /// Default Chebyshev degree for period `T`: `max(48, ⌈3.5/√T⌉)`. The piston boundary layer has
 /// width ~√T; degree 48 meets 1e-6 relative in φ(a, t) down to T = 0.01π and misses it at
@@ -106,6 +106,18 @@ pub fn default_periodic_tolerance(rtol: f64, period: f64) -> f64 {
 
 /// Largest resolution accepted.
 pub const MAX_N: usize = 4096;
+/// Accepted periods: beyond this range the loading is static or faster than any material
+/// response resolvable in double precision.
+pub const MIN_PERIOD: f64 = 1e-8;
+/// See [`MIN_PERIOD`].
+pub const MAX_PERIOD: f64 = 1e8;
+/// Fewest samples per cycle: the periodic trapezoidal rule of the energy balance needs ≥ 2
+/// distinct phases besides the repeated end.
+pub const MIN_SAMPLES: usize = 3;
+/// Most samples per cycle.
+pub const MAX_SAMPLES: usize = 100_000;
+/// Bound on samples × unknowns (two cycles of samples are kept in memory: 8e7 values, 640 MB).
+pub const MAX_STORED_VALUES: usize = 40_000_000;
 
 /// A validated scenario.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -233,8 +245,12 @@ impl ScenarioFile {
                 )
             })?,
         };
-        if !(period > 0.0 && period.is_finite()) {
-            return Err(out_of_range("period", period, "(0, inf)"));
+        if !(MIN_PERIOD..=MAX_PERIOD).contains(&period) {
+            return Err(out_of_range(
+                "period",
+                period,
+                format!("[{MIN_PERIOD:e}, {MAX_PERIOD:e}] (dimensionless, T_pe units)"),
+            ));
         }
         let discretisation = choose(
             "discretisation",
@@ -263,8 +279,22 @@ impl ScenarioFile {
             return Err(out_of_range("atol", atol, "(0, 1)"));
         }
         let samples = self.samples.unwrap_or(d.samples);
-        if !(2..=1_000_000).contains(&samples) {
-            return Err(out_of_range("samples", samples, "[2, 1000000]"));
+        if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&samples) {
+            return Err(out_of_range(
+                "samples",
+                samples,
+                format!("[{MIN_SAMPLES}, {MAX_SAMPLES}] (3 or more for the energy balance)"),
+            ));
+        }
+        if samples * (n + 1) > MAX_STORED_VALUES {
+            return Err(out_of_range(
+                "samples",
+                samples,
+                format!(
+                    "at most {} with n = {n} (two cycles of samples are stored)",
+                    MAX_STORED_VALUES / (n + 1)
+                ),
+            ));
         }
         let periodic_tol = self
             .periodic_tol
@@ -376,7 +406,7 @@ mod tests {
             .unwrap()
             .resolve()
             .unwrap();
-        assert_eq!(fv.n, 800);
+        assert_eq!(fv.n, 400);
     }
 
     #[test]

@@ -260,3 +260,41 @@ fn analytic_solutions_are_written_in_the_run_columns() {
     assert_eq!(header, "t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p");
     assert_eq!(profiles.len(), 11 * 101);
 }
+
+#[test]
+fn outputs_of_an_earlier_run_do_not_linger() {
+    // A run with probes, then one without, in the same directory: the stale probes.csv goes;
+    // an analytic solution written there removes the run's summary.json.
+    let dir = tempfile::tempdir().unwrap();
+    let quick = [
+        "--n",
+        "8",
+        "--rtol",
+        "1e-5",
+        "--cycles",
+        "1",
+        "--samples",
+        "5",
+    ];
+    let mut with_probes: Vec<&str> = vec!["run", "--probes", "0.5", "--out", "out"];
+    with_probes.extend(quick);
+    assert!(poro(&with_probes, dir.path()).status.success());
+    assert!(dir.path().join("out/probes.csv").exists());
+    let mut without: Vec<&str> = vec!["run", "--out", "out"];
+    without.extend(quick);
+    assert!(poro(&without, dir.path()).status.success());
+    assert!(!dir.path().join("out/probes.csv").exists());
+    assert!(dir.path().join("out/summary.json").exists());
+    assert!(poro(
+        &["analytic", "qs", "--samples", "5", "--out", "out"],
+        dir.path()
+    )
+    .status
+    .success());
+    assert!(!dir.path().join("out/summary.json").exists());
+    // Too few samples for the energy balance, and a period outside the accepted range.
+    for args in [["run", "--samples", "2"], ["run", "--period", "1e-9"]] {
+        let r = poro(&args, dir.path());
+        assert_eq!(r.status.code(), Some(2), "{args:?}");
+    }
+}

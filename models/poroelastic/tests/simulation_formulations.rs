@@ -39,11 +39,13 @@ fn eulerian_and_lagrangian_agree_at_matched_material_points() {
     assert!(e.profiles.len() == 11 && worst < 1e-6, "{worst:e}");
 }
 
-/// Finite volumes converge at second order: with e_N = φ_FV,N − φ_exact ≈ C N⁻²,
-/// e_100/e_200 → 4, and the Richardson estimate (φ_200 − φ_100)/3 of e_200 matches the
-/// actual difference with the (converged) Chebyshev solution up to the O(N⁻³) remainder,
-/// i.e. to ~1/N₁₀₀ ≈ 1 % of the estimate (asserted: ratio 4 ± 0.5, estimate within 10 %).
-/// Measured: e_100 = 3.2e-5, e_200 = 8.2e-6 (ratio 3.93), estimate 8.0e-6 (2 % low).
+/// Finite volumes converge at second order: with e_N = φ_FV,N − φ_exact ≈ C N⁻² (1 + c/N),
+/// e_400/e_800 → 4, and the Richardson estimate (φ_800 − φ_400)/3 of e_800 matches the
+/// actual difference with the (converged) Chebyshev solution up to the O(N⁻³) remainder: the
+/// estimate is e_800·(r − 1)/3 for the measured ratio r (asserted: ratio 4 ± 0.5, estimate
+/// within 10 %). Measured (piston value from the second-order boundary reconstruction):
+/// e_100 = 4.2e-6, e_200 = 9.3e-7, e_400 = 2.16e-7, e_800 = 5.2e-8: ratios 4.5, 4.3, 4.16, the
+/// pre-asymptotic O(N⁻³) share shrinking like 1/N, so the pair 400/800 is used.
 #[test]
 fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
     let cheb = piston_porosity(&figure2(Numerics::chebyshev(48, 1e-10, 1e-12, 2)));
@@ -52,19 +54,22 @@ fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
             Numerics::chebyshev(48, 1e-10, 1e-12, 2).with_grid(Grid::FiniteVolume(n)),
         ))
     };
-    let (fv100, fv200) = (fv(100), fv(200));
-    let e100 = rms_relative(&fv100, &cheb);
-    let e200 = rms_relative(&fv200, &cheb);
-    let richardson: Vec<f64> = fv200
+    let (fv400, fv800) = (fv(400), fv(800));
+    let e400 = rms_relative(&fv400, &cheb);
+    let e800 = rms_relative(&fv800, &cheb);
+    let richardson: Vec<f64> = fv800
         .iter()
-        .zip(&fv100)
+        .zip(&fv400)
         .map(|(f2, f1)| f2 + (f2 - f1) / 3.0)
         .collect();
-    let estimate = rms_relative(&fv200, &richardson);
-    eprintln!("FV vs Chebyshev: e100 {e100:e}, e200 {e200:e}, ratio {}, Richardson estimate of e200 {estimate:e}", e100 / e200);
-    assert!((e100 / e200 - 4.0).abs() < 0.5, "{e100:e} {e200:e}");
+    let estimate = rms_relative(&fv800, &richardson);
+    eprintln!(
+        "FV vs Chebyshev: e400 {e400:e}, e800 {e800:e}, ratio {}, Richardson estimate of e800 {estimate:e}",
+        e400 / e800
+    );
+    assert!((e400 / e800 - 4.0).abs() < 0.5, "{e400:e} {e800:e}");
     assert!(
-        (estimate / e200 - 1.0).abs() < 0.1,
-        "{estimate:e} vs {e200:e}"
+        (estimate / e800 - 1.0).abs() < 0.1,
+        "{estimate:e} vs {e800:e}"
     );
 }

@@ -16,7 +16,13 @@
 //! At the piston the boundary condition gives `v_s = ȧ` exactly and at the wall `v_s = 0`; those
 //! values are used there instead of the reconstructed gradient. Gradients elsewhere are central
 //! differences (`δ = 1e-6`) of the discretisation's interpolant: exact inside a linear piece of
-//! the finite-volume reconstruction, and within `δ²|u'''| ≈ 1e-12` for the Chebyshev polynomial.
+//! the finite-volume reconstruction up to round-off `ε|u|/δ ≈ 1e-10`, and within
+//! `δ²|u'''| + ε|u|/δ ≈ 1e-10` for the Chebyshev polynomial. Field values at the two ends
+//! are the discretisation's boundary reconstruction.
+//!
+//! The running integrals (X(ξ), x(X)) integrate the interpolant; for finite volumes its
+//! integral differs from the cell-average total at second order, so they are rescaled to the
+//! exact totals (X(1) = 1, x(1) = 1), which keeps the maps closed at the wall.
 //!
 //! Also: `∫ φ dx` (mass; `φ0 − a` exactly for E and L, `φ0 − (1 − φ0) a` for the linearised
 //! model) and the Darcy dissipation rate `∫ v_s²/k dx` (the energy balance
@@ -116,8 +122,16 @@ where
         }
     }
 
+    /// The field at `xi`; at the two ends the discretisation's boundary reconstruction
+    /// (second order for finite volumes, where interpolation would extrapolate linearly).
     fn value(&self, xi: f64) -> f64 {
-        self.disc.interpolate(self.values, xi)
+        if xi <= 0.0 {
+            self.disc.boundary_value(self.values, Side::Left)
+        } else if xi >= 1.0 {
+            self.disc.boundary_value(self.values, Side::Right)
+        } else {
+            self.disc.interpolate(self.values, xi)
+        }
     }
 
     fn gradient(&self, xi: f64) -> f64 {
@@ -193,9 +207,11 @@ where
         })
     }
 
-    /// Fields at the piston, X = 0.
+    /// Fields at the piston, X = 0 (u_s = a there in every formulation).
     pub fn piston(&self) -> Result<PointFields, PoroError> {
-        self.fields_at_node(0.0, 0.0, self.a_position_of_piston())
+        let mut fields = self.fields_at_node(0.0, 0.0, self.a_position_of_piston())?;
+        fields.u_s = self.a;
+        Ok(fields)
     }
 
     fn a_position_of_piston(&self) -> f64 {
@@ -219,20 +235,25 @@ where
                 let h = self.width();
                 let map =
                     Cumulative::new(|xi| h * (1.0 - self.value(xi)) / (1.0 - phi0), intervals);
+                // X(1) = 1 exactly by the mass identity; rescale the quadrature to it.
+                let scale = map.total();
                 targets
                     .iter()
                     .map(|&big_x| {
-                        let xi = map.inverse(big_x);
+                        let xi = map.inverse(big_x * scale);
                         self.fields_at_node(xi, big_x, self.a + h * xi)
                     })
                     .collect()
             }
             Formulation::Lagrangian => {
                 let positions = Cumulative::new(|big_x| self.value(big_x), intervals);
+                // ∫₀¹ J dX = 1 − a exactly; rescale the quadrature to it.
+                let scale = (1.0 - self.a) / positions.total();
                 targets
                     .iter()
                     .map(|&big_x| {
-                        self.fields_at_node(big_x, big_x, self.a + positions.value(big_x))
+                        let x = self.a + scale * positions.value(big_x);
+                        self.fields_at_node(big_x, big_x, x)
                     })
                     .collect()
             }

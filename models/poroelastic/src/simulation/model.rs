@@ -116,9 +116,18 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         options
     }
 
-    /// `m(t)`, the offset between the integrated state and `y`.
-    pub fn offset(&self, t: f64) -> f64 {
-        self.sys.known_total().total(t).0
+    /// The porosity at the nodes of the integrated state `z` at time `t` (up to the factor
+    /// `h(t)` in the Eulerian form, which is the same at equal phases of a periodic loading).
+    pub fn porosity_values(&self, t: f64, z: &[f64]) -> Vec<f64> {
+        let law = self.sys.inner().law();
+        let y = self.sys.unshift(t, z);
+        match law.formulation() {
+            Formulation::Lagrangian => {
+                let solid0 = 1.0 - law.phi0();
+                y.iter().map(|j| 1.0 - solid0 / j).collect()
+            }
+            _ => y,
+        }
     }
 
     /// The derived fields of the state `z` at time `t` (Δφ relative to `mean_porosity`), passed

@@ -8,7 +8,8 @@
 //! integrator cycle by cycle (`mol_time::cycles::run_cycles`). The state is sampled by dense
 //! output at `samples` equally spaced phases of each cycle (first and last at the cycle's
 //! ends); only two cycles of samples are kept. Periodicity is the RMS relative cycle-to-cycle
-//! difference of the sampled states (at equal phase `h` is equal, so this is that of φ).
+//! difference of the porosity at the nodes, at equal phases (for the Eulerian state `hφ`, `h`
+//! is equal at equal phase; the Lagrangian `J` is mapped to φ = 1 − (1 − φ0)/J).
 //!
 //! On the last cycle: the piston and probe series (`cycle.csv`), the profiles at
 //! `t_frac = 0, 0.1, …, 1` on evenly spaced `X` (`profiles.csv`, only when asked for), the
@@ -94,7 +95,7 @@ pub struct RunSettings {
     pub options: Options,
     /// Fixed number of cycles or until periodic.
     pub stop: CycleStop,
-    /// Samples of the last cycle (≥ 2; first and last at its ends).
+    /// Samples of the last cycle (≥ 3; first and last at its ends).
     pub samples: usize,
     /// What else to compute.
     pub outputs: Outputs,
@@ -207,11 +208,11 @@ where
     let start = Instant::now();
     let period = loading.period().ok_or(PoroError::NotPeriodic)?;
     check_probes(&settings.outputs.probes)?;
-    if settings.samples < 2 {
+    if settings.samples < 3 {
         return Err(PoroError::InvalidSetting {
             name: "samples",
             value: settings.samples as f64,
-            allowed: ">= 2",
+            allowed: ">= 3 (the energy balance needs two distinct phases besides the repeated end)",
         });
     }
     let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;
@@ -230,8 +231,8 @@ where
         Vec::new()
     };
     let phases = merge_phases(&sample_phases, &profile_phases);
-    // Cycle-to-cycle differences relative to y = z + m, m taken at each sample's phase.
-    let offsets: Vec<f64> = phases.iter().map(|p| model.offset(p * period)).collect();
+    // Cycle-to-cycle differences of the porosity (spec: "RMS relative difference of φ"):
+    // states at equal phase, mapped to φ-equivalent values by the model.
     let report = run_cycles(
         &mut stepper,
         sys,
@@ -239,14 +240,14 @@ where
         &phases,
         settings.stop,
         |current: &[Vec<f64>], previous: &[Vec<f64>]| {
-            let unshift = |states: &[Vec<f64>]| -> Vec<Vec<f64>> {
+            let porosity = |states: &[Vec<f64>]| -> Vec<Vec<f64>> {
                 states
                     .iter()
-                    .zip(&offsets)
-                    .map(|(z, m)| z.iter().map(|v| v + m).collect())
+                    .zip(&phases)
+                    .map(|(z, p)| model.porosity_values(p * period, z))
                     .collect()
             };
-            rms_relative_difference(&unshift(current), &unshift(previous))
+            rms_relative_difference(&porosity(current), &porosity(previous))
         },
     )?;
 
