@@ -129,22 +129,22 @@ pub struct AnalyticArgs {
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct UnitsArgs {
-    /// Relaxed length of the layer L [m].
+    /// Relaxed length of the layer L (m).
     #[arg(long)]
     pub length: f64,
-    /// Reference permeability k0 [m²].
+    /// Reference permeability k0 (m²).
     #[arg(long)]
     pub permeability: f64,
-    /// Oedometric modulus M [Pa].
+    /// Oedometric modulus M (Pa).
     #[arg(long)]
     pub modulus: f64,
-    /// Fluid viscosity μ [Pa s] (default: water, 1e-3).
+    /// Fluid viscosity μ (Pa s) (default: water, 1e-3).
     #[arg(long, default_value_t = 1e-3)]
     pub viscosity: f64,
-    /// Loading frequency f [Hz].
+    /// Loading frequency f (Hz).
     #[arg(long)]
     pub frequency: f64,
-    /// Piston amplitude [m].
+    /// Piston amplitude (m).
     #[arg(long)]
     pub amplitude: f64,
     /// Relaxed porosity φ0.

@@ -20,29 +20,29 @@ pub fn poroelastic_time(viscosity: f64, length: f64, permeability: f64, modulus:
 /// A dimensional problem in SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DimensionalParameters {
-    /// Relaxed length L [m].
+    /// Relaxed length L (m).
     pub length: f64,
-    /// Piston amplitude (maximum displacement) [m].
+    /// Piston amplitude (maximum displacement) (m).
     pub amplitude: f64,
-    /// Relaxed porosity φ0 [-].
+    /// Relaxed porosity φ0 (-).
     pub relaxed_porosity: f64,
-    /// Reference permeability k0 [m²].
+    /// Reference permeability k0 (m²).
     pub permeability: f64,
-    /// Oedometric modulus M [Pa].
+    /// Oedometric modulus M (Pa).
     pub modulus: f64,
-    /// Fluid viscosity μ [Pa s].
+    /// Fluid viscosity μ (Pa s).
     pub viscosity: f64,
-    /// Loading frequency f [Hz] (period 1/f).
+    /// Loading frequency f (Hz) (period 1/f).
     pub frequency: f64,
 }
 
 impl DimensionalParameters {
-    /// T_pe = μL²/(k0 M) [s], after checking that every input is positive and finite.
+    /// T_pe = μL²/(k0 M) (s), after checking that every input is positive and finite.
     pub fn poroelastic_time(&self) -> Result<f64, PoroError> {
-        check_positive("L (length) [m]", self.length)?;
-        check_positive("k0 (permeability) [m²]", self.permeability)?;
-        check_positive("M (oedometric modulus) [Pa]", self.modulus)?;
-        check_positive("μ (viscosity) [Pa s]", self.viscosity)?;
+        check_positive("L (length) (m)", self.length)?;
+        check_positive("k0 (permeability) (m²)", self.permeability)?;
+        check_positive("M (oedometric modulus) (Pa)", self.modulus)?;
+        check_positive("μ (viscosity) (Pa s)", self.viscosity)?;
         Ok(poroelastic_time(
             self.viscosity,
             self.length,
@@ -54,7 +54,7 @@ impl DimensionalParameters {
     /// The dimensionless (φ0, A = amplitude/L, T = (1/f)/T_pe), validated.
     pub fn to_parameters(&self) -> Result<Parameters, PoroError> {
         let t_pe = self.poroelastic_time()?;
-        check_positive("f (loading frequency) [Hz]", self.frequency)?;
+        check_positive("f (loading frequency) (Hz)", self.frequency)?;
         check_open("φ0 (relaxed porosity)", self.relaxed_porosity, 0.0, 1.0)?;
         Parameters::new(
             self.relaxed_porosity,
@@ -69,7 +69,7 @@ impl DimensionalParameters {
 pub struct LoadingRegime {
     /// Label as printed, e.g. `"sitting"` (empty when the row has one regime).
     pub label: &'static str,
-    /// Frequency range [Hz] (low, high) as printed; equal ends for a single value.
+    /// Frequency range (Hz) (low, high) as printed; equal ends for a single value.
     pub frequency: (f64, f64),
     /// Printed T̃/π range (min, max) = (at the high, at the low frequency).
     pub printed_period_over_pi: (f64, f64),
@@ -80,24 +80,24 @@ pub struct LoadingRegime {
 pub struct Tissue {
     /// Tissue, as printed.
     pub name: &'static str,
-    /// L [m].
+    /// L (m).
     pub length: f64,
     /// Printed Ã = A/L range (min, max).
     pub amplitude_ratio: (f64, f64),
     /// φ0.
     pub relaxed_porosity: f64,
-    /// k0 [m²].
+    /// k0 (m²).
     pub permeability: f64,
-    /// M [Pa].
+    /// M (Pa).
     pub modulus: f64,
-    /// Printed (approximate) T_pe [s].
+    /// Printed (approximate) T_pe (s).
     pub printed_poroelastic_time: f64,
     /// Loading regimes.
     pub regimes: &'static [LoadingRegime],
 }
 
 impl Tissue {
-    /// T_pe [s] for viscosity μ [Pa s].
+    /// T_pe (s) for viscosity μ (Pa s).
     pub fn poroelastic_time(&self, viscosity: f64) -> f64 {
         poroelastic_time(viscosity, self.length, self.permeability, self.modulus)
     }

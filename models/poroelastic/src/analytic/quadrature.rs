@@ -128,7 +128,7 @@ pub fn integrate<F: Fn(f64) -> f64>(
     integrate_from(f, &breaks, options)
 }
 
-/// ∫ f over [breaks[0], breaks[last]], starting from the pieces between consecutive
+/// ∫ f over `[breaks[0], breaks[last]]`, starting from the pieces between consecutive
 /// (increasing) break points, e.g. a geometric grading towards a boundary layer that a
 /// uniform start would miss (`options.initial_pieces` is ignored).
 pub fn integrate_from<F: Fn(f64) -> f64>(

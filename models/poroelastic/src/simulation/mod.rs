@@ -1,6 +1,6 @@
 //! Running the model: the formulations as conservation laws of the spatial layer
 //! ([`formulation`]), the derived fields of a computed state ([`fields`]), and a run to the
-//! periodic regime with what is measured on its last cycle ([`run`]).
+//! periodic regime with what is measured on its last cycle ([`run`](mod@run)).
 //!
 //! Swapping a layer is one value in [`RunSettings`]: the formulation, the grid
 //! ([`Grid::Chebyshev`] or finite volumes), the integrator (`mol_time::Method`), the

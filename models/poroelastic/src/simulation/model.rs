@@ -1,4 +1,4 @@
-//! The model assembled for the time layer, shared by the cycle runner ([`super::run`]) and the
+//! The model assembled for the time layer, shared by the cycle runner ([`super::run`](mod@super::run)) and the
 //! load-history runner ([`super::history`]): a formulation on a grid as a `MethodOfLines`
 //! system (conserved state `h φ` for the Eulerian form), integrated in the deviation from its
 //! exact total ([`super::shifted`]), and the measurements taken on a state.
