@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Without a subcommand, runs the paper's figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky,
 /// Kozeny–Carman) to the periodic regime and writes its outputs to ./poro-out/.
 #[derive(Debug, Parser)]
-#[command(name = "poro", version, about, long_about = None)]
+#[command(name = "poro", version)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
