@@ -11,10 +11,12 @@
 //! | [`VanDerPol`] | 2 | stiff relaxation oscillator | Test Set (ε = 1e-6), t = 2 |
 //! | [`ProtheroRobinson`] | 1 | stiff, exact solution | y = sin t |
 //! | [`LinearDecay`] | 2 | linear, exact solution | y = e^{−t}(cos t, −sin t) |
+//! | [`RefuseAfter`] | 1 | fault injection: refuses every state after a time | y = e^{−t} before it |
 //!
 //! Every problem provides its analytic Jacobian; [`WithoutJacobian`] hides it, so that the
 //! coloured finite-difference Jacobian can be exercised on the same problems.
 
+mod faults;
 mod hires;
 mod linear;
 mod reference;
@@ -22,6 +24,7 @@ mod robertson;
 mod van_der_pol;
 mod without_jacobian;
 
+pub use faults::RefuseAfter;
 pub use hires::Hires;
 pub use linear::{LinearDecay, ProtheroRobinson};
 pub use reference::{scaled_error, ReferenceProblem};

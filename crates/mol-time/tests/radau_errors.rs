@@ -1,7 +1,7 @@
 //! Every failure of Radau5 ends in its typed error, with the time (and step) where it happened.
 
 use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
-use mol_problems::{ReferenceProblem, Robertson};
+use mol_problems::{ReferenceProblem, RefuseAfter, Robertson};
 use mol_time::radau::{Radau5, RadauOptions};
 use mol_time::{Options, SolverError, Stepper};
 use std::cell::Cell;
@@ -13,28 +13,6 @@ fn integrate<S: OdeSystem>(sys: &S, y0: &[f64], options: &Options, t_end: f64) -
             return e;
         }
         assert!(radau.t() < t_end, "integration was expected to fail");
-    }
-}
-
-/// y' = −y, refusing every state at times after `t_refuse`.
-struct RefuseAfter {
-    t_refuse: f64,
-}
-
-impl OdeSystem for RefuseAfter {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        if t > self.t_refuse {
-            return Err(StateRefused {
-                index: 0,
-                value: y[0],
-                reason: "test: no state after t_refuse",
-            });
-        }
-        f[0] = -y[0];
-        Ok(())
     }
 }
 

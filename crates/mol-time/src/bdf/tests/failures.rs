@@ -4,30 +4,8 @@ use super::run_to;
 use crate::bdf::{Bdf, BdfOptions};
 use crate::{Options, SolverError, Stepper};
 use mol_core::{Matrix, OdeSystem, StateRefused};
-use mol_problems::{scaled_error, LinearDecay, ReferenceProblem, Robertson};
+use mol_problems::{scaled_error, LinearDecay, ReferenceProblem, RefuseAfter, Robertson};
 use std::cell::Cell;
-
-/// `y' = −y` refusing every state after `t_refuse`.
-struct RefuseAfter {
-    t_refuse: f64,
-}
-
-impl OdeSystem for RefuseAfter {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        if t > self.t_refuse {
-            return Err(StateRefused {
-                index: 0,
-                value: y[0],
-                reason: "refused after t_refuse",
-            });
-        }
-        f[0] = -y[0];
-        Ok(())
-    }
-}
 
 #[test]
 fn persistent_refusal_is_reported_with_the_refusal() {
@@ -42,7 +20,10 @@ fn persistent_refusal_is_reported_with_the_refusal() {
         }) => {
             assert_eq!(t, 0.0);
             assert_eq!(refusals, options.max_refusals + 1);
-            assert_eq!(refusal.reason, "refused after t_refuse");
+            assert_eq!(
+                refusal.reason,
+                "test problem: no state is accepted after t_refuse"
+            );
         }
         other => panic!("expected PersistentRefusal, got {other:?}"),
     }
