@@ -102,6 +102,7 @@ fn main() -> Result<(), PoroError> {
         stop: CycleStop::Fixed(3),
         samples: 101,
         outputs: Outputs::default(),
+        periodic: Default::default(),
     };
     let result = run(laws, parameters.loading(), &settings)?;
     let e = result.energy;

@@ -31,6 +31,7 @@ fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> Run
             profiles: false,
             ..Outputs::default()
         },
+        periodic: Default::default(),
     };
     run(laws, parameters.loading(), &settings).unwrap()
 }

@@ -25,6 +25,12 @@ pub enum Command {
     Analytic(AnalyticArgs),
     /// Print the poroelastic time T_pe and the dimensionless A and T of SI inputs.
     Units(UnitsArgs),
+    /// Recompute a figure of the paper (or Table 1), or all of them: PNG, SVG and CSV.
+    Figure(crate::figure::FigureArgs),
+    /// Run a parameter sweep (a grid of scenarios) in parallel: one CSV row per case.
+    Sweep(crate::sweep::SweepArgs),
+    /// Run the stability map over the parameter space.
+    Stress(crate::stress::StressArgs),
 }
 
 /// Options shared by the commands that define a scenario.

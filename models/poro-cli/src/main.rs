@@ -6,10 +6,13 @@
 mod analytic;
 mod args;
 mod atomic;
+mod figure;
 mod output;
 mod period;
 mod run;
 mod scenario;
+mod stress;
+mod sweep;
 mod units;
 
 use args::{Cli, Command, RunArgs, ScenarioArgs};
@@ -62,6 +65,9 @@ fn main() -> ExitCode {
         Some(Command::Run(args)) => run::execute(&args),
         Some(Command::Analytic(args)) => analytic::execute(&args),
         Some(Command::Units(args)) => units::execute(&args),
+        Some(Command::Figure(args)) => figure::execute(&args),
+        Some(Command::Sweep(args)) => sweep::execute(&args),
+        Some(Command::Stress(args)) => stress::execute(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

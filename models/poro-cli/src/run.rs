@@ -74,6 +74,7 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
                 probes: scenario.probes.clone(),
                 ..Outputs::default()
             },
+            periodic: Default::default(),
         },
         constitutive,
     ))

@@ -78,34 +78,10 @@ pub const DISCRETISATION_NAMES: [&str; 2] = ["chebyshev", "finite-volume"];
 /// Allowed integrators.
 pub const INTEGRATOR_NAMES: [&str; 3] = ["bdf", "radau5", "sdirk"];
 
-/// Smallest default Chebyshev degree; the default is `max(48, ⌈3.5/√T⌉)`
-/// ([`default_chebyshev_degree`], measured in `docs/model-defaults.md`).
-pub const DEFAULT_CHEBYSHEV_DEGREE: usize = 48;
-/// Default number of finite-volume cells: the piston porosity's error is ≈ 0.035/N² on the
-/// figure-2 case (`docs/model.md`), 2.2e-7 at N = 400.
-pub const DEFAULT_FINITE_VOLUME_CELLS: usize = 400;
-
-/// Default Chebyshev degree for period `T`: `max(48, ⌈3.5/√T⌉)`. The piston boundary layer has
-/// width ~√T; degree 48 meets 1e-6 relative in φ(a, t) down to T = 0.01π and misses it at
-/// T = 0.001π (7.6e-6), where degree 64 gives 5.2e-7 (`docs/model-defaults.md`).
-pub fn default_chebyshev_degree(period: f64) -> usize {
-    let rule = (3.5 / period.sqrt()).ceil();
-    if rule.is_finite() && rule > DEFAULT_CHEBYSHEV_DEGREE as f64 {
-        (rule as usize).min(MAX_N)
-    } else {
-        DEFAULT_CHEBYSHEV_DEGREE
-    }
-}
-
-/// Default periodic tolerance: `min(rtol, 3e-6·T)`. The distance to the periodic state left by a
-/// cycle-to-cycle tolerance δ is about δ/(π² T) (the transient decays by e^{−π² T} per cycle), so
-/// fast loading needs a smaller δ for the same accuracy (`docs/model-defaults.md`).
-pub fn default_periodic_tolerance(rtol: f64, period: f64) -> f64 {
-    rtol.min(3e-6 * period)
-}
-
-/// Largest resolution accepted.
-pub const MAX_N: usize = 4096;
+pub use poroelastic::defaults::{
+    default_chebyshev_degree, default_periodic_tolerance, DEFAULT_CHEBYSHEV_DEGREE,
+    DEFAULT_FINITE_VOLUME_CELLS, MAX_N,
+};
 /// Accepted periods: beyond this range the loading is static or faster than any material
 /// response resolvable in double precision.
 pub const MIN_PERIOD: f64 = 1e-8;

@@ -18,6 +18,7 @@
 //!   code is generic over, with D(φ), D'(φ) and the Lagrangian D_L(J).
 //! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`]).
 //! - [`parameters`]: validated (φ0, A, T).
+//! - [`defaults`]: the measured default numerics (resolution, tolerances).
 //! - [`analytic`]: the analytical solutions of §3 ("lpe", "et", "vf", "qs") and scales.
 //! - [`dimensional`]: T_pe = μL²/(k0 M) and the paper's Table 1.
 //! - [`simulation`]: the formulations on the spatial layer, derived fields, and runs to the
@@ -25,6 +26,7 @@
 
 pub mod analytic;
 pub mod constitutive;
+pub mod defaults;
 pub mod dimensional;
 pub mod error;
 pub mod loading;

@@ -168,6 +168,7 @@ mod tests {
                     stop: mol_time::cycles::CycleStop::Fixed(1),
                     samples: 11,
                     outputs: Default::default(),
+                    periodic: Default::default(),
                 }
             ),
             Err(PoroError::NotPeriodic)

@@ -11,11 +11,13 @@ pub mod fields;
 pub mod formulation;
 pub mod history;
 pub mod model;
+pub mod periodic;
 pub mod run;
 pub mod shifted;
 
 pub use fields::{PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
+pub use periodic::{PeriodicMethod, PERIODIC_METHOD_NAMES};
 pub use run::{
     run, CycleSample, Energy, Extremes, Grid, Outputs, ProfileSnapshot, Range, RunResult,
     RunSettings,

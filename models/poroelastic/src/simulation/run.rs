@@ -25,8 +25,10 @@
 use super::fields::PointFields;
 use super::formulation::Formulation;
 use super::model::{check_probes, Model, Sample};
+use super::periodic::PeriodicMethod;
 use crate::analytic::Scales;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
+use crate::defaults;
 use crate::loading::Loading;
 use crate::{Parameters, PoroError};
 use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, Side};
@@ -99,6 +101,32 @@ pub struct RunSettings {
     pub samples: usize,
     /// What else to compute.
     pub outputs: Outputs,
+    /// How the periodic regime is reached.
+    pub periodic: PeriodicMethod,
+}
+
+impl RunSettings {
+    /// The measured defaults ([`crate::defaults`]) for `parameters`: the Eulerian formulation
+    /// on Chebyshev collocation of degree `max(48, ⌈3.5/√T⌉)`, BDF at rtol 1e-8, atol 1e-10,
+    /// integrated from rest until the cycle-to-cycle difference is below `min(rtol, 3e-6·T)`,
+    /// 101 samples of the last cycle, profiles on, no probes.
+    pub fn recommended(parameters: Parameters) -> Self {
+        let period = parameters.period();
+        Self {
+            parameters,
+            formulation: Formulation::Eulerian,
+            grid: Grid::Chebyshev(defaults::default_chebyshev_degree(period)),
+            method: Method::Bdf(Default::default()),
+            options: Options::with_tolerances(defaults::DEFAULT_RTOL, defaults::DEFAULT_ATOL),
+            stop: CycleStop::Periodic {
+                tolerance: defaults::default_periodic_tolerance(defaults::DEFAULT_RTOL, period),
+                max_cycles: defaults::DEFAULT_MAX_CYCLES,
+            },
+            samples: defaults::DEFAULT_SAMPLES,
+            outputs: Outputs::default(),
+            periodic: PeriodicMethod::Transient,
+        }
+    }
 }
 
 /// One sample of the last cycle.
@@ -213,6 +241,13 @@ where
             name: "samples",
             value: settings.samples as f64,
             allowed: ">= 3 (the energy balance needs two distinct phases besides the repeated end)",
+        });
+    }
+    if settings.periodic != PeriodicMethod::Transient {
+        return Err(PoroError::InvalidSetting {
+            name: "periodic",
+            value: f64::NAN,
+            allowed: "transient (shooting is being built)",
         });
     }
     let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;

@@ -79,6 +79,7 @@ pub fn run_case(phi0: f64, amplitude: f64, period: f64, numerics: Numerics) -> R
             profiles: numerics.profiles,
             ..Outputs::default()
         },
+        periodic: Default::default(),
     };
     run(constitutive, parameters.loading(), &settings).unwrap()
 }

@@ -1,0 +1,45 @@
+//! Errors of figure generation.
+
+use thiserror::Error;
+
+/// Why a figure could not be made.
+#[derive(Debug, Error)]
+pub enum FigureError {
+    /// No figure of this name.
+    #[error("unknown figure `{name}`: allowed all, {allowed}")]
+    UnknownFigure {
+        /// The name given.
+        name: String,
+        /// The allowed names, comma-separated.
+        allowed: String,
+    },
+    /// A run of the model failed.
+    #[error("figure `{figure}`: the run {case} failed: {source}")]
+    Run {
+        /// The figure.
+        figure: &'static str,
+        /// The case, e.g. `A = 0.2, T = 0.3π`.
+        case: String,
+        /// The model's error.
+        source: poroelastic::PoroError,
+    },
+    /// The figure is not available yet.
+    #[error("figure `{0}` is not built yet")]
+    NotBuilt(&'static str),
+    /// Writing an output failed.
+    #[error("cannot write {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Drawing failed.
+    #[error("cannot draw {path}: {reason}")]
+    Draw {
+        /// The file.
+        path: String,
+        /// The plotting crate's message.
+        reason: String,
+    },
+}
