@@ -12,10 +12,10 @@
 //! elasticity law and q_f = φ v_f.
 
 use crate::args::AnalyticArgs;
-use crate::atomic::write_atomic;
 use crate::output::{remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
 use crate::run::resolve_scenario_options;
 use crate::CliError;
+use mol_io::write_atomic;
 use poroelastic::analytic::{
     AnalyticSolution, EarlyTime, LinearPoroelastic, QuasiStatic, Scales, VeryFast,
 };

@@ -5,7 +5,6 @@
 
 mod analytic;
 mod args;
-mod atomic;
 mod figure;
 mod output;
 mod period;

@@ -8,10 +8,10 @@
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
 //!   every probe.
 //!
-//! Every file is written atomically ([`crate::atomic`]).
+//! Every file is written atomically ([`mol_io::write_atomic`]).
 
-use crate::atomic::write_atomic;
 use crate::scenario::Scenario;
+use mol_io::write_atomic;
 use poroelastic::simulation::RunResult;
 use serde_json::json;
 use std::fmt::Write as _;

@@ -1,3 +1,5 @@
+//! # mol-io
+//!
 //! Atomic file output: write to a temporary file in the same directory, flush it to disk, then
 //! rename over the target. A run killed at any moment leaves either the previous complete file
 //! or none, never a half-written one.
@@ -5,6 +7,10 @@
 use std::fs;
 use std::io::{self, Write};
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Distinguishes the temporaries of concurrent writers within one process.
+static WRITER: AtomicU64 = AtomicU64::new(0);
 
 /// Writes `contents` to `path` atomically.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> io::Result<()> {
@@ -13,9 +19,10 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> io::Result<()> {
         io::Error::new(io::ErrorKind::InvalidInput, "output path has no file name")
     })?;
     let tmp = dir.join(format!(
-        ".{}.tmp-{}",
+        ".{}.tmp-{}-{}",
         name.to_string_lossy(),
-        std::process::id()
+        std::process::id(),
+        WRITER.fetch_add(1, Ordering::Relaxed)
     ));
     let result = (|| {
         let mut file = fs::File::create(&tmp)?;
