@@ -41,6 +41,7 @@ mod discretisation;
 mod error;
 pub mod finite_volume;
 pub mod law;
+mod scratch;
 mod system;
 
 pub use chebyshev::{Chebyshev, ChebyshevBoundary};

@@ -18,8 +18,15 @@
 //! Newton iterates preserve it too, so `∫ h u dξ` changes only by the boundary fluxes, to
 //! round-off, even when the domain moves.
 
+use crate::scratch::{sized, with_scratch};
 use crate::{BoundaryKind, ConservationLaw, Discretisation, Side, SpaceError};
 use mol_core::{JacobianStructure, MassMatrix, Matrix, OdeSystem, StateRefused};
+use std::cell::RefCell;
+
+thread_local! {
+    /// The field `u = y/h` of a conserved state (reused; see [`crate::scratch`]).
+    static FIELD: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
 
 /// The state variable of a [`MethodOfLines`] system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -125,6 +132,22 @@ impl<L: ConservationLaw, D: Discretisation> MethodOfLines<L, D> {
             StateForm::Conserved => {
                 let h = self.width(t);
                 y.iter().map(|v| v / h).collect()
+            }
+        }
+    }
+
+    /// Runs `f` on the field of the state `y` at time `t` (`y` itself in primitive form), without
+    /// allocating.
+    fn with_field<R>(&self, t: f64, y: &[f64], f: impl FnOnce(&[f64]) -> R) -> R {
+        match self.form {
+            StateForm::Primitive => f(y),
+            StateForm::Conserved => {
+                let h = self.width(t);
+                with_scratch(&FIELD, |buffer| {
+                    let u = sized(buffer, y.len());
+                    u.iter_mut().zip(y).for_each(|(uk, yk)| *uk = yk / h);
+                    f(u)
+                })
             }
         }
     }
@@ -281,17 +304,18 @@ impl<L: ConservationLaw, D: Discretisation> OdeSystem for MethodOfLines<L, D> {
 
     fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
         let domain = crate::law::checked_domain(&self.law, t)?;
-        let u = self.field(t, y);
-        self.disc.residual(&self.law, t, &u, f)?;
-        if self.form == StateForm::Primitive {
-            let (h, hdot) = (domain.width(), domain.width_rate());
-            for (k, fk) in f.iter_mut().enumerate() {
-                if !self.algebraic[k] {
-                    *fk = (*fk - hdot * u[k]) / h;
+        self.with_field(t, y, |u| {
+            self.disc.residual(&self.law, t, u, f)?;
+            if self.form == StateForm::Primitive {
+                let (h, hdot) = (domain.width(), domain.width_rate());
+                for (k, fk) in f.iter_mut().enumerate() {
+                    if !self.algebraic[k] {
+                        *fk = (*fk - hdot * u[k]) / h;
+                    }
                 }
             }
-        }
-        Ok(())
+            Ok(())
+        })
     }
 
     fn mass(&self) -> &MassMatrix {
@@ -314,14 +338,14 @@ impl<L: ConservationLaw, D: Discretisation> MethodOfLines<L, D> {
     fn assemble_jacobian(&self, t: f64, y: &[f64], jac: &mut Matrix) -> Result<(), StateRefused> {
         let domain = crate::law::checked_domain(&self.law, t)?;
         let (h, hdot) = (domain.width(), domain.width_rate());
-        let u = self.field(t, y);
-        self.disc.residual_jacobian(&self.law, t, &u, jac)?;
+        self.with_field(t, y, |u| self.disc.residual_jacobian(&self.law, t, u, jac))?;
+        let n = y.len();
         match self.form {
             StateForm::Conserved => scale_rows(jac, |_| 1.0 / h),
             StateForm::Primitive => {
                 scale_rows(jac, |i| if self.algebraic[i] { 1.0 } else { 1.0 / h });
                 if hdot != 0.0 {
-                    for k in (0..u.len()).filter(|&k| !self.algebraic[k]) {
+                    for k in (0..n).filter(|&k| !self.algebraic[k]) {
                         // The diagonal is inside every structure used here.
                         let _ = jac.add(k, k, -hdot / h);
                     }

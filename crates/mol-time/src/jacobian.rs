@@ -59,8 +59,9 @@ impl JacobianCache {
         self.analytic
     }
 
-    /// Evaluates `J(t, y)`; `f0 = f(t, y)` must be supplied (it is needed for differences), and
-    /// the error weights of the step set the difference increments.
+    /// Evaluates `J(t, y)`; `f0 = f(t, y)` is needed for differences (a caller that knows the
+    /// Jacobian to be analytic may pass an empty slice; should the system then decline, `f0` is
+    /// evaluated here), and the error weights of the step set the difference increments.
     #[allow(clippy::too_many_arguments)]
     pub fn evaluate<S: OdeSystem + ?Sized>(
         &mut self,
@@ -81,6 +82,12 @@ impl JacobianCache {
                 }
                 None => self.analytic = Some(false),
             }
+        }
+        if f0.len() != y.len() {
+            let mut base = vec![0.0; y.len()];
+            stats.jacobian_rhs_evals += 1;
+            sys.rhs(t, y, &mut base)?;
+            return self.finite_difference(sys, t, y, &base, weights, stats);
         }
         self.finite_difference(sys, t, y, f0, weights, stats)
     }

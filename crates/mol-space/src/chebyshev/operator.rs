@@ -15,10 +15,43 @@
 
 use super::{mat_vec, Chebyshev, ChebyshevBoundary};
 use crate::law::{checked_domain, total_flux, TotalFlux};
+use crate::scratch::{sized, with_scratch};
 use crate::{BoundaryKind, ConservationLaw, Discretisation, Side};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use mol_core::{JacobianStructure, Matrix, StateRefused};
+use std::cell::RefCell;
+
+/// The intermediate arrays of one evaluation (reused; see [`crate::scratch`]).
+#[derive(Debug)]
+struct Buffers {
+    /// `u_ξ = D u`.
+    grad: Vec<f64>,
+    /// `G` and its partials at every point.
+    fluxes: Vec<TotalFlux>,
+    /// `G̃` (residual) or `G̃_u` (Jacobian).
+    values: Vec<f64>,
+    /// `G̃_{u_ξ}` (Jacobian).
+    dgrad: Vec<f64>,
+    /// `diag(G̃_{u_ξ}) D` (Jacobian).
+    scaled: Mat<f64>,
+}
+
+impl Default for Buffers {
+    fn default() -> Self {
+        Self {
+            grad: Vec::new(),
+            fluxes: Vec::new(),
+            values: Vec::new(),
+            dgrad: Vec::new(),
+            scaled: Mat::new(),
+        }
+    }
+}
+
+thread_local! {
+    static BUFFERS: RefCell<Buffers> = RefCell::new(Buffers::default());
+}
 
 impl Chebyshev {
     fn boundary_index(&self, side: Side) -> usize {
@@ -33,19 +66,23 @@ impl Chebyshev {
         kind == BoundaryKind::Dirichlet || self.boundary == ChebyshevBoundary::Algebraic
     }
 
-    /// The mapped flux and its partials at every point.
+    /// The mapped flux and its partials at every point, into `buffers.fluxes`.
     fn fluxes<L: ConservationLaw + ?Sized>(
         &self,
         law: &L,
         t: f64,
         u: &[f64],
-    ) -> Result<Vec<TotalFlux>, StateRefused> {
+        buffers: &mut Buffers,
+    ) -> Result<(), StateRefused> {
         let domain = checked_domain(law, t)?;
-        let mut grad = vec![0.0; u.len()];
-        mat_vec(&self.d1, u, &mut grad);
-        (0..u.len())
-            .map(|k| total_flux(law, &domain, t, self.nodes[k], u[k], grad[k], k))
-            .collect()
+        let grad = sized(&mut buffers.grad, u.len());
+        mat_vec(&self.d1, u, grad);
+        buffers.fluxes.clear();
+        for k in 0..u.len() {
+            let flux = total_flux(law, &domain, t, self.nodes[k], u[k], grad[k], k)?;
+            buffers.fluxes.push(flux);
+        }
+        Ok(())
     }
 }
 
@@ -57,11 +94,21 @@ impl Chebyshev {
         t: f64,
         u: &[f64],
         dense: &mut Mat<f64>,
+        buffers: &mut Buffers,
     ) -> Result<(), StateRefused> {
         let n = self.len();
-        let fluxes = self.fluxes(law, t, u)?;
-        let mut du: Vec<f64> = fluxes.iter().map(|f| f.du).collect();
-        let mut dgrad: Vec<f64> = fluxes.iter().map(|f| f.dgrad).collect();
+        self.fluxes(law, t, u, buffers)?;
+        let Buffers {
+            fluxes,
+            values: du,
+            dgrad,
+            scaled,
+            ..
+        } = buffers;
+        du.clear();
+        du.extend(fluxes.iter().map(|f| f.du));
+        dgrad.clear();
+        dgrad.extend(fluxes.iter().map(|f| f.dgrad));
         for side in [Side::Left, Side::Right] {
             if law.boundary_kind(side) == BoundaryKind::Flux
                 && self.boundary == ChebyshevBoundary::Substituted
@@ -71,7 +118,19 @@ impl Chebyshev {
                 dgrad[b] = 0.0;
             }
         }
-        let scaled = Mat::from_fn(n, n, |j, k| dgrad[j] * self.d1[(j, k)]);
+        if scaled.nrows() != n || scaled.ncols() != n {
+            *scaled = Mat::zeros(n, n);
+        }
+        for k in 0..n {
+            for (j, (o, &d)) in scaled
+                .col_as_slice_mut(k)
+                .iter_mut()
+                .zip(self.d1.col_as_slice(k))
+                .enumerate()
+            {
+                *o = dgrad[j] * d;
+            }
+        }
         matmul(
             dense.as_mut(),
             Accum::Replace,
@@ -161,29 +220,35 @@ impl Discretisation for Chebyshev {
         u: &[f64],
         out: &mut [f64],
     ) -> Result<(), StateRefused> {
-        let fluxes = self.fluxes(law, t, u)?;
-        let mut g: Vec<f64> = fluxes.iter().map(|f| f.value).collect();
-        for side in [Side::Left, Side::Right] {
-            if law.boundary_kind(side) == BoundaryKind::Flux
-                && self.boundary == ChebyshevBoundary::Substituted
-            {
-                g[self.boundary_index(side)] = law.boundary_value(side, t);
+        with_scratch(&BUFFERS, |buffers| {
+            self.fluxes(law, t, u, buffers)?;
+            let Buffers {
+                fluxes, values: g, ..
+            } = buffers;
+            g.clear();
+            g.extend(fluxes.iter().map(|f| f.value));
+            for side in [Side::Left, Side::Right] {
+                if law.boundary_kind(side) == BoundaryKind::Flux
+                    && self.boundary == ChebyshevBoundary::Substituted
+                {
+                    g[self.boundary_index(side)] = law.boundary_value(side, t);
+                }
             }
-        }
-        mat_vec(&self.d1, &g, out);
-        out.iter_mut().for_each(|o| *o = -*o);
-        for side in [Side::Left, Side::Right] {
-            let kind = law.boundary_kind(side);
-            if self.is_algebraic(kind) {
-                let b = self.boundary_index(side);
-                let target = law.boundary_value(side, t);
-                out[b] = match kind {
-                    BoundaryKind::Dirichlet => u[b] - target,
-                    BoundaryKind::Flux => fluxes[b].value - target,
-                };
+            mat_vec(&self.d1, g, out);
+            out.iter_mut().for_each(|o| *o = -*o);
+            for side in [Side::Left, Side::Right] {
+                let kind = law.boundary_kind(side);
+                if self.is_algebraic(kind) {
+                    let b = self.boundary_index(side);
+                    let target = law.boundary_value(side, t);
+                    out[b] = match kind {
+                        BoundaryKind::Dirichlet => u[b] - target,
+                        BoundaryKind::Flux => fluxes[b].value - target,
+                    };
+                }
             }
-        }
-        Ok(())
+            Ok(())
+        })
     }
 
     fn residual_jacobian<L: ConservationLaw + ?Sized>(
@@ -196,11 +261,15 @@ impl Discretisation for Chebyshev {
         let n = self.len();
         match jac {
             Matrix::Dense(m) if m.nrows() == n && m.ncols() == n => {
-                self.dense_jacobian(law, t, u, m)
+                with_scratch(&BUFFERS, |buffers| {
+                    self.dense_jacobian(law, t, u, m, buffers)
+                })
             }
             other => {
                 let mut m = Mat::zeros(n, n);
-                self.dense_jacobian(law, t, u, &mut m)?;
+                with_scratch(&BUFFERS, |buffers| {
+                    self.dense_jacobian(law, t, u, &mut m, buffers)
+                })?;
                 let structure = other.structure();
                 for j in 0..n {
                     for i in 0..n {

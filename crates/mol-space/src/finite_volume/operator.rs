@@ -7,14 +7,27 @@
 
 use super::{reconstruct, FaceMean, FiniteVolume};
 use crate::law::{at, checked_domain, total_flux};
+use crate::scratch::with_scratch;
 use crate::{BoundaryKind, ConservationLaw, Discretisation, Domain, Dual, Side};
 use mol_core::{JacobianStructure, Matrix, StateRefused};
+use std::cell::RefCell;
 
 /// A face flux and its derivatives `(cell, ∂G/∂ū_cell)`.
 #[derive(Debug, Clone, Copy)]
 struct FaceFlux {
     value: f64,
     deps: [(usize, f64); 2],
+}
+
+/// The cell diffusivities and face fluxes of one evaluation (reused; see [`crate::scratch`]).
+#[derive(Debug, Default)]
+struct FaceBuffers {
+    diff: Vec<Dual>,
+    faces: Vec<FaceFlux>,
+}
+
+thread_local! {
+    static FACES: RefCell<FaceBuffers> = RefCell::new(FaceBuffers::default());
 }
 
 impl FiniteVolume {
@@ -78,25 +91,28 @@ impl FiniteVolume {
         }
     }
 
-    /// All `cells + 1` face fluxes with their derivatives.
+    /// All `cells + 1` face fluxes with their derivatives, into `buffers.faces`.
     fn face_fluxes<L: ConservationLaw + ?Sized>(
         &self,
         law: &L,
         t: f64,
         u: &[f64],
-    ) -> Result<Vec<FaceFlux>, StateRefused> {
+        buffers: &mut FaceBuffers,
+    ) -> Result<(), StateRefused> {
         let domain = checked_domain(law, t)?;
         let h = domain.width();
         let n = self.grid.cells();
         let c = self.grid.centres();
         let f = self.grid.faces();
-        let diff = (0..n)
-            .map(|i| {
+        let FaceBuffers { diff, faces: out } = buffers;
+        diff.clear();
+        for i in 0..n {
+            diff.push(
                 law.diffusivity(domain.x(c[i]), t, u[i])
-                    .map_err(|e| at(e, i))
-            })
-            .collect::<Result<Vec<Dual>, StateRefused>>()?;
-        let mut out = Vec::with_capacity(n + 1);
+                    .map_err(|e| at(e, i))?,
+            );
+        }
+        out.clear();
         out.push(self.boundary_face(law, &domain, t, u, Side::Left)?);
         for k in 1..n {
             let (l, r) = (k - 1, k);
@@ -119,7 +135,7 @@ impl FiniteVolume {
             });
         }
         out.push(self.boundary_face(law, &domain, t, u, Side::Right)?);
-        Ok(out)
+        Ok(())
     }
 }
 
@@ -167,12 +183,15 @@ impl Discretisation for FiniteVolume {
         u: &[f64],
         out: &mut [f64],
     ) -> Result<(), StateRefused> {
-        let g = self.face_fluxes(law, t, u)?;
-        let v = self.grid.volumes();
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = -(g[i + 1].value - g[i].value) / v[i];
-        }
-        Ok(())
+        with_scratch(&FACES, |buffers| {
+            self.face_fluxes(law, t, u, buffers)?;
+            let g = &buffers.faces;
+            let v = self.grid.volumes();
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = -(g[i + 1].value - g[i].value) / v[i];
+            }
+            Ok(())
+        })
     }
 
     fn residual_jacobian<L: ConservationLaw + ?Sized>(
@@ -182,22 +201,25 @@ impl Discretisation for FiniteVolume {
         u: &[f64],
         jac: &mut Matrix,
     ) -> Result<(), StateRefused> {
-        let g = self.face_fluxes(law, t, u)?;
-        let v = self.grid.volumes();
-        let n = self.grid.cells();
-        jac.set_zero();
-        for (k, face) in g.iter().enumerate() {
-            for &(col, d) in &face.deps {
-                // Face k is the right face of cell k − 1 and the left face of cell k. The entries
-                // lie in the tridiagonal band, so `add` cannot fail on the declared storage.
-                if k >= 1 {
-                    let _ = jac.add(k - 1, col, -d / v[k - 1]);
-                }
-                if k < n {
-                    let _ = jac.add(k, col, d / v[k]);
+        with_scratch(&FACES, |buffers| {
+            self.face_fluxes(law, t, u, buffers)?;
+            let v = self.grid.volumes();
+            let n = self.grid.cells();
+            jac.set_zero();
+            for (k, face) in buffers.faces.iter().enumerate() {
+                for &(col, d) in &face.deps {
+                    // Face k is the right face of cell k − 1 and the left face of cell k. The
+                    // entries lie in the tridiagonal band, so `add` cannot fail on the declared
+                    // storage.
+                    if k >= 1 {
+                        let _ = jac.add(k - 1, col, -d / v[k - 1]);
+                    }
+                    if k < n {
+                        let _ = jac.add(k, col, d / v[k]);
+                    }
                 }
             }
-        }
-        Ok(())
+            Ok(())
+        })
     }
 }

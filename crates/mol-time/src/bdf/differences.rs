@@ -145,7 +145,10 @@ fn r_matrix(k: usize, rho: f64) -> [[f64; MAX_ORDER + 1]; MAX_ORDER + 1] {
 pub struct DenseOutput {
     t: f64,
     h: f64,
+    /// Storage for the rows; only the first `len` are the polynomial's (the others are kept,
+    /// so that an order raised again after a lowering needs no allocation).
     rows: Vec<Vec<f64>>,
+    len: usize,
 }
 
 impl DenseOutput {
@@ -154,7 +157,17 @@ impl DenseOutput {
         Self {
             t,
             h: 0.0,
-            rows: vec![y.to_vec()],
+            // Storage for every order up front: the step loop then never allocates.
+            rows: (0..=MAX_ORDER)
+                .map(|j| {
+                    if j == 0 {
+                        y.to_vec()
+                    } else {
+                        vec![0.0; y.len()]
+                    }
+                })
+                .collect(),
+            len: 1,
         }
     }
 
@@ -162,8 +175,11 @@ impl DenseOutput {
     pub fn store(&mut self, t: f64, h: f64, k: usize, diffs: &Differences) {
         self.t = t;
         self.h = h;
-        self.rows.resize_with(k + 1, Vec::new);
-        for (dst, src) in self.rows.iter_mut().zip(&diffs.rows) {
+        if self.rows.len() < k + 1 {
+            self.rows.resize_with(k + 1, Vec::new);
+        }
+        self.len = k + 1;
+        for (dst, src) in self.rows[..=k].iter_mut().zip(&diffs.rows) {
             dst.clear();
             dst.extend_from_slice(src);
         }
@@ -177,7 +193,7 @@ impl DenseOutput {
         }
         let s = (t - self.t) / self.h;
         let mut p = 1.0;
-        for (j, row) in self.rows.iter().enumerate().skip(1) {
+        for (j, row) in self.rows[..self.len].iter().enumerate().skip(1) {
             let m = (j - 1) as f64;
             p *= (s + m) / (m + 1.0);
             for (o, &d) in out.iter_mut().zip(row) {

@@ -218,8 +218,9 @@ impl Sdirk {
     fn refresh_jacobian<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> Result<(), SolverError> {
         let n = self.y.len();
         let f0 = match self.f_exact.take() {
-            Some(f) => f,
-            None if self.jacobian.is_analytic() == Some(true) => vec![0.0; n],
+            Some(f) => Some(f),
+            // An analytic Jacobian reads no `f(t_n, y_n)`: nothing to evaluate or allocate.
+            None if self.jacobian.is_analytic() == Some(true) => None,
             None => {
                 let mut f = vec![0.0; n];
                 self.stats.jacobian_rhs_evals += 1;
@@ -227,14 +228,19 @@ impl Sdirk {
                     self.stats.refusals += 1;
                     return Err(persistent(self.t, 1, refusal));
                 }
-                f
+                Some(f)
             }
         };
         self.weights.update(&self.y);
-        let result =
-            self.jacobian
-                .evaluate(sys, self.t, &self.y, &f0, &self.weights, &mut self.stats);
-        self.f_exact = Some(f0).filter(|_| self.jacobian.is_analytic() == Some(false));
+        let result = self.jacobian.evaluate(
+            sys,
+            self.t,
+            &self.y,
+            f0.as_deref().unwrap_or(&[]),
+            &self.weights,
+            &mut self.stats,
+        );
+        self.f_exact = f0.filter(|_| self.jacobian.is_analytic() == Some(false));
         if let Err(refusal) = result {
             self.stats.refusals += 1;
             return Err(persistent(self.t, 1, refusal));

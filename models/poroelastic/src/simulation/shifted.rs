@@ -100,7 +100,11 @@ impl<S: OdeSystem, F: KnownTotal> OdeSystem for ShiftedTotal<S, F> {
     }
 
     fn jacobian(&self, t: f64, z: &[f64], jac: &mut Matrix) -> Option<Result<(), StateRefused>> {
-        let y = self.unshift(t, z);
+        let m = self.total.total(t).0;
+        let mut y = self.buffer.borrow_mut();
+        for (yk, zk) in y.iter_mut().zip(z) {
+            *yk = zk + m;
+        }
         self.inner.jacobian(t, &y, jac)
     }
 }
