@@ -1,13 +1,102 @@
-//! `poro figure` (being built).
+//! `poro figure <name>|all --out DIR [--quick]`: recompute a figure of the paper (or Table 1)
+//! and write `<name>.png`, `<name>.svg`, `<name>.csv` (and `<name>-table.csv`,
+//! `<name>-measurements.csv`) into DIR.
+//!
+//! The name is checked before anything runs (unknown: exit 2, nothing written), and so is the
+//! font the drawings need (missing: exit 1, nothing written). `all` makes the figures in the
+//! paper's order, one after another (each figure runs its own cases in parallel); a figure that
+//! fails (or is not built yet) is reported and skipped, the others are still made, and the
+//! command exits non-zero at the end: 1 if any failure was an I/O or drawing error, else 3.
 
 use crate::CliError;
 use clap::Args;
+use poro_figures::figures::{build, FIGURES};
+use poro_figures::render::font::ensure_font;
+use poro_figures::{write_figure, FigureError, Quality};
+use std::path::PathBuf;
+use std::time::Instant;
 
 /// `poro figure` options.
 #[derive(Debug, Args)]
-pub struct FigureArgs {}
+pub struct FigureArgs {
+    /// The paper's label of a figure (e.g. example, different-t, table-tpe), or `all`.
+    pub name: String,
+    /// Directory of the outputs (created if missing).
+    #[arg(long, default_value = "poro-figures")]
+    pub out: PathBuf,
+    /// Coarser resolution and fewer cases: much cheaper, and each figure still shows its claim.
+    #[arg(long)]
+    pub quick: bool,
+}
 
 /// Runs `poro figure`.
-pub fn execute(_args: &FigureArgs) -> Result<(), CliError> {
-    Err(CliError::Input("poro figure is not built yet".into()))
+pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
+    let names: Vec<&str> = if args.name == "all" {
+        FIGURES.iter().map(|(n, _)| *n).collect()
+    } else if let Some((n, _)) = FIGURES.iter().find(|(n, _)| *n == args.name) {
+        vec![*n]
+    } else {
+        let allowed: Vec<&str> = FIGURES.iter().map(|(n, _)| *n).collect();
+        return Err(CliError::Input(format!(
+            "unknown figure `{}`: allowed all, {}",
+            args.name,
+            allowed.join(", ")
+        )));
+    };
+    let font = ensure_font().map_err(|e| CliError::Io(std::io::Error::other(e.to_string())))?;
+    println!("font: {}", font.display());
+    let quality = if args.quick {
+        Quality::Quick
+    } else {
+        Quality::Full
+    };
+    let start = Instant::now();
+    let mut failures: Vec<(String, FigureError)> = Vec::new();
+    for name in &names {
+        let label = FIGURES
+            .iter()
+            .find(|(n, _)| n == name)
+            .map_or("", |(_, l)| *l);
+        let t0 = Instant::now();
+        match build(name, quality).and_then(|fig| write_figure(&fig, &args.out)) {
+            Ok(files) => {
+                println!(
+                    "{name} ({label}): {} files in {:.1} s",
+                    files.len(),
+                    t0.elapsed().as_secs_f64()
+                );
+                for f in files {
+                    println!("  {}", f.display());
+                }
+            }
+            Err(e) => {
+                println!(
+                    "{name} ({label}): not made after {:.1} s: {e}",
+                    t0.elapsed().as_secs_f64()
+                );
+                failures.push((name.to_string(), e));
+            }
+        }
+    }
+    if names.len() > 1 {
+        println!(
+            "all: {} of {} figures made in {:.1} s",
+            names.len() - failures.len(),
+            names.len(),
+            start.elapsed().as_secs_f64()
+        );
+    }
+    if failures.is_empty() {
+        return Ok(());
+    }
+    let list: Vec<String> = failures.iter().map(|(n, e)| format!("{n} ({e})")).collect();
+    let message = format!("figures not made: {}", list.join("; "));
+    let io = failures
+        .iter()
+        .any(|(_, e)| matches!(e, FigureError::Io { .. } | FigureError::Draw { .. }));
+    Err(if io {
+        CliError::Io(std::io::Error::other(message))
+    } else {
+        CliError::Numerical(message)
+    })
 }

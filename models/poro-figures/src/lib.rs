@@ -6,9 +6,14 @@
 //! curve to CSV. `poro figure <name>|all --out DIR` is the command line; `docs/figures.md`
 //! compares each figure with the paper.
 
+pub mod common;
+pub mod csv;
 pub mod error;
 pub mod figures;
 pub mod model;
+pub mod output;
+pub mod render;
 
 pub use error::FigureError;
 pub use model::{Figure, Quality};
+pub use output::write_figure;

@@ -1,9 +1,84 @@
-//! Figure 8 of the paper (`different-a`).
+//! Figure 8 of the paper (`different-a`): fast loading T = 0.1π, φ0 = 0.75 and A = 0.01,
+//! 0.1, 0.2, one column each.
+//!
+//! Rows (caption): profiles of Δφ/Δφ^M against X at phases 0, 0.1, …, 1; q_f/q_f* against t at
+//! X = 0, 0.1, …, 1; the σ'(a, t) phase portrait from rest to 20T.
+//!
+//! Measurements, per A (the text of §4.2: increasing A amplifies the asymmetry of Δφ and q_f at
+//! the piston, the normalisation captures the leading-order effect of A, and σ'(a, t) shows
+//! more hysteresis and larger normalised magnitudes as A grows):
+//! - `dphi_asymmetry_A=…`, `qf_asymmetry_A=…`: |min| / max of Δφ(a, t) and q_f(a, t);
+//! - `dphi_min_A=…`: min over the cycle of Δφ(a, t)/Δφ^M (collapse: O(1) for every A);
+//! - `sigma_min_A=…`: min of σ'(a, t)/A;
+//! - `loop_area_A=…`: −∮ σ' da / A².
 
+use crate::common::{
+    asymmetry, column_figure, fluid_flux, loop_area, measurement, porosity_change, Case, Row,
+};
 use crate::model::{Figure, Quality};
 use crate::FigureError;
 
+const NAME: &str = "different-a";
+
+/// Amplitudes of the columns.
+pub fn amplitudes(quality: Quality) -> &'static [f64] {
+    match quality {
+        Quality::Full => &[0.01, 0.1, 0.2],
+        Quality::Quick => &[0.01, 0.2],
+    }
+}
+
 /// Computes `different-a`.
-pub fn figure(_quality: Quality) -> Result<Figure, FigureError> {
-    Err(FigureError::NotBuilt("different-a"))
+pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
+    let cases: Vec<(Case, String)> = amplitudes(quality)
+        .iter()
+        .map(|&a| (Case::paper(0.75, a, 0.1), format!("A = {a}")))
+        .collect();
+    let rows = [
+        Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
+        Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+        Row::Portrait,
+    ];
+    let (panels, runs) = column_figure(&cases, &rows, quality, NAME)?;
+    let mut measurements = Vec::new();
+    for r in &runs {
+        let a = r.case.amplitude;
+        let s = &r.periodic.samples;
+        let scales = r.case.scales(NAME)?;
+        measurements.extend([
+            measurement(
+                format!("dphi_asymmetry_A={a}"),
+                asymmetry(s.iter().map(|s| s.piston.dphi)),
+                "|min| / max of Δφ(a,t)",
+            ),
+            measurement(
+                format!("qf_asymmetry_A={a}"),
+                asymmetry(s.iter().map(|s| s.piston.q_f)),
+                "|min| / max of q_f(a,t)",
+            ),
+            measurement(
+                format!("dphi_min_A={a}"),
+                r.periodic.extremes.dphi_piston.min / scales.porosity_change,
+                "min of Δφ(a,t)/Δφ^M",
+            ),
+            measurement(
+                format!("sigma_min_A={a}"),
+                r.periodic.extremes.sigma_piston.min / a,
+                "min of σ'(a,t)/A",
+            ),
+            measurement(
+                format!("loop_area_A={a}"),
+                loop_area(&r.periodic, a),
+                "−∮σ' da / A² of the periodic loop",
+            ),
+        ]);
+    }
+    Ok(Figure {
+        name: NAME,
+        title: "Figure 8: φ0 = 0.75, T = 0.1π, three amplitudes (Hencky, Kozeny–Carman)".into(),
+        columns: cases.len(),
+        panels,
+        table: None,
+        measurements,
+    })
 }

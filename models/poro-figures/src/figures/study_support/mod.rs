@@ -1,0 +1,287 @@
+//! Shared machinery of the comparison and parameter-study figures (figures 3, 4, 6, 7, 9, 10).
+//!
+//! Every case is the paper's model (Hencky elasticity, Kozeny–Carman permeability, §2.5 and
+//! eq. 2.9) run from rest to the periodic regime with the measured defaults
+//! (`RunSettings::recommended`). Some cases have no solution: at large A and short T the
+//! Kozeny–Carman layer closes its pores at the piston (`docs/model-defaults.md`, "Cases without
+//! a solution"); [`solve`] reports them as [`Outcome::NoSolution`] so that a figure can leave
+//! the point out and say so, while any other failure is an error of the figure.
+//!
+//! Measures used by the figures:
+//! - RMS relative difference of two porosity series over the samples of one cycle (the spec's
+//!   definition for figures 3 and 4), `sqrt(mean(((φ − φ_ref)/φ)²))`, relative to the full
+//!   numerical solution φ (always in (0, 1), unlike the linear solution).
+//! - least-squares slope of log y against log x ([`loglog_slope`]).
+//! - the collapse index of a family of profiles ([`collapse_index`]).
+//!
+//! Submodules: [`rms`] (the A × T comparison of figures 3 and 4), [`extremes`] (the
+//! extremes panels of figures 6 and 9), [`profiles`] (the mid-cycle profiles of figures 7
+//! and 10).
+
+pub(crate) mod extremes;
+pub(crate) mod profiles;
+pub(crate) mod rms;
+
+pub(crate) use extremes::{asymmetry, extremes_panels, normalised_extremes};
+pub(crate) use profiles::{collapse_measurements, profile_family, profile_panels};
+pub(crate) use rms::{amplitude_slopes, period_slope, rms_panels, rms_study, RmsPoint};
+
+use crate::model::{Accent, Colour, LineStyle, Measurement, Series};
+use crate::FigureError;
+use poroelastic::simulation::{run, Outputs, RunResult, RunSettings};
+use poroelastic::{Parameters, PoroError, StandardConstitutive};
+
+/// The paper's relaxed porosity for the parameter study (§4).
+pub(crate) const PHI0: f64 = 0.75;
+
+/// A case of a study: φ0, A and T/π (periods are given as multiples of π, as in the paper).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Case {
+    /// Relaxed porosity φ0.
+    pub phi0: f64,
+    /// Loading amplitude A.
+    pub amplitude: f64,
+    /// T/π.
+    pub period_pi: f64,
+}
+
+impl Case {
+    /// A case with φ0, A and T = `period_pi`·π.
+    pub fn new(phi0: f64, amplitude: f64, period_pi: f64) -> Self {
+        Self {
+            phi0,
+            amplitude,
+            period_pi,
+        }
+    }
+
+    /// The period T.
+    pub fn period(&self) -> f64 {
+        self.period_pi * std::f64::consts::PI
+    }
+
+    /// `φ0 = 0.75, A = 0.1, T = 0.1π`.
+    pub fn label(&self) -> String {
+        format!(
+            "φ0 = {}, A = {}, T = {}π",
+            self.phi0, self.amplitude, self.period_pi
+        )
+    }
+
+    /// Validated parameters of the case.
+    pub fn parameters(&self, figure: &'static str) -> Result<Parameters, FigureError> {
+        Parameters::new(self.phi0, self.amplitude, self.period()).map_err(|source| {
+            FigureError::Run {
+                figure,
+                case: self.label(),
+                source,
+            }
+        })
+    }
+}
+
+/// The outcome of one case.
+#[derive(Debug)]
+pub(crate) enum Outcome {
+    /// The run reached the periodic regime.
+    Solved(Box<RunResult>),
+    /// The model has no solution: the integration stopped because the state left the
+    /// admissible set (the pores close at the piston, or Hencky's diffusivity changes sign).
+    NoSolution(PoroError),
+}
+
+/// Whether `error` says that the model's solution ceases to exist (rather than that the code
+/// or the settings are wrong): the step size collapsing, Newton failing or the right-hand side
+/// refusing states as the porosity leaves (0, 1) or the diffusivity its positive range.
+fn is_no_solution(error: &PoroError) -> bool {
+    use mol_time::SolverError as S;
+    match error {
+        PoroError::PorosityOutOfDomain { .. }
+        | PoroError::VolumeRatioOutOfDomain { .. }
+        | PoroError::NonPositiveDiffusivity { .. } => true,
+        PoroError::Integration(e) => matches!(
+            e,
+            S::StepSizeTooSmall { .. }
+                | S::NewtonFailure { .. }
+                | S::NonFinite { .. }
+                | S::PersistentRefusal { .. }
+        ),
+        _ => false,
+    }
+}
+
+/// Runs `case` (Hencky / Kozeny–Carman, recommended numerics) with `outputs`.
+pub(crate) fn solve(
+    figure: &'static str,
+    case: Case,
+    outputs: Outputs,
+) -> Result<Outcome, FigureError> {
+    let fail = |source| FigureError::Run {
+        figure,
+        case: case.label(),
+        source,
+    };
+    let params = case.parameters(figure)?;
+    let constitutive =
+        StandardConstitutive::from_names("hencky", "kozeny-carman", case.phi0).map_err(fail)?;
+    let mut settings = RunSettings::recommended(params);
+    settings.outputs = outputs;
+    match run(constitutive, params.loading(), &settings) {
+        Ok(result) if result.converged => Ok(Outcome::Solved(Box::new(result))),
+        Ok(result) => Err(fail(PoroError::NotConverged {
+            what: "run to the periodic regime",
+            tolerance: result.periodic_rms,
+            limit: result.cycles,
+            unit: "cycles",
+        })),
+        Err(e) if is_no_solution(&e) => Ok(Outcome::NoSolution(e)),
+        Err(e) => Err(fail(e)),
+    }
+}
+
+/// Outputs without profiles (piston, middle and wall series only).
+pub(crate) fn series_only() -> Outputs {
+    Outputs {
+        profiles: false,
+        ..Outputs::default()
+    }
+}
+
+/// The measurement that records a case left out of a figure for want of a solution.
+pub(crate) fn no_solution(case: &Case, error: &PoroError) -> Measurement {
+    Measurement {
+        name: format!(
+            "no_solution_phi0={}_A={}_T={}pi",
+            case.phi0, case.amplitude, case.period_pi
+        ),
+        value: case.period(),
+        description: format!(
+            "{} left out: the model has no solution (value = T); {error}",
+            case.label()
+        ),
+    }
+}
+
+/// A measurement.
+pub(crate) fn measurement(
+    name: impl Into<String>,
+    value: f64,
+    description: impl Into<String>,
+) -> Measurement {
+    Measurement {
+        name: name.into(),
+        value,
+        description: description.into(),
+    }
+}
+
+/// RMS relative difference `sqrt(mean(((φ − φ_ref)/φ)²))` of two equally long series.
+pub(crate) fn rms_relative(phi: &[f64], reference: &[f64]) -> f64 {
+    let n = phi.len().min(reference.len());
+    let sum: f64 = phi
+        .iter()
+        .zip(reference)
+        .map(|(p, r)| ((p - r) / p).powi(2))
+        .sum();
+    (sum / n as f64).sqrt()
+}
+
+/// Least-squares slope of log y against log x over the points with x, y > 0; `None` with
+/// fewer than two such points.
+pub(crate) fn loglog_slope(points: &[(f64, f64)]) -> Option<f64> {
+    let logs: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|(x, y)| *x > 0.0 && *y > 0.0)
+        .map(|(x, y)| (x.ln(), y.ln()))
+        .collect();
+    if logs.len() < 2 {
+        return None;
+    }
+    let n = logs.len() as f64;
+    let mx = logs.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = logs.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxx: f64 = logs.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    Some(sxy / sxx)
+}
+
+/// Collapse index of profiles sampled at the same abscissae, over the abscissae x ≥ `x_min`:
+/// `max_x (max_k f_k(x) − min_k f_k(x)) / max_{x,k} |f_k(x)|`. It is 0 for identical
+/// curves and close to 1 when the curves differ by orders of magnitude.
+pub(crate) fn collapse_index(curves: &[Vec<(f64, f64)>], x_min: f64) -> f64 {
+    let Some(first) = curves.first() else {
+        return 0.0;
+    };
+    let mut spread: f64 = 0.0;
+    let mut size: f64 = 0.0;
+    for (i, &(x, _)) in first.iter().enumerate() {
+        if x < x_min {
+            continue;
+        }
+        let values = curves.iter().map(|c| c[i].1);
+        let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        spread = spread.max(hi - lo);
+        size = size.max(lo.abs()).max(hi.abs());
+    }
+    if size > 0.0 {
+        spread / size
+    } else {
+        0.0
+    }
+}
+
+/// Position of item `i` of `n` on the dark-to-light shade.
+pub(crate) fn shade(i: usize, n: usize) -> Colour {
+    Colour::Shade(if n > 1 {
+        i as f64 / (n - 1) as f64
+    } else {
+        0.0
+    })
+}
+
+/// A grey dotted reference line `y = y0 (x/x0)^exponent` over `[x_lo, x_hi]`.
+pub(crate) fn trend(
+    (x0, y0): (f64, f64),
+    exponent: f64,
+    (x_lo, x_hi): (f64, f64),
+    label: &str,
+) -> Series {
+    let at = |x: f64| (x, y0 * (x / x0).powf(exponent));
+    Series::line(vec![at(x_lo), at(x_hi)], Colour::Accent(Accent::Grey))
+        .styled(LineStyle::Dotted)
+        .labelled(label)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slope_of_a_power_law_is_its_exponent() {
+        let points: Vec<(f64, f64)> = [0.1, 0.3, 1.0, 3.0]
+            .iter()
+            .map(|&x: &f64| (x, 5.0 * x.powf(-0.5)))
+            .collect();
+        assert!((loglog_slope(&points).unwrap() + 0.5).abs() < 1e-12);
+        assert_eq!(loglog_slope(&points[..1]), None);
+    }
+
+    #[test]
+    fn rms_relative_of_a_uniform_offset() {
+        // (φ − r)/φ = 0.01 at every sample, so the RMS is 0.01.
+        let phi = [0.5, 1.0, 2.0];
+        let reference: Vec<f64> = phi.iter().map(|p| 0.99 * p).collect();
+        assert!((rms_relative(&phi, &reference) - 0.01).abs() < 1e-14);
+    }
+
+    #[test]
+    fn collapse_index_of_scaled_and_equal_curves() {
+        let base: Vec<(f64, f64)> = (0..5).map(|i| (i as f64 / 4.0, -1.0 - i as f64)).collect();
+        let scaled: Vec<(f64, f64)> = base.iter().map(|&(x, y)| (x, 0.01 * y)).collect();
+        // Equal curves: 0. A curve and its 1 % copy: spread 5·0.99 over size 5.
+        assert_eq!(collapse_index(&[base.clone(), base.clone()], 0.0), 0.0);
+        assert!((collapse_index(&[base, scaled], 0.0) - 0.99).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,291 @@
+//! The A × T comparison of figures 3 and 4: RMS relative differences of φ(a, t) over one
+//! periodic cycle to the linear-poroelastic and quasi-static solutions, their panels and the
+//! fitted log–log slopes.
+
+use super::{loglog_slope, measurement, no_solution, rms_relative, series_only, shade, solve};
+use super::{Case, Outcome, PHI0};
+use crate::model::{Axis, Measurement, Panel, Quality, Series};
+use crate::FigureError;
+use poroelastic::analytic::{LinearPoroelastic, QuasiStatic};
+use poroelastic::PoroError;
+use rayon::prelude::*;
+
+/// One solved case of the comparison with the analytical solutions (figures 3 and 4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RmsPoint {
+    /// The case.
+    pub case: Case,
+    /// RMS relative difference of φ(a, t) to the linear-poroelastic solution ("lpe").
+    pub lpe: f64,
+    /// RMS relative difference of φ(a, t) to the quasi-static solution ("qs").
+    pub qs: f64,
+    /// Cycles integrated from rest to the periodic regime.
+    pub cycles: usize,
+}
+
+/// The A × T grid of figures 3 and 4 (φ0 = 0.75).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct RmsStudy {
+    /// Amplitudes, increasing.
+    pub amplitudes: Vec<f64>,
+    /// Periods T/π, increasing.
+    pub periods_pi: Vec<f64>,
+    /// The solved cases.
+    pub points: Vec<RmsPoint>,
+    /// One measurement per case without a solution.
+    pub missing: Vec<Measurement>,
+}
+
+impl RmsStudy {
+    /// The solved cases of amplitude `a`, in increasing T.
+    pub fn at_amplitude(&self, a: f64) -> Vec<RmsPoint> {
+        self.points
+            .iter()
+            .filter(|p| p.case.amplitude == a)
+            .copied()
+            .collect()
+    }
+
+    /// The measurement `max_cycles`: the most cycles any case needed to become periodic.
+    pub fn max_cycles(&self) -> Option<Measurement> {
+        let most = self.points.iter().max_by_key(|p| p.cycles)?;
+        Some(measurement(
+            "max_cycles",
+            most.cycles as f64,
+            format!(
+                "cycles from rest to the periodic regime of the slowest case, {}",
+                most.case.label()
+            ),
+        ))
+    }
+
+    /// The solved cases of period T/π = `period_pi`, in increasing A.
+    pub fn at_period(&self, period_pi: f64) -> Vec<RmsPoint> {
+        self.points
+            .iter()
+            .filter(|p| p.case.period_pi == period_pi)
+            .copied()
+            .collect()
+    }
+}
+
+/// The paper's A range 0.02–0.2 and T range 0.001π–10π (captions of figures 3 and 4), at
+/// 7 × 13 points (Full) or 3 × 7 (Quick).
+fn rms_grid(quality: Quality) -> (Vec<f64>, Vec<f64>) {
+    match quality {
+        Quality::Full => (
+            vec![0.02, 0.03, 0.05, 0.07, 0.1, 0.14, 0.2],
+            vec![
+                0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0,
+            ],
+        ),
+        Quality::Quick => (
+            vec![0.02, 0.05, 0.1],
+            vec![0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0],
+        ),
+    }
+}
+
+/// Runs the grid of figures 3 and 4 in parallel and measures, on the last cycle's samples
+/// (the last repeats the first and is left out), the RMS relative difference of φ(a, t) to
+/// the periodic linear-poroelastic porosity at x = 0 and to the quasi-static porosity
+/// (φ0 − a)/(1 − a).
+pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStudy, FigureError> {
+    let (amplitudes, periods_pi) = rms_grid(quality);
+    let cases: Vec<Case> = amplitudes
+        .iter()
+        .flat_map(|&a| periods_pi.iter().map(move |&t| Case::new(PHI0, a, t)))
+        .collect();
+    let outcomes: Vec<Result<(Case, Outcome), FigureError>> = cases
+        .par_iter()
+        .map(|&case| Ok((case, solve(figure, case, series_only())?)))
+        .collect();
+    let mut points = Vec::new();
+    let mut missing = Vec::new();
+    for outcome in outcomes {
+        let (case, outcome) = outcome?;
+        match outcome {
+            Outcome::Solved(result) => {
+                let params = case.parameters(figure)?;
+                let lpe = LinearPoroelastic::new(params);
+                let qs = QuasiStatic::from_parameters(params);
+                let cycle = &result.samples[..result.samples.len() - 1];
+                let fail = |source| FigureError::Run {
+                    figure,
+                    case: case.label(),
+                    source,
+                };
+                let phi: Vec<f64> = cycle.iter().map(|s| s.piston.phi).collect();
+                let phi_lpe = cycle
+                    .iter()
+                    .map(|s| lpe.periodic_porosity(0.0, s.t))
+                    .collect::<Result<Vec<f64>, PoroError>>()
+                    .map_err(fail)?;
+                let phi_qs = cycle
+                    .iter()
+                    .map(|s| qs.uniform_porosity(s.t))
+                    .collect::<Result<Vec<f64>, PoroError>>()
+                    .map_err(fail)?;
+                points.push(RmsPoint {
+                    case,
+                    lpe: rms_relative(&phi, &phi_lpe),
+                    qs: rms_relative(&phi, &phi_qs),
+                    cycles: result.cycles,
+                });
+            }
+            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e)),
+        }
+    }
+    Ok(RmsStudy {
+        amplitudes,
+        periods_pi,
+        points,
+        missing,
+    })
+}
+
+/// The two panels of figures 3 and 4: `value` of each case against T, one curve per A (left),
+/// and against A, one curve per T (right), both log–log, dark to light.
+pub(crate) fn rms_panels(
+    study: &RmsStudy,
+    value: fn(&RmsPoint) -> f64,
+    y_label: &str,
+) -> (Panel, Panel) {
+    let n_a = study.amplitudes.len();
+    let by_period = study
+        .amplitudes
+        .iter()
+        .enumerate()
+        .map(|(i, &a)| {
+            let points = study
+                .at_amplitude(a)
+                .iter()
+                .map(|p| (p.case.period(), value(p)))
+                .collect();
+            Series::line(points, shade(i, n_a))
+                .with_markers()
+                .labelled(format!("A = {a}"))
+        })
+        .collect();
+    let n_t = study.periods_pi.len();
+    let by_amplitude = study
+        .periods_pi
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| {
+            let points = study
+                .at_period(t)
+                .iter()
+                .map(|p| (p.case.amplitude, value(p)))
+                .collect();
+            Series::line(points, shade(i, n_t))
+                .with_markers()
+                .labelled(format!("T = {t}π"))
+        })
+        .collect();
+    (
+        Panel {
+            title: "(a) against T".into(),
+            x: Axis::log("T"),
+            y: Axis::log(y_label),
+            series: by_period,
+        },
+        Panel {
+            title: "(b) against A".into(),
+            x: Axis::log("A"),
+            y: Axis::log(y_label),
+            series: by_amplitude,
+        },
+    )
+}
+
+/// Slopes of log `value` against log A at each period, as measurements: over all solved
+/// amplitudes (`slope_A_T=…pi`, at least three) and between the two smallest
+/// (`slope_A_small_T=…pi`, the small-A limit, where the next order of the strain expansion is
+/// smallest), and the means of each over the periods (`slope_A_mean`, `slope_A_small_mean`).
+pub(crate) fn amplitude_slopes(
+    study: &RmsStudy,
+    value: fn(&RmsPoint) -> f64,
+    what: &str,
+) -> Vec<Measurement> {
+    let mut out = Vec::new();
+    let (mut all, mut small) = (Vec::new(), Vec::new());
+    for &t in &study.periods_pi {
+        let points: Vec<(f64, f64)> = study
+            .at_period(t)
+            .iter()
+            .map(|p| (p.case.amplitude, value(p)))
+            .collect();
+        if points.len() >= 3 {
+            if let Some(slope) = loglog_slope(&points) {
+                all.push(slope);
+                out.push(measurement(
+                    format!("slope_A_T={t}pi"),
+                    slope,
+                    format!(
+                        "log–log slope of {what} against A at T = {t}π ({} amplitudes {}–{})",
+                        points.len(),
+                        points[0].0,
+                        points[points.len() - 1].0
+                    ),
+                ));
+            }
+        }
+        if points.len() >= 2 {
+            if let Some(slope) = loglog_slope(&points[..2]) {
+                small.push(slope);
+                out.push(measurement(
+                    format!("slope_A_small_T={t}pi"),
+                    slope,
+                    format!(
+                        "log–log slope of {what} against A at T = {t}π between A = {} and {}",
+                        points[0].0, points[1].0
+                    ),
+                ));
+            }
+        }
+    }
+    for (name, slopes, range) in [
+        ("slope_A_mean", &all, "all amplitudes"),
+        ("slope_A_small_mean", &small, "the two smallest amplitudes"),
+    ] {
+        if !slopes.is_empty() {
+            out.push(measurement(
+                name,
+                slopes.iter().sum::<f64>() / slopes.len() as f64,
+                format!(
+                    "mean over {} periods of the log–log slope of {what} against A ({range})",
+                    slopes.len()
+                ),
+            ));
+        }
+    }
+    out
+}
+
+/// Slope of log `value` against log T at amplitude `a` over T/π ∈ [lo, hi], as measurement
+/// `slope_T_{tag}_A=…` (none with fewer than two solved periods there).
+pub(crate) fn period_slope(
+    study: &RmsStudy,
+    value: fn(&RmsPoint) -> f64,
+    what: &str,
+    a: f64,
+    (lo, hi): (f64, f64),
+    tag: &str,
+) -> Option<Measurement> {
+    let points: Vec<(f64, f64)> = study
+        .at_amplitude(a)
+        .iter()
+        .filter(|p| p.case.period_pi >= lo && p.case.period_pi <= hi)
+        .map(|p| (p.case.period(), value(p)))
+        .collect();
+    let slope = loglog_slope(&points)?;
+    Some(measurement(
+        format!("slope_T_{tag}_A={a}"),
+        slope,
+        format!(
+            "log–log slope of {what} against T at A = {a} over T = {lo}π–{hi}π ({} periods)",
+            points.len()
+        ),
+    ))
+}

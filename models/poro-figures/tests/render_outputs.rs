@@ -1,0 +1,136 @@
+//! The renderer on a small synthetic figure: a log axis, a dashed labelled series, markers,
+//! a table and measurements. Checks every file is written, the PNG has the canvas size the
+//! layout defines, the SVG carries the text, and the CSV has one row per point.
+
+use poro_figures::model::{Accent, Axis, Colour, LineStyle, Measurement, Panel, Series, Table};
+use poro_figures::render::layout::{
+    PANEL_HEIGHT, PANEL_WIDTH, ROW_HEIGHT, TABLE_MARGIN, TITLE_HEIGHT,
+};
+use poro_figures::{write_figure, Figure};
+
+fn synthetic() -> Figure {
+    let decay: Vec<(f64, f64)> = (0..=20)
+        .map(|k| {
+            let x = k as f64 / 20.0;
+            (x, (-5.0 * x).exp())
+        })
+        .collect();
+    let line: Vec<(f64, f64)> = (0..=10).map(|k| (k as f64, 2.0 * k as f64)).collect();
+    Figure {
+        name: "synthetic",
+        title: "Synthetic test figure".into(),
+        columns: 2,
+        panels: vec![
+            Panel {
+                title: "(a) decay on a log axis".into(),
+                x: Axis::linear("X"),
+                y: Axis::log("Δφ/Δφ^M"),
+                series: vec![
+                    Series::line(decay.clone(), Colour::Shade(0.0)).labelled("loading"),
+                    Series::line(
+                        decay.iter().map(|&(x, y)| (x, 2.0 * y)).collect(),
+                        Colour::Shade(1.0),
+                    )
+                    .styled(LineStyle::Dashed)
+                    .labelled("unloading"),
+                ],
+            },
+            Panel {
+                title: "(b) markers".into(),
+                x: Axis::linear("t/T").with_range(0.0, 5.0),
+                y: Axis::linear("σ'"),
+                series: vec![Series::line(line, Colour::Accent(Accent::Red))
+                    .styled(LineStyle::None)
+                    .with_markers()
+                    .labelled("points")],
+            },
+            Panel {
+                title: "(c)".into(),
+                x: Axis::log("T"),
+                y: Axis::linear("q"),
+                series: vec![Series::line(vec![(0.01, 1.0), (1.0, 2.0)], Colour::Black)
+                    .styled(LineStyle::Dotted)],
+            },
+        ],
+        table: Some(Table {
+            header: vec!["material".into(), "T_pe (s)".into()],
+            rows: vec![vec!["brain, tissue".into(), "12".into()]],
+        }),
+        measurements: vec![Measurement {
+            name: "lead".into(),
+            value: 0.15,
+            description: "phase lead, fraction of T".into(),
+        }],
+    }
+}
+
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    assert_eq!(&bytes[12..16], b"IHDR");
+    let be = |i: usize| u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+#[test]
+fn synthetic_figure_writes_png_svg_and_csvs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figs");
+    let fig = synthetic();
+    let files = write_figure(&fig, &out).unwrap();
+    let names: Vec<String> = files
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "synthetic.png",
+            "synthetic.svg",
+            "synthetic.csv",
+            "synthetic-table.csv",
+            "synthetic-measurements.csv"
+        ]
+    );
+    // Two columns, two rows of panels, the title band, and the table: header + 1 row.
+    let (w, h) = png_size(&std::fs::read(out.join("synthetic.png")).unwrap());
+    assert_eq!(w, 2 * PANEL_WIDTH);
+    assert_eq!(
+        h,
+        TITLE_HEIGHT + 2 * PANEL_HEIGHT + 2 * ROW_HEIGHT + 2 * TABLE_MARGIN
+    );
+
+    let svg = std::fs::read_to_string(out.join("synthetic.svg")).unwrap();
+    for text in [
+        "Synthetic test figure",
+        "(a) decay on a log axis",
+        "Δφ/Δφ^M",
+        "unloading",
+        "brain, tissue",
+        "T_pe (s)",
+    ] {
+        assert!(svg.contains(text), "SVG lacks {text}");
+    }
+    // The dashed series is drawn as several separate dash paths.
+    assert!(svg.matches("<polyline").count() > 30);
+
+    let csv = std::fs::read_to_string(out.join("synthetic.csv")).unwrap();
+    let points: usize = fig
+        .panels
+        .iter()
+        .flat_map(|p| &p.series)
+        .map(|s| s.points.len())
+        .sum();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("panel,series,label,x,y"));
+    assert_eq!(lines.count(), points);
+    assert!(csv.contains("\n0,1,unloading,0.05,"));
+    let table = std::fs::read_to_string(out.join("synthetic-table.csv")).unwrap();
+    assert_eq!(table, "material,T_pe (s)\n\"brain, tissue\",12\n");
+    let m = std::fs::read_to_string(out.join("synthetic-measurements.csv")).unwrap();
+    assert_eq!(
+        m,
+        "name,value,description\nlead,0.15,\"phase lead, fraction of T\"\n"
+    );
+    // No temporaries are left behind.
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 5);
+}
