@@ -5,7 +5,7 @@
 //! The name is checked before anything runs (unknown: exit 2, nothing written), and so is the
 //! font the drawings need (missing: exit 1, nothing written). `all` makes the figures in the
 //! paper's order, one after another (each figure runs its own cases in parallel); a figure that
-//! fails (or is not built yet) is reported and skipped, the others are still made, and the
+//! fails is reported and skipped, the others are still made, and the
 //! command exits non-zero at the end: 1 if any failure was an I/O or drawing error, else 3.
 
 use crate::CliError;

@@ -23,9 +23,6 @@ pub enum FigureError {
         /// The model's error.
         source: poroelastic::PoroError,
     },
-    /// The figure is not available yet.
-    #[error("figure `{0}` is not built yet")]
-    NotBuilt(&'static str),
     /// Writing an output failed.
     #[error("cannot write {path}: {source}")]
     Io {
