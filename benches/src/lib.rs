@@ -4,6 +4,8 @@
 //! returns the scaled error at the end time together with the statistics; the criterion
 //! benches and the work-precision listing (`src/bin/work_precision.rs`) both use it, with the
 //! same [`methods`] and the same [`AtolRule`]s, so they measure exactly the same computation.
+//! [`poro_wp`] is the work-precision harness of the poroelastic model and [`wp_csv`] its CSV
+//! schema, shared with the peer solvers' points.
 //!
 //! Absolute tolerances (the choices of the integrator tests in `crates/mol-time`, after
 //! Hairer & Wanner, *Solving ODEs II*, §IV.10):
@@ -123,3 +125,6 @@ pub fn run_reference<P: ReferenceProblem>(
         stats: sol.stats,
     })
 }
+
+pub mod poro_wp;
+pub mod wp_csv;
