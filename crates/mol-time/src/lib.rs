@@ -25,6 +25,7 @@ pub mod newton;
 pub mod norm;
 mod options;
 pub mod output;
+pub mod periodic;
 pub mod radau;
 pub mod sdirk;
 mod stats;
