@@ -1,13 +1,107 @@
-//! `poro sweep` (being built).
+//! `poro sweep SWEEP.toml --out DIR [--shard K/N] [--jobs J]` and
+//! `poro sweep --merge DIR [DIR...] --out DIR`: parameter studies over a grid of scenarios
+//! (`docs/sweep.md`).
+//!
+//! The run of a sweep, in order:
+//! 1. read the sweep file ([`spec`]), build and validate every case ([`cases`]), read the
+//!    journal of an earlier, interrupted run and the manifest of earlier results ([`journal`],
+//!    [`manifest`]): any bad input exits 2 before anything is written;
+//! 2. run the cases of this shard ([`shard`]) not yet in the journal, in parallel, appending
+//!    each finished row to the journal ([`runner`]);
+//! 3. write the CSV (rows sorted by case id, [`csv`]) and its manifest, each atomically.
+
+mod cases;
+mod csv;
+mod journal;
+mod manifest;
+mod merge;
+mod runner;
+mod shard;
+mod spec;
 
 use crate::CliError;
 use clap::Args;
+use journal::{Header, Journal};
+use manifest::Manifest;
+use shard::{csv_name, journal_name, manifest_name, Shard};
+use std::path::{Path, PathBuf};
 
 /// `poro sweep` options.
 #[derive(Debug, Args)]
-pub struct SweepArgs {}
+pub struct SweepArgs {
+    /// Sweep file (TOML): a `[base]` scenario and a `[grid]` of lists (docs/sweep.md).
+    #[arg(required_unless_present = "merge")]
+    pub sweep: Option<PathBuf>,
+    /// Output directory: sweep.csv (or sweep-shard-K-of-N.csv), its manifest and the journal.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Run only shard K of N: the cases whose id mod N = K − 1 (1 ≤ K ≤ N).
+    #[arg(long, value_name = "K/N", conflicts_with = "merge")]
+    pub shard: Option<Shard>,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "J", value_parser = clap::value_parser!(u32).range(1..), conflicts_with = "merge")]
+    pub jobs: Option<u32>,
+    /// Join the sweep-shard-K-of-N.csv files in these directories into OUT/sweep.csv.
+    #[arg(long, value_name = "DIR", num_args = 1.., conflicts_with = "sweep")]
+    pub merge: Option<Vec<PathBuf>>,
+}
 
 /// Runs `poro sweep`.
-pub fn execute(_args: &SweepArgs) -> Result<(), CliError> {
-    Err(CliError::Input("poro sweep is not built yet".into()))
+pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
+    match (&args.merge, &args.sweep) {
+        (Some(dirs), _) => merge::execute(dirs, &args.out),
+        (None, Some(path)) => run_sweep(path, args),
+        (None, None) => Err(CliError::Input(
+            "poro sweep needs a sweep file or --merge".into(),
+        )),
+    }
+}
+
+fn run_sweep(path: &Path, args: &SweepArgs) -> Result<(), CliError> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::Input(format!("cannot read sweep file {name}: {e}")))?;
+    let spec = spec::parse(&name, &text)?;
+    let all = cases::enumerate(&name, &spec)?;
+    let hash = cases::sweep_hash(&all);
+    let shard = args.shard;
+    let belongs = |id: usize| shard.is_none_or(|s| s.contains(id));
+    let mine: Vec<&cases::Case> = all.iter().filter(|c| belongs(c.id)).collect();
+    let header = Header::new(&hash, all.len(), shard);
+    let journal_path = args.out.join(journal_name(shard));
+    let loaded = journal::load(&journal_path, &header, &belongs)?;
+    let manifest_path = args.out.join(manifest_name(shard));
+    Manifest::check_replaceable(&manifest_path, &hash)?;
+
+    // Everything is checked: from here on, files are written.
+    std::fs::create_dir_all(&args.out)?;
+    let journal = Journal::open(&journal_path, &header, loaded.as_ref())?;
+    let mut rows = loaded.map(|l| l.rows).unwrap_or_default();
+    let resumed = rows.len();
+    let pending: Vec<&cases::Case> = mine
+        .iter()
+        .copied()
+        .filter(|c| !rows.contains_key(&c.id))
+        .collect();
+    let jobs = args.jobs.map(|j| j as usize);
+    rows.extend(runner::run_pending(
+        &pending,
+        jobs,
+        &journal,
+        resumed,
+        mine.len(),
+    )?);
+    let csv_path = args.out.join(csv_name(shard));
+    mol_io::write_atomic(&csv_path, csv::document(rows.values()).as_bytes())?;
+    Manifest::new(&hash, all.len(), shard, rows.len()).write(&manifest_path)?;
+    let errors = rows.values().filter(|r| csv::is_error(r)).count();
+    println!(
+        "poro sweep: {} cases{} ({resumed} from the journal, {} run now, {errors} numerical \
+         failures); wrote {}",
+        mine.len(),
+        shard.map_or(String::new(), |s| format!(" in shard {s} of {}", all.len())),
+        pending.len(),
+        csv_path.display()
+    );
+    Ok(())
 }

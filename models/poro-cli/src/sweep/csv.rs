@@ -1,0 +1,241 @@
+//! The rows of `sweep.csv` (columns are a contract, `docs/sweep.md`): the case id, every
+//! scenario parameter, then the outcome of the run.
+//!
+//! Numbers are written with the shortest decimal that reads back to the same `f64` (Rust's
+//! `Display`/`LowerExp`, both round-trip exact), so a row written twice from the same result is
+//! the same text. Text fields are quoted only when they contain a comma or a quote
+//! (RFC 4180); line breaks in messages become spaces, so one row is one line.
+
+use crate::scenario::Scenario;
+use poroelastic::simulation::RunResult;
+
+/// The parameter columns, in order, after `case`.
+pub const PARAMETER_COLUMNS: [&str; 16] = [
+    "phi0",
+    "amplitude",
+    "period",
+    "elasticity",
+    "permeability",
+    "formulation",
+    "discretisation",
+    "n",
+    "integrator",
+    "rtol",
+    "atol",
+    "requested_cycles",
+    "samples",
+    "periodic_tol",
+    "max_cycles",
+    "periodic",
+];
+
+/// The outcome columns, in order, after the parameters.
+pub const OUTCOME_COLUMNS: [&str; 20] = [
+    "status",
+    "cycles",
+    "converged",
+    "periodic_rms",
+    "dphi_piston_min",
+    "dphi_piston_max",
+    "qf_piston_min",
+    "qf_piston_max",
+    "sigma_piston_min",
+    "sigma_piston_max",
+    "mass_error",
+    "work_per_cycle",
+    "dissipation_per_cycle",
+    "steps",
+    "rejected_steps",
+    "rhs_evals",
+    "jacobian_evals",
+    "factorizations",
+    "wall_seconds",
+    "error",
+];
+
+/// Number of columns of a row.
+pub const COLUMNS: usize = 1 + PARAMETER_COLUMNS.len() + OUTCOME_COLUMNS.len();
+
+/// The header line of `sweep.csv` (without the line break).
+pub fn header() -> String {
+    std::iter::once("case")
+        .chain(PARAMETER_COLUMNS)
+        .chain(OUTCOME_COLUMNS)
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// `x` as the shortest decimal that reads back exactly: plain between 1e-5 and 1e16, with an
+/// exponent otherwise; `NaN`, `inf`, `-inf` when not finite.
+pub fn number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// A text field, quoted if needed.
+fn text(s: &str) -> String {
+    let s = s.replace(['\n', '\r'], " ");
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
+    }
+}
+
+/// The parameter fields of a scenario, in [`PARAMETER_COLUMNS`] order.
+pub fn parameter_fields(s: &Scenario) -> Vec<String> {
+    vec![
+        number(s.phi0),
+        number(s.amplitude),
+        number(s.period),
+        text(&s.elasticity),
+        text(&s.permeability),
+        text(&s.formulation),
+        text(&s.discretisation),
+        s.n.to_string(),
+        text(&s.integrator),
+        number(s.rtol),
+        number(s.atol),
+        s.cycles.to_string(),
+        s.samples.to_string(),
+        number(s.periodic_tol),
+        s.max_cycles.to_string(),
+        text(&s.periodic),
+    ]
+}
+
+/// The row of a finished case: `result` is the run or the message of its numerical failure.
+pub fn row(
+    id: usize,
+    scenario: &Scenario,
+    result: &Result<RunResult, String>,
+    wall_seconds: f64,
+) -> String {
+    let mut fields = vec![id.to_string()];
+    fields.extend(parameter_fields(scenario));
+    match result {
+        Ok(r) => {
+            let e = &r.extremes;
+            let s = &r.stats;
+            fields.push("ok".into());
+            fields.push(r.cycles.to_string());
+            fields.push(r.converged.to_string());
+            fields.extend(
+                [
+                    r.periodic_rms,
+                    e.dphi_piston.min,
+                    e.dphi_piston.max,
+                    e.qf_piston.min,
+                    e.qf_piston.max,
+                    e.sigma_piston.min,
+                    e.sigma_piston.max,
+                    r.mass_error,
+                    r.energy.work_per_cycle,
+                    r.energy.dissipation_per_cycle,
+                ]
+                .map(number),
+            );
+            fields.extend(
+                [
+                    s.accepted_steps,
+                    s.rejected_steps,
+                    s.total_rhs_evals(),
+                    s.jacobian_evals,
+                    s.lu_factorisations,
+                ]
+                .map(|k| k.to_string()),
+            );
+            fields.push(number(wall_seconds));
+            fields.push(String::new());
+        }
+        Err(message) => {
+            fields.push("error".into());
+            // No outcome of a failed run: empty from `cycles` to `factorizations`.
+            fields.extend(std::iter::repeat_n(
+                String::new(),
+                OUTCOME_COLUMNS.len() - 3,
+            ));
+            fields.push(number(wall_seconds));
+            fields.push(text(message));
+        }
+    }
+    fields.join(",")
+}
+
+/// Whether `row` records a numerical failure (its `status` is `error`).
+pub fn is_error(row: &str) -> bool {
+    split(row)
+        .is_some_and(|f| f.get(1 + PARAMETER_COLUMNS.len()).map(String::as_str) == Some("error"))
+}
+
+/// The fields of one CSV line (RFC 4180 quoting), or `None` if a quote is unbalanced.
+pub fn split(line: &str) -> Option<Vec<String>> {
+    let mut fields = Vec::new();
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => fields.push(std::mem::take(&mut field)),
+            _ => field.push(c),
+        }
+    }
+    fields.push(field);
+    (!quoted).then_some(fields)
+}
+
+/// `sweep.csv`: the header and the rows in the order given.
+pub fn document<'a>(rows: impl IntoIterator<Item = &'a String>) -> String {
+    let mut out = header();
+    out.push('\n');
+    for row in rows {
+        out.push_str(row);
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_back_exactly() {
+        for x in [
+            0.1,
+            1e-10,
+            0.3 * std::f64::consts::PI,
+            1.0 / 3.0,
+            2.5e20,
+            -7e-300,
+        ] {
+            assert_eq!(number(x).parse::<f64>().unwrap(), x, "{x}");
+        }
+        assert_eq!(number(1e-10), "1e-10");
+        assert_eq!(number(0.25), "0.25");
+        assert_eq!(number(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn an_error_row_has_every_column_and_its_message_survives_quoting() {
+        let message = "step size 1e-19 below the floor, at t = 1\n\"refused\"".to_string();
+        let line = row(7, &Scenario::default(), &Err(message), 0.5);
+        let fields = split(&line).unwrap();
+        assert_eq!(fields.len(), COLUMNS);
+        assert_eq!(fields[0], "7");
+        assert_eq!(
+            fields[COLUMNS - 1],
+            "step size 1e-19 below the floor, at t = 1 \"refused\""
+        );
+        assert_eq!(split(&header()).unwrap().len(), COLUMNS);
+        assert_eq!(split("a,\"b"), None);
+    }
+}

@@ -1,0 +1,77 @@
+//! Running the pending cases of a sweep in parallel (rayon), each finished case journalled
+//! before it counts as done, with a progress bar on a terminal (indicatif).
+//!
+//! A case runs the model exactly as `poro run` does ([`crate::run::settings`] and
+//! [`poroelastic::simulation::run`]) but records piston values only (no profiles, no probes).
+//! A numerical failure of the model is the outcome of that case (an `error` row with the
+//! message), not a failure of the sweep.
+
+use super::cases::Case;
+use super::csv::row;
+use super::journal::Journal;
+use crate::CliError;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use poroelastic::simulation::{run, Outputs, RunResult};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::time::Instant;
+
+/// Runs one case; returns the result or the message of its failure.
+fn simulate(case: &Case) -> Result<RunResult, String> {
+    let (mut settings, constitutive) =
+        crate::run::settings(&case.scenario).map_err(|e| e.to_string())?;
+    settings.outputs = Outputs {
+        profiles: false,
+        profile_points: 0,
+        probes: Vec::new(),
+    };
+    let loading = settings.parameters.loading();
+    run(constitutive, loading, &settings).map_err(|e| e.to_string())
+}
+
+/// The CSV row of one case, run now.
+pub fn run_case(case: &Case) -> String {
+    let start = Instant::now();
+    let result = simulate(case);
+    row(
+        case.id,
+        &case.scenario,
+        &result,
+        start.elapsed().as_secs_f64(),
+    )
+}
+
+/// Runs `pending` on `jobs` threads (all cores if `None`), appending each row to `journal` as
+/// soon as its case is done; returns their rows by id. `done` cases of `total` were finished
+/// before.
+pub fn run_pending(
+    pending: &[&Case],
+    jobs: Option<usize>,
+    journal: &Journal,
+    done: usize,
+    total: usize,
+) -> Result<BTreeMap<usize, String>, CliError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::Io(std::io::Error::other(e)))?;
+    let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_position(done as u64);
+    let rows: Result<Vec<(usize, String)>, std::io::Error> = pool.install(|| {
+        pending
+            .par_iter()
+            .map(|case| {
+                let line = run_case(case);
+                journal.append(case.id, &line)?;
+                bar.inc(1);
+                Ok((case.id, line))
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    Ok(rows?.into_iter().collect())
+}
