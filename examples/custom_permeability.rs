@@ -103,6 +103,7 @@ fn main() -> Result<(), PoroError> {
         samples: 101,
         outputs: Outputs::default(),
         periodic: Default::default(),
+        max_seconds: None,
     };
     let result = run(laws, parameters.loading(), &settings)?;
     let e = result.energy;

@@ -32,6 +32,7 @@ fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> Run
             ..Outputs::default()
         },
         periodic: Default::default(),
+        max_seconds: None,
     };
     run(laws, parameters.loading(), &settings).unwrap()
 }

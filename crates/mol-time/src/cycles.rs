@@ -12,9 +12,72 @@
 //! MacMinn, appendix C) is compared with a tolerance. Only two cycles of samples are kept, so
 //! memory does not grow with the number of cycles. A user-supplied measure can replace the
 //! plain relative difference (e.g. to compare derived fields instead of the raw state).
+//!
+//! **Noise floor.** An adaptive integrator's step sequence differs from cycle to cycle, so
+//! `δ_c` does not fall below the level of the local error the tolerances allow (measured: SDIRK
+//! at rtol 1e-8 stalls at `δ ≈ 3e-8` at `T = 100π`, where the transient is gone after one
+//! cycle). A transient decays geometrically, `δ_c ≈ δ_{c−1} e^{−λT}`, so `δ` never fails to fall
+//! over [`NOISE_WINDOW`] cycles while a transient remains; noise does. The run therefore also
+//! stops when the last [`NOISE_WINDOW`] + 1 differences all lie below
+//! [`NOISE_FACTOR`] × tolerance and the last is not below the one [`NOISE_WINDOW`] cycles
+//! earlier: `converged` and `noise_floor` are then both set, so callers can report that the
+//! periodic state is known only to the integrator's cycle-to-cycle noise.
+//!
+//! **Wall-clock budget.** [`run_cycles_within`] also takes an optional [`WallClock`] budget,
+//! checked before every output phase (and so at least `phases.len()` times a cycle); when it
+//! has run out the run ends with [`SolverError::WallClock`], naming the time reached. The
+//! steppers are not interrupted within a phase interval: their own step budget
+//! (`Options::max_steps`) bounds that.
 
 use crate::{SolverError, Stepper};
 use mol_core::OdeSystem;
+use std::time::Instant;
+
+/// Cycles over which a difference that stopped falling counts as the noise floor.
+pub const NOISE_WINDOW: usize = 5;
+/// Largest multiple of the periodic tolerance accepted as the noise floor.
+pub const NOISE_FACTOR: f64 = 10.0;
+
+/// A wall-clock budget: `seconds` from `start`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WallClock {
+    /// When the budget started.
+    pub start: Instant,
+    /// Seconds allowed.
+    pub seconds: f64,
+}
+
+impl WallClock {
+    /// A budget of `seconds` starting now.
+    pub fn from_now(seconds: f64) -> Self {
+        Self {
+            start: Instant::now(),
+            seconds,
+        }
+    }
+
+    /// The error at time `t` if the budget has run out.
+    pub fn check(&self, t: f64) -> Result<(), SolverError> {
+        if self.start.elapsed().as_secs_f64() > self.seconds {
+            Err(SolverError::WallClock {
+                t,
+                seconds: self.seconds,
+            })
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// Whether `history` (cycle-to-cycle differences, oldest first) ends at a noise floor below
+/// `NOISE_FACTOR · tolerance` (module documentation).
+pub fn at_noise_floor(history: &[f64], tolerance: f64) -> bool {
+    if history.len() <= NOISE_WINDOW {
+        return false;
+    }
+    let recent = &history[history.len() - NOISE_WINDOW - 1..];
+    recent.iter().all(|&d| d < NOISE_FACTOR * tolerance) && recent[NOISE_WINDOW] >= recent[0]
+}
 
 /// When to stop integrating cycles.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,6 +99,9 @@ pub struct CycleReport {
     pub history: Vec<f64>,
     /// Whether the periodic criterion was met (always `false` for [`CycleStop::Fixed`]).
     pub converged: bool,
+    /// Whether it was met at the integrator's noise floor rather than below the tolerance
+    /// (see the module documentation); implies `converged`.
+    pub noise_floor: bool,
     /// Times of the samples of the last cycle.
     pub times: Vec<f64>,
     /// States at those times.
@@ -71,6 +137,24 @@ pub fn run_cycles<St, S, M>(
     phases: &[f64],
     stop: CycleStop,
     measure: M,
+) -> Result<CycleReport, SolverError>
+where
+    St: Stepper,
+    S: OdeSystem + ?Sized,
+    M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
+{
+    run_cycles_within(stepper, sys, period, phases, stop, measure, None)
+}
+
+/// [`run_cycles`] with an optional wall-clock budget, checked before every output phase.
+pub fn run_cycles_within<St, S, M>(
+    stepper: &mut St,
+    sys: &S,
+    period: f64,
+    phases: &[f64],
+    stop: CycleStop,
+    measure: M,
+    budget: Option<WallClock>,
 ) -> Result<CycleReport, SolverError>
 where
     St: Stepper,
@@ -126,6 +210,7 @@ where
     let mut times = vec![0.0; phases.len()];
     let mut history = Vec::new();
     let mut converged = false;
+    let mut noise_floor = false;
     let mut cycles = 0;
     while cycles < max_cycles {
         let start = t0 + cycles as f64 * period;
@@ -139,6 +224,9 @@ where
                 start + phase * period
             };
             times[k] = t;
+            if let Some(b) = &budget {
+                b.check(stepper.t())?;
+            }
             while stepper.t() < t {
                 stepper.step(sys, end)?;
             }
@@ -160,6 +248,11 @@ where
                     converged = true;
                     break;
                 }
+                if at_noise_floor(&history, tol) {
+                    converged = true;
+                    noise_floor = true;
+                    break;
+                }
             }
         }
         std::mem::swap(&mut previous, &mut current);
@@ -174,7 +267,54 @@ where
         periodic_rms: history.last().copied().unwrap_or(f64::NAN),
         history,
         converged,
+        noise_floor,
         times,
         states,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_decaying_transient_is_never_a_noise_floor() {
+        // δ_c = e^{−λTc}: the slowest decay of the stability map, T = 1e-4π (per-cycle factor
+        // e^{−π²T} = 0.9969), falls by 1.5 % over the window, still a decrease.
+        let slow: Vec<f64> = (0..2000)
+            .map(|c| 1e-7 * (-std::f64::consts::PI.powi(3) * 1e-4 * c as f64).exp())
+            .collect();
+        for end in NOISE_WINDOW + 1..=slow.len() {
+            assert!(!at_noise_floor(&slow[..end], 1e-8), "cycle {end}");
+        }
+    }
+
+    #[test]
+    fn a_stalled_difference_below_ten_tolerances_is_a_noise_floor() {
+        // SDIRK at T = 100π (stability map quick case 20): δ ≈ 3e-8, fluctuating, tol 1e-8.
+        let noise = [3.1e-8, 2.9e-8, 3.0e-8, 3.2e-8, 2.8e-8, 3.1e-8];
+        assert!(at_noise_floor(&noise, 1e-8));
+        // Too few cycles to tell, or above 10 × tolerance: not accepted.
+        assert!(!at_noise_floor(&noise[1..], 1e-8));
+        assert!(!at_noise_floor(&noise, 2e-9));
+        // Still falling over the window (last below first): not a floor.
+        let falling = [3.1e-8, 3.3e-8, 3.0e-8, 3.2e-8, 2.8e-8, 3.0e-8];
+        assert!(!at_noise_floor(&falling, 1e-8));
+    }
+
+    #[test]
+    fn an_exhausted_wall_clock_names_the_time() {
+        let b = WallClock {
+            start: Instant::now() - std::time::Duration::from_millis(10),
+            seconds: 1e-3,
+        };
+        assert_eq!(
+            b.check(2.5),
+            Err(SolverError::WallClock {
+                t: 2.5,
+                seconds: 1e-3
+            })
+        );
+        assert_eq!(WallClock::from_now(3600.0).check(0.0), Ok(()));
+    }
 }

@@ -56,6 +56,13 @@ pub enum SolverError {
     /// The iteration matrix could not be factorised even after shrinking the step.
     #[error("linear algebra failure at t = {t}: {source}")]
     Linalg { t: f64, source: LinalgError },
+    /// The right-hand side refused a state of an accepted trajectory when it was evaluated
+    /// again (to linearise a cycle for shooting).
+    #[error("the right-hand side refused the state of the computed cycle at t = {t}: {refusal}")]
+    TrajectoryRefused { t: f64, refusal: StateRefused },
+    /// The wall-clock budget of a cycle-by-cycle run ran out (checked between output phases).
+    #[error("wall-clock budget of {seconds} s exhausted at t = {t}")]
+    WallClock { t: f64, seconds: f64 },
     /// The problem's structure or mass matrix is inconsistent.
     #[error(transparent)]
     Structure(#[from] StructureError),

@@ -78,6 +78,10 @@ pub struct ScenarioArgs {
     /// Lagrangian coordinates X for time series in probes.csv, comma-separated (e.g. 0.25,0.5).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub probes: Option<Vec<f64>>,
+    /// Periodic regime: transient, shooting, auto (default: shooting when the transient is
+    /// estimated to exceed 10 cycles).
+    #[arg(long)]
+    pub periodic: Option<String>,
 }
 
 impl ScenarioArgs {
@@ -100,6 +104,7 @@ impl ScenarioArgs {
             periodic_tol: None,
             max_cycles: None,
             probes: self.probes.clone(),
+            periodic: self.periodic.clone(),
         }
     }
 }
@@ -115,6 +120,24 @@ pub struct RunArgs {
     /// Output directory.
     #[arg(long, default_value = "poro-out")]
     pub out: PathBuf,
+    /// Pick the cheapest measured configuration (discretisation, n, integrator, rtol, atol)
+    /// whose RMS relative error of φ(a, t) is at most E; explicit options override it.
+    #[arg(long, value_name = "E")]
+    pub target_error: Option<f64>,
+    /// Wall-clock budget of the run in seconds: past it the run stops with a numerical
+    /// failure (exit 3) naming the time reached (checked between output samples).
+    #[arg(long, value_name = "S")]
+    pub max_seconds: Option<f64>,
+}
+
+/// Validates `--max-seconds` (positive and finite).
+pub fn max_seconds(value: Option<f64>) -> Result<Option<f64>, crate::CliError> {
+    match value {
+        Some(s) if !(s > 0.0 && s.is_finite()) => Err(crate::CliError::Input(format!(
+            "parameter `max-seconds` = {s} is out of range: allowed (0, inf)"
+        ))),
+        other => Ok(other),
+    }
 }
 
 /// `poro analytic {lpe,et,vf,qs} [options] --out DIR`.

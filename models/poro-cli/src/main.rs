@@ -12,6 +12,7 @@ mod run;
 mod scenario;
 mod stress;
 mod sweep;
+mod target_error;
 mod units;
 
 use args::{Cli, Command, RunArgs, ScenarioArgs};
@@ -60,6 +61,8 @@ fn main() -> ExitCode {
             scenario: None,
             options: ScenarioArgs::default(),
             out: PathBuf::from("poro-out"),
+            target_error: None,
+            max_seconds: None,
         }),
         Some(Command::Run(args)) => run::execute(&args),
         Some(Command::Analytic(args)) => analytic::execute(&args),

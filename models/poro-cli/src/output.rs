@@ -1,7 +1,7 @@
 //! The files a run writes (names and columns are documented in `docs/cli.md` and are a contract):
 //!
-//! * `summary.json`: parameters as run, cycles, periodic_rms, stats, extremes, mass_error,
-//!   energy;
+//! * `summary.json`: parameters as run, cycles, periodic_rms, periodic (method, Newton and
+//!   Krylov iterations, period integrations), stats, extremes, mass_error, energy;
 //! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
 //!   last cycle;
 //! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
@@ -50,7 +50,14 @@ pub fn summary_json(scenario: &Scenario, result: &RunResult) -> serde_json::Valu
         "parameters": scenario,
         "cycles": result.cycles,
         "converged": result.converged,
+        "noise_floor": result.noise_floor,
         "periodic_rms": finite_or_null(result.periodic_rms),
+        "periodic": {
+            "method": result.periodic.method.name(),
+            "newton_iterations": result.periodic.newton_iterations,
+            "krylov_iterations": result.periodic.krylov_iterations,
+            "period_integrations": result.periodic.period_integrations,
+        },
         "stats": {
             "steps": s.accepted_steps,
             "rejected_steps": s.rejected_steps,

@@ -6,7 +6,9 @@ use crate::scenario::{Scenario, ScenarioFile};
 use crate::CliError;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::simulation::{
+    run, Formulation, Grid, Outputs, PeriodicMethod, RunSettings, PERIODIC_METHOD_NAMES,
+};
 use poroelastic::{Parameters, StandardConstitutive};
 
 /// Reads the scenario file (if any) and merges the command-line options over it.
@@ -50,7 +52,7 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
     })?;
     let grid = match scenario.discretisation.as_str() {
         "chebyshev" => Grid::Chebyshev(scenario.n),
-        _ => Grid::FiniteVolume(scenario.n),
+        _ => poroelastic::defaults::default_finite_volume_grid(scenario.n, scenario.period),
     };
     let method = Method::from_name(&scenario.integrator).map_err(|e| input(&e))?;
     let stop = if scenario.cycles == 0 {
@@ -74,7 +76,14 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
                 probes: scenario.probes.clone(),
                 ..Outputs::default()
             },
-            periodic: Default::default(),
+            periodic: PeriodicMethod::parse(&scenario.periodic).ok_or_else(|| {
+                CliError::Input(format!(
+                    "unknown periodic method `{}`: expected one of {}",
+                    scenario.periodic,
+                    PERIODIC_METHOD_NAMES.join(", ")
+                ))
+            })?,
+            max_seconds: None,
         },
         constitutive,
     ))
@@ -82,11 +91,21 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
 
 /// Runs `poro run`.
 pub fn execute(args: &RunArgs) -> Result<(), CliError> {
-    let scenario = resolve_scenario(args)?;
-    let (settings, constitutive) = settings(&scenario)?;
+    let mut scenario = resolve_scenario(args)?;
+    if let Some(target) = args.target_error {
+        scenario = crate::target_error::apply(target, &scenario, &args.options)?;
+    }
+    let (mut settings, constitutive) = settings(&scenario)?;
+    settings.max_seconds = crate::args::max_seconds(args.max_seconds)?;
     let loading = settings.parameters.loading();
-    let result =
-        run(constitutive, loading, &settings).map_err(|e| CliError::Numerical(e.to_string()))?;
+    let result = run(constitutive, loading, &settings).map_err(|e| {
+        let advice = poroelastic::defaults::failure_advice(&settings, &e);
+        CliError::Numerical(if advice.is_empty() {
+            e.to_string()
+        } else {
+            format!("{e}; {advice}")
+        })
+    })?;
     write_run(&args.out, &scenario, &result)?;
     let e = &result.extremes;
     println!(
@@ -101,7 +120,14 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         scenario.n,
         scenario.integrator
     );
-    let regime = if result.converged {
+    let regime = if result.noise_floor {
+        format!(
+            "periodic regime after {} cycles, at the integrator's noise floor (the \
+             cycle-to-cycle RMS stopped decreasing below {} × periodic_tol)",
+            result.cycles,
+            mol_time::cycles::NOISE_FACTOR
+        )
+    } else if result.converged {
         format!("periodic regime after {} cycles", result.cycles)
     } else if scenario.cycles == 0 {
         format!("NOT periodic after {} cycles (budget)", result.cycles)
@@ -111,6 +137,14 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     println!(
         "  {regime}; cycle-to-cycle RMS difference {:.2e}",
         result.periodic_rms
+    );
+    let p = &result.periodic;
+    println!(
+        "  periodic regime by {}: {} Newton, {} Krylov iterations, {} period integrations",
+        p.method.name(),
+        p.newton_iterations,
+        p.krylov_iterations,
+        p.period_integrations
     );
     println!(
         "  piston: Δφ in [{:.5}, {:.5}], σ' in [{:.5}, {:.5}], q_f in [{:.5}, {:.5}]",

@@ -16,9 +16,11 @@
 //! cycles = 0               # 0: until periodic (cycle-to-cycle RMS < periodic_tol); else exactly
 //! samples = 101            # rows of cycle.csv
 //! probes = [0.25, 0.5]     # X of the time series in probes.csv (optional)
+//! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
 //! ```
 
 use crate::period::parse_pi_number;
+use poroelastic::simulation::PERIODIC_METHOD_NAMES;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -52,6 +54,7 @@ pub struct ScenarioFile {
     pub periodic_tol: Option<f64>,
     pub max_cycles: Option<usize>,
     pub probes: Option<Vec<f64>>,
+    pub periodic: Option<String>,
 }
 
 /// Bad input: names the parameter, its value and the allowed range.
@@ -118,6 +121,10 @@ pub struct Scenario {
     pub max_cycles: usize,
     /// Lagrangian coordinates of the time series in `probes.csv` (none by default).
     pub probes: Vec<f64>,
+    /// How the periodic regime is reached: `transient`, `shooting` or `auto` (the default:
+    /// shooting when the transient is estimated to last more than 10 cycles, so the paper's
+    /// cases with T ≳ 0.2π run exactly as before and fast loading is ~20–200× cheaper).
+    pub periodic: String,
 }
 
 impl Default for Scenario {
@@ -140,6 +147,7 @@ impl Default for Scenario {
             periodic_tol: 1e-8,
             max_cycles: 10_000,
             probes: Vec::new(),
+            periodic: "auto".into(),
         }
     }
 }
@@ -192,6 +200,7 @@ impl ScenarioFile {
             periodic_tol: other.periodic_tol.or(self.periodic_tol),
             max_cycles: other.max_cycles.or(self.max_cycles),
             probes: other.probes.or(self.probes),
+            periodic: other.periodic.or(self.periodic),
         }
     }
 
@@ -290,7 +299,13 @@ impl ScenarioFile {
                 "[0, 1] (Lagrangian coordinates X)",
             ));
         }
+        let periodic = choose(
+            "periodic",
+            self.periodic.unwrap_or(d.periodic),
+            &PERIODIC_METHOD_NAMES,
+        )?;
         Ok(Scenario {
+            periodic,
             probes,
             phi0,
             amplitude,

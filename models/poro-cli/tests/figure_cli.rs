@@ -20,7 +20,10 @@ fn unknown_figure_is_bad_input_and_writes_nothing() {
     assert_eq!(output.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("unknown figure `fig-99`"), "{stderr}");
-    assert!(stderr.contains("table-tpe"), "the allowed names are listed: {stderr}");
+    assert!(
+        stderr.contains("table-tpe"),
+        "the allowed names are listed: {stderr}"
+    );
     assert!(!out.exists());
 }
 
@@ -43,7 +46,11 @@ fn table_figure_writes_every_output() {
     // Every tissue of the paper's Table 1 has its row.
     let table = std::fs::read_to_string(out.join("table-tpe-table.csv")).unwrap();
     for tissue in &poroelastic::dimensional::TABLE_1 {
-        assert!(table.contains(tissue.name), "{} missing:\n{table}", tissue.name);
+        assert!(
+            table.contains(tissue.name),
+            "{} missing:\n{table}",
+            tissue.name
+        );
     }
     // No temporaries of the atomic writer are left behind.
     for entry in std::fs::read_dir(&out).unwrap() {

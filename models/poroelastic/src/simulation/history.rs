@@ -169,6 +169,7 @@ mod tests {
                     samples: 11,
                     outputs: Default::default(),
                     periodic: Default::default(),
+                    max_seconds: None,
                 }
             ),
             Err(PoroError::NotPeriodic)

@@ -5,7 +5,10 @@
 //! the spatial layer (`mol_space::MethodOfLines`, conserved state `h φ` for the Eulerian form so
 //! that `∫ φ dx = φ0 − a` holds to round-off, and in the deviation from the exact total
 //! (`shifted`) so that it holds in time as well), integrated from the relaxed state by the chosen
-//! integrator cycle by cycle (`mol_time::cycles::run_cycles`). The state is sampled by dense
+//! integrator cycle by cycle (`mol_time::cycles::run_cycles`), or, with
+//! [`PeriodicMethod::Shooting`] (or `Auto` for a long transient), by Newton–Krylov shooting on
+//! the period map (`mol_time::periodic::shoot`, with the invariants of [`super::periodic`]),
+//! which stops on the same criterion. The state is sampled by dense
 //! output at `samples` equally spaced phases of each cycle (first and last at the cycle's
 //! ends); only two cycles of samples are kept. Periodicity is the RMS relative cycle-to-cycle
 //! difference of the porosity at the nodes, at equal phases (for the Eulerian state `hφ`, `h`
@@ -25,14 +28,17 @@
 use super::fields::PointFields;
 use super::formulation::Formulation;
 use super::model::{check_probes, Model, Sample};
-use super::periodic::PeriodicMethod;
+use super::periodic::{invariants, PeriodicMethod, PeriodicReport};
 use crate::analytic::Scales;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::defaults;
 use crate::loading::Loading;
 use crate::{Parameters, PoroError};
 use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, Side};
-use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
+use mol_time::cycles::{
+    rms_relative_difference, run_cycles_within, CycleReport, CycleStop, WallClock,
+};
+use mol_time::periodic::{shoot, ShootingSettings};
 use mol_time::{Method, Options, Stats, Stepper};
 use std::time::Instant;
 
@@ -103,6 +109,11 @@ pub struct RunSettings {
     pub outputs: Outputs,
     /// How the periodic regime is reached.
     pub periodic: PeriodicMethod,
+    /// Wall-clock budget of the run in seconds (`None`: none), checked between output phases
+    /// of the cycle-by-cycle integration (`mol_time::cycles::run_cycles_within`); when it runs
+    /// out the run fails with `SolverError::WallClock`. Shooting is bounded by its period
+    /// integrations instead.
+    pub max_seconds: Option<f64>,
 }
 
 impl RunSettings {
@@ -125,6 +136,7 @@ impl RunSettings {
             samples: defaults::DEFAULT_SAMPLES,
             outputs: Outputs::default(),
             periodic: PeriodicMethod::Transient,
+            max_seconds: None,
         }
     }
 }
@@ -202,6 +214,9 @@ pub struct RunResult {
     pub periodic_rms: f64,
     /// Whether the periodic criterion was met.
     pub converged: bool,
+    /// Whether it was met at the integrator's cycle-to-cycle noise floor (below 10× the
+    /// tolerance and no longer decreasing; `mol_time::cycles`) rather than below the tolerance.
+    pub noise_floor: bool,
     /// Cycle-to-cycle differences of every cycle from the second.
     pub history: Vec<f64>,
     /// Integrator statistics.
@@ -218,6 +233,8 @@ pub struct RunResult {
     pub mass_error: f64,
     /// Energy balance over the last cycle.
     pub energy: Energy,
+    /// How the periodic regime was reached and what it cost.
+    pub periodic: PeriodicReport,
 }
 
 const PROFILE_FRACTIONS: usize = 10;
@@ -243,13 +260,17 @@ where
             allowed: ">= 3 (the energy balance needs two distinct phases besides the repeated end)",
         });
     }
-    if settings.periodic != PeriodicMethod::Transient {
-        return Err(PoroError::InvalidSetting {
-            name: "periodic",
-            value: f64::NAN,
-            allowed: "transient (shooting is being built)",
-        });
-    }
+    let method = match settings.stop {
+        CycleStop::Periodic { tolerance, .. } => settings.periodic.resolve(period, tolerance),
+        CycleStop::Fixed(_) if settings.periodic == PeriodicMethod::Shooting => {
+            return Err(PoroError::InvalidSetting {
+                name: "periodic",
+                value: f64::NAN,
+                allowed: "transient or auto with a fixed number of cycles (shooting needs a periodic tolerance)",
+            });
+        }
+        CycleStop::Fixed(_) => PeriodicMethod::Transient,
+    };
     let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;
     let sys = model.system();
     let options = model.options(&settings.options);
@@ -268,23 +289,77 @@ where
     let phases = merge_phases(&sample_phases, &profile_phases);
     // Cycle-to-cycle differences of the porosity (spec: "RMS relative difference of φ"):
     // states at equal phase, mapped to φ-equivalent values by the model.
-    let report = run_cycles(
-        &mut stepper,
-        sys,
-        period,
-        &phases,
-        settings.stop,
-        |current: &[Vec<f64>], previous: &[Vec<f64>]| {
-            let porosity = |states: &[Vec<f64>]| -> Vec<Vec<f64>> {
-                states
-                    .iter()
-                    .zip(&phases)
-                    .map(|(z, p)| model.porosity_values(p * period, z))
-                    .collect()
+    let measure = |current: &[Vec<f64>], previous: &[Vec<f64>]| {
+        let porosity = |states: &[Vec<f64>]| -> Vec<Vec<f64>> {
+            states
+                .iter()
+                .zip(&phases)
+                .map(|(z, p)| model.porosity_values(p * period, z))
+                .collect()
+        };
+        rms_relative_difference(&porosity(current), &porosity(previous))
+    };
+    let (report, periodic) = match (method, settings.stop) {
+        (
+            PeriodicMethod::Shooting,
+            CycleStop::Periodic {
+                tolerance,
+                max_cycles,
+            },
+        ) => {
+            let shooting = ShootingSettings {
+                max_period_integrations: max_cycles.max(2),
+                invariants: invariants(sys),
+                ..ShootingSettings::with_tolerance(tolerance)
             };
-            rms_relative_difference(&porosity(current), &porosity(previous))
-        },
-    )?;
+            let r = shoot(
+                &mut stepper,
+                sys,
+                &options,
+                period,
+                &phases,
+                &shooting,
+                measure,
+            )?;
+            let periodic = PeriodicReport {
+                method,
+                newton_iterations: r.newton_iterations,
+                krylov_iterations: r.krylov_iterations,
+                period_integrations: r.period_integrations,
+            };
+            let report = CycleReport {
+                cycles: r.period_integrations,
+                periodic_rms: r.periodic_rms,
+                history: r.history,
+                converged: r.converged,
+                noise_floor: false,
+                times: r.times,
+                states: r.states,
+            };
+            (report, periodic)
+        }
+        _ => {
+            let budget = settings
+                .max_seconds
+                .map(|seconds| WallClock { start, seconds });
+            let report = run_cycles_within(
+                &mut stepper,
+                sys,
+                period,
+                &phases,
+                settings.stop,
+                measure,
+                budget,
+            )?;
+            let periodic = PeriodicReport {
+                method: PeriodicMethod::Transient,
+                newton_iterations: 0,
+                krylov_iterations: 0,
+                period_integrations: report.cycles,
+            };
+            (report, periodic)
+        }
+    };
 
     let scales = Scales::new(&settings.parameters);
     let profile_points = settings.outputs.profile_points.max(2);
@@ -336,6 +411,7 @@ where
         cycles: report.cycles,
         periodic_rms: report.periodic_rms,
         converged: report.converged,
+        noise_floor: report.noise_floor,
         history: report.history,
         stats: *stepper.stats(),
         wall_seconds: start.elapsed().as_secs_f64(),
@@ -347,6 +423,7 @@ where
             work_per_cycle,
             dissipation_per_cycle,
         },
+        periodic,
     })
 }
 

@@ -80,6 +80,7 @@ pub fn run_case(phi0: f64, amplitude: f64, period: f64, numerics: Numerics) -> R
             ..Outputs::default()
         },
         periodic: Default::default(),
+        max_seconds: None,
     };
     run(constitutive, parameters.loading(), &settings).unwrap()
 }

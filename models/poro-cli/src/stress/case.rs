@@ -1,0 +1,413 @@
+//! One case of the stability map: run it with `poro run`'s defaults, verify the result, and
+//! when the defaults fail try the suggested correction.
+//!
+//! A result is **verified** when, on the last cycle,
+//! - every output is finite and the porosity lies in (0, 1) at the piston, mid-layer and wall
+//!   at every sample and on the 11 × 101 profile grid;
+//! - the mass identity ∫φ dx = φ0 − a(t) holds to [`MASS_TOL`] relative to φ0 − A (the state
+//!   is integrated in the deviation from the exact total, so only round-off remains);
+//! - the periodic regime is reached (cycle-to-cycle RMS below the default tolerance, or at the
+//!   integrator's noise floor, `mol_time::cycles`), by `poro run`'s default
+//!   `periodic = auto`: integration from rest for short transients, Newton–Krylov shooting
+//!   when the transient is estimated to exceed 10 cycles (T ≲ 0.06π); column `regime`
+//!   (`transient`, `shooting` or `noise-floor`);
+//! - a second run at a coarser resolution (2/3 of the Chebyshev degree, half the cells) agrees
+//!   in φ(a, t) over the last cycle to [`AGREEMENT_TOL`] RMS relative. Both runs are periodic
+//!   and compared at equal phase. With monotone convergence the finer run's error is below
+//!   this difference.
+//!
+//! Outcomes: `pass` (defaults verified), `corrected` (defaults failed, the correction of
+//! [`correction`] verified), `error` (a typed error, with the advice of
+//! `poroelastic::defaults::failure_advice`), and `defect` for what must never happen: a panic,
+//! a non-finite output or a porosity outside (0, 1) in a result the model returned.
+
+use super::design::Case;
+use crate::run::settings;
+use crate::scenario::{PiNumber, Scenario, ScenarioFile};
+use mol_time::cycles::CycleStop;
+use poroelastic::defaults::{failure_advice, not_periodic_advice};
+use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
+use poroelastic::StandardConstitutive;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::time::Instant;
+
+/// Mass identity, relative to φ0 − A: round-off of sums over ≤ 400 nodes accumulated over the
+/// steps (measured ≤ 1e-13 on the map).
+pub const MASS_TOL: f64 = 1e-10;
+/// Agreement of φ(a, t) between the default and the coarse resolution. The default target is
+/// 1e-6 (`docs/model-defaults.md`); the coarse run (2/3 of the degree, half the cells: second
+/// order, 4× the error) is allowed ten times that.
+pub const AGREEMENT_TOL: f64 = 1e-5;
+
+/// Budgets of one run.
+#[derive(Debug, Clone, Copy)]
+pub struct Budget {
+    /// Cycle budget when integrating until periodic (period integrations when shooting).
+    pub max_cycles: usize,
+    /// Integrator steps (accepted + rejected) per run.
+    pub max_steps: usize,
+    /// Wall-clock seconds per run (`RunSettings::max_seconds`; `None`: unlimited).
+    pub max_seconds: Option<f64>,
+}
+
+/// How a case ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Class {
+    Pass,
+    Corrected,
+    Error,
+    /// Returned results that fail a check (mass, agreement) even after the correction.
+    Unverified,
+    Defect,
+}
+
+impl Class {
+    /// The name in `stress.csv`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Class::Pass => "pass",
+            Class::Corrected => "corrected",
+            Class::Error => "error",
+            Class::Unverified => "unverified",
+            Class::Defect => "defect",
+        }
+    }
+}
+
+/// The outcome of a case, with its verification numbers.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    pub case: Case,
+    pub class: Class,
+    /// The resolution of the verified (or last failed) run.
+    pub n: usize,
+    /// The correction applied (empty unless corrected).
+    pub correction: String,
+    pub cycles: usize,
+    /// `transient`, `shooting` or `noise-floor`.
+    pub regime: &'static str,
+    pub periodic_rms: f64,
+    /// Mass error relative to φ0 − A.
+    pub mass_rel: f64,
+    pub phi_min: f64,
+    pub phi_max: f64,
+    /// RMS relative difference of φ(a, t) to the coarse run.
+    pub agreement: f64,
+    pub wall_seconds: f64,
+    /// The typed error and advice (errors), or why the defaults were not verified (corrected).
+    pub message: String,
+}
+
+/// A verified run's numbers.
+struct Verified {
+    n: usize,
+    cycles: usize,
+    regime: &'static str,
+    periodic_rms: f64,
+    mass_rel: f64,
+    phi_min: f64,
+    phi_max: f64,
+    agreement: f64,
+}
+
+/// Why a run was not verified.
+enum Failure {
+    /// The model returned a typed error (message with advice).
+    Typed(String),
+    /// The run returned but a check failed (the message gives the numbers).
+    Unverified(String),
+    /// Panic, NaN or porosity outside (0, 1) in a returned result.
+    Defect(String),
+}
+
+fn scenario(case: &Case) -> Scenario {
+    ScenarioFile {
+        phi0: Some(case.phi0),
+        amplitude: Some(case.amplitude),
+        period: Some(PiNumber::Number(case.period())),
+        elasticity: Some(case.elasticity.into()),
+        permeability: Some(case.permeability.into()),
+        discretisation: Some(case.discretisation.into()),
+        integrator: Some(case.integrator.into()),
+        ..ScenarioFile::default()
+    }
+    .resolve()
+    .expect("every case of the design is valid input")
+}
+
+fn resolution(grid: &Grid) -> usize {
+    match *grid {
+        Grid::Chebyshev(n) | Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => n,
+    }
+}
+
+/// The coarse grid of the agreement check.
+fn coarse(grid: &Grid) -> Grid {
+    match *grid {
+        Grid::Chebyshev(n) => Grid::Chebyshev((2 * n).div_ceil(3)),
+        Grid::FiniteVolume(n) => Grid::FiniteVolume(n / 2),
+        Grid::FiniteVolumeClustered(n, beta) => Grid::FiniteVolumeClustered(n / 2, beta),
+    }
+}
+
+/// The corrections tried in turn when the defaults fail: twice the Chebyshev degree; for
+/// finite volumes the same cells clustered toward the piston (tanh map, β = 2: cells ≈ 14×
+/// smaller at the piston than at the wall), then four times the cells clustered with β = 3.
+pub fn corrections(grid: &Grid) -> Vec<(Grid, String)> {
+    match *grid {
+        Grid::Chebyshev(n) => {
+            let m = (2 * n).min(poroelastic::defaults::MAX_N);
+            vec![(Grid::Chebyshev(m), format!("chebyshev n = {m}"))]
+        }
+        Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => {
+            let m = (4 * n).min(poroelastic::defaults::MAX_N);
+            let finer = (
+                Grid::FiniteVolumeClustered(m, 3.0),
+                format!("finite-volume clustered β = 3, n = {m}"),
+            );
+            if matches!(grid, Grid::FiniteVolume(_)) {
+                vec![
+                    (
+                        Grid::FiniteVolumeClustered(n, 2.0),
+                        format!("finite-volume clustered β = 2, n = {n}"),
+                    ),
+                    finer,
+                ]
+            } else {
+                // The default is already clustered (`defaults::default_finite_volume_grid`).
+                vec![finer]
+            }
+        }
+    }
+}
+
+fn guarded(
+    constitutive: StandardConstitutive,
+    settings: &RunSettings,
+) -> Result<RunResult, Failure> {
+    let loading = settings.parameters.loading();
+    match catch_unwind(AssertUnwindSafe(|| run(constitutive, loading, settings))) {
+        Ok(Ok(result)) => Ok(result),
+        Ok(Err(e)) => {
+            let advice = failure_advice(settings, &e);
+            Err(Failure::Typed(if advice.is_empty() {
+                e.to_string()
+            } else {
+                format!("{e}; {advice}")
+            }))
+        }
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            Err(Failure::Defect(format!("panic: {what}")))
+        }
+    }
+}
+
+/// Porosities of a result (piston, middle, wall at every sample; the profile grid).
+fn porosities(result: &RunResult) -> impl Iterator<Item = f64> + '_ {
+    let samples = result
+        .samples
+        .iter()
+        .flat_map(|s| [s.piston.phi, s.middle.phi, s.wall.phi]);
+    let profiles = result
+        .profiles
+        .iter()
+        .flat_map(|p| p.points.iter().map(|q| q.phi));
+    samples.chain(profiles)
+}
+
+fn all_finite(result: &RunResult) -> bool {
+    let e = &result.extremes;
+    let ranges = [
+        e.dphi_piston,
+        e.qf_piston,
+        e.sigma_piston,
+        e.dphi_right,
+        e.qf_mid,
+        e.sigma_right,
+    ];
+    ranges
+        .iter()
+        .all(|r| r.min.is_finite() && r.max.is_finite())
+        && result.energy.work_per_cycle.is_finite()
+        && result.energy.dissipation_per_cycle.is_finite()
+        && result.mass_error.is_finite()
+        && result.profiles.iter().all(|p| {
+            p.points.iter().all(|q| {
+                [q.x, q.phi, q.u_s, q.v_s, q.v_f, q.q_f, q.sigma, q.p]
+                    .iter()
+                    .all(|v| v.is_finite())
+            })
+        })
+}
+
+fn piston_series(result: &RunResult) -> Vec<f64> {
+    result.samples.iter().map(|s| s.piston.phi).collect()
+}
+
+fn rms_relative(a: &[f64], b: &[f64]) -> f64 {
+    let sum: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| ((x - y) / y).powi(2))
+        .sum::<f64>();
+    (sum / a.len().max(1) as f64).sqrt()
+}
+
+/// Runs `grid` and its coarse check; verifies.
+fn attempt(
+    case: &Case,
+    scenario: &Scenario,
+    grid: Grid,
+    budget: &Budget,
+) -> Result<Verified, (usize, Failure)> {
+    let n = resolution(&grid);
+    let fail = |f| (n, f);
+    let (mut base, constitutive) =
+        settings(scenario).map_err(|e| fail(Failure::Typed(e.to_string())))?;
+    base.options.max_steps = budget.max_steps;
+    base.max_seconds = budget.max_seconds;
+    base.stop = CycleStop::Periodic {
+        tolerance: scenario.periodic_tol,
+        max_cycles: budget.max_cycles,
+    };
+    let primary_settings = RunSettings {
+        grid,
+        ..base.clone()
+    };
+    let primary = guarded(constitutive, &primary_settings).map_err(fail)?;
+    if !all_finite(&primary) {
+        return Err(fail(Failure::Defect("non-finite output".into())));
+    }
+    let (phi_min, phi_max) = porosities(&primary)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if !(phi_min > 0.0 && phi_max < 1.0) {
+        return Err(fail(Failure::Defect(format!(
+            "porosity in [{phi_min}, {phi_max}] outside (0, 1) in a returned result"
+        ))));
+    }
+    let mass_rel = primary.mass_error / (case.phi0 - case.amplitude);
+    if !(mass_rel <= MASS_TOL) {
+        return Err(fail(Failure::Unverified(format!(
+            "mass identity off by {mass_rel:.2e} relative (tolerance {MASS_TOL:e})"
+        ))));
+    }
+    if !primary.converged {
+        return Err(fail(Failure::Typed(not_periodic_advice(
+            primary.cycles,
+            primary.periodic_rms,
+            scenario.periodic_tol,
+            scenario.period,
+        ))));
+    }
+    let check_settings = RunSettings {
+        grid: coarse(&grid),
+        ..base
+    };
+    let check = guarded(constitutive, &check_settings).map_err(|f| match f {
+        Failure::Typed(m) => fail(Failure::Unverified(format!(
+            "the coarse check run failed: {m}"
+        ))),
+        other => fail(other),
+    })?;
+    let agreement = rms_relative(&piston_series(&primary), &piston_series(&check));
+    if !(agreement <= AGREEMENT_TOL) {
+        return Err(fail(Failure::Unverified(format!(
+            "φ(a, t) differs from the coarse run ({}) by {agreement:.2e} RMS relative \
+             (tolerance {AGREEMENT_TOL:e}): under-resolved",
+            resolution(&check_settings.grid)
+        ))));
+    }
+    Ok(Verified {
+        n,
+        cycles: primary.cycles,
+        regime: if primary.noise_floor {
+            "noise-floor"
+        } else {
+            primary.periodic.method.name()
+        },
+        periodic_rms: primary.periodic_rms,
+        mass_rel,
+        phi_min,
+        phi_max,
+        agreement,
+    })
+}
+
+/// Runs one case: the defaults, then (if they fail other than by a defect) the correction.
+pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
+    let start = Instant::now();
+    let scenario = scenario(case);
+    let outcome = |class, v: Option<Verified>, n, correction: String, message: String| {
+        let v = v.unwrap_or(Verified {
+            n,
+            cycles: 0,
+            regime: "",
+            periodic_rms: f64::NAN,
+            mass_rel: f64::NAN,
+            phi_min: f64::NAN,
+            phi_max: f64::NAN,
+            agreement: f64::NAN,
+        });
+        Outcome {
+            case: case.clone(),
+            class,
+            n: v.n,
+            correction,
+            cycles: v.cycles,
+            regime: v.regime,
+            periodic_rms: v.periodic_rms,
+            mass_rel: v.mass_rel,
+            phi_min: v.phi_min,
+            phi_max: v.phi_max,
+            agreement: v.agreement,
+            wall_seconds: start.elapsed().as_secs_f64(),
+            message,
+        }
+    };
+    // `poro run`'s grid for these inputs (clustered finite volumes at short periods).
+    let default_grid = match settings(&scenario) {
+        Ok((s, _)) => s.grid,
+        Err(e) => return outcome(Class::Error, None, scenario.n, String::new(), e.to_string()),
+    };
+    let n0 = resolution(&default_grid);
+    let first = match attempt(case, &scenario, default_grid, budget) {
+        Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
+        Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
+        Err((_, f)) => f,
+    };
+    let first_message = match &first {
+        Failure::Typed(m) | Failure::Unverified(m) | Failure::Defect(m) => m.clone(),
+    };
+    let mut last = first;
+    for (grid, name) in corrections(&default_grid) {
+        match attempt(case, &scenario, grid, budget) {
+            Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
+            Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
+            // A typed error of a finer grid is the answer (the coarser result was not
+            // verified); a typed error of the defaults stays the answer when finer grids fail
+            // too.
+            Err((_, Failure::Typed(m))) => {
+                if !matches!(last, Failure::Typed(_)) {
+                    last = Failure::Typed(format!("with {name}: {m}"));
+                }
+            }
+            Err((_, Failure::Unverified(m))) => {
+                if let Failure::Unverified(_) = last {
+                    last = Failure::Unverified(format!("{first_message}; with {name}: {m}"));
+                }
+            }
+        }
+    }
+    match last {
+        Failure::Typed(m) => outcome(Class::Error, None, n0, String::new(), m),
+        Failure::Unverified(m) => outcome(Class::Unverified, None, n0, String::new(), m),
+        Failure::Defect(m) => outcome(Class::Defect, None, n0, String::new(), m),
+    }
+}

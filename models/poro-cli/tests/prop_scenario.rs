@@ -1,0 +1,226 @@
+//! Property tests of the scenario parser and of the command line (proptest); the fuzzing of
+//! issue 7. `poro-cli` is a binary crate, so `ScenarioFile::from_toml` + `resolve` are reached
+//! by compiling `src/scenario.rs` (and `src/period.rs`, which it uses) into this test; a
+//! cargo-fuzz target would need them in a library. Properties:
+//!
+//! - random TOML documents (known and unknown keys, numbers including 0, negatives, huge,
+//!   `nan`, `inf`, strings, arrays, booleans) and raw random strings: `from_toml` either
+//!   fails with a `scenario file` error, or `resolve` either fails naming one of the keys in
+//!   backquotes, or returns a scenario whose every value is inside its documented range;
+//! - random argument vectors for `poro run`: exit 0 (a run), 2 (bad input: stderr names a
+//!   parameter, nothing is written) or 3 (numerical failure), never a panic (exit 101) or a
+//!   signal.
+
+#[allow(dead_code)]
+#[path = "../src/period.rs"]
+mod period;
+#[allow(dead_code)]
+#[path = "../src/scenario.rs"]
+mod scenario;
+
+use proptest::prelude::*;
+use scenario::{ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD};
+use std::process::Command;
+
+const KEYS: [&str; 16] = [
+    "phi0",
+    "amplitude",
+    "period",
+    "elasticity",
+    "permeability",
+    "formulation",
+    "discretisation",
+    "n",
+    "integrator",
+    "rtol",
+    "atol",
+    "cycles",
+    "samples",
+    "periodic_tol",
+    "max_cycles",
+    "probes",
+];
+
+fn toml_value() -> impl Strategy<Value = String> {
+    prop_oneof![
+        (-2.0f64..2.0).prop_map(|x| format!("{x:?}")),
+        prop_oneof![
+            Just("0"),
+            Just("0.0"),
+            Just("-0.0"),
+            Just("nan"),
+            Just("inf"),
+            Just("-inf"),
+            Just("1e308"),
+            Just("1e-320"),
+            Just("3"),
+            Just("48"),
+            Just("5000"),
+            Just("-1"),
+            Just("18446744073709551615"),
+            Just("true"),
+            Just("[]"),
+            Just("[0.25, 2.0]"),
+            Just("[0.5]"),
+            Just("\"0.3pi\""),
+            Just("\"pi\""),
+            Just("\"-pi\""),
+            Just("\"1e9pi\""),
+            Just("\"hencky\""),
+            Just("\"kozeny-carman\""),
+            Just("\"chebyshev\""),
+            Just("\"finite-volume\""),
+            Just("\"radau5\""),
+            Just("\"lagrangian\""),
+            Just("\"\"")
+        ]
+        .prop_map(String::from),
+        "\"[a-z\\-π]{0,12}\"".prop_map(|s| s),
+        (0u64..100_000).prop_map(|n| n.to_string()),
+    ]
+}
+
+fn toml_document() -> impl Strategy<Value = String> {
+    let key = prop_oneof![
+        9 => (0usize..KEYS.len()).prop_map(|k| KEYS[k].to_string()),
+        1 => "[a-z_]{1,8}",
+    ];
+    proptest::collection::vec((key, toml_value()), 0..8).prop_map(|pairs| {
+        let mut seen = std::collections::HashSet::new();
+        pairs
+            .into_iter()
+            .filter(|(k, _)| seen.insert(k.clone()))
+            .map(|(k, v)| format!("{k} = {v}\n"))
+            .collect()
+    })
+}
+
+/// The property shared by both generators.
+fn check(text: &str) -> Result<(), TestCaseError> {
+    let file = match ScenarioFile::from_toml("s.toml", text) {
+        Ok(file) => file,
+        Err(e) => {
+            let is_file = matches!(e, ScenarioError::File { .. });
+            prop_assert!(is_file, "{e}");
+            prop_assert!(e.to_string().starts_with("scenario file s.toml: "), "{e}");
+            return Ok(());
+        }
+    };
+    match file.resolve() {
+        Ok(s) => {
+            prop_assert!(s.phi0 > 0.0 && s.phi0 < 1.0);
+            prop_assert!(s.amplitude > 0.0 && s.amplitude < s.phi0);
+            prop_assert!((MIN_PERIOD..=MAX_PERIOD).contains(&s.period));
+            prop_assert!(s.n >= 4 && s.n <= MAX_N);
+            prop_assert!(s.rtol > 0.0 && s.rtol < 1.0 && s.atol > 0.0 && s.atol < 1.0);
+            prop_assert!(s.samples >= 3 && s.periodic_tol > 0.0 && s.periodic_tol < 1.0);
+            prop_assert!(s.max_cycles >= 1);
+            prop_assert!(s.probes.iter().all(|x| (0.0..=1.0).contains(x)));
+        }
+        Err(e) => {
+            let message = e.to_string();
+            prop_assert!(
+                KEYS.iter()
+                    .any(|k| message.contains(&format!("parameter `{k}` = "))),
+                "{message}"
+            );
+            prop_assert!(message.contains("allowed"), "{message}");
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn random_toml_is_a_clear_error_or_a_valid_scenario(text in toml_document()) {
+        check(&text)?;
+    }
+
+    #[test]
+    fn raw_strings_never_panic(text in "(?s).{0,80}") {
+        check(&text)?;
+    }
+
+    #[test]
+    fn mutated_valid_documents_never_panic(
+        cut in 0usize..120, insert in "[ =\\[\\]\"a-z0-9.\\n-]{0,6}",
+    ) {
+        let valid = "phi0 = 0.5\namplitude = 0.1\nperiod = \"2pi\"\nn = 12\nprobes = [0.5]\n";
+        let at = cut.min(valid.len());
+        let text = format!("{}{insert}{}", &valid[..at], &valid[at..]);
+        check(&text)?;
+    }
+}
+
+fn option_value() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("0.5".to_string()),
+        Just("0".into()),
+        Just("-1".into()),
+        Just("nan".into()),
+        Just("inf".into()),
+        Just("1e400".into()),
+        Just("0.3pi".into()),
+        Just("pi".into()),
+        Just("hencky".into()),
+        Just("radau5".into()),
+        Just("chebyshev".into()),
+        Just("".into()),
+        Just("x".into()),
+        Just("0.25,0.5".into()),
+        Just("12".into()),
+        (0.0f64..1.0).prop_map(|x| format!("{x:.3}")),
+    ]
+}
+
+const OPTIONS: [&str; 14] = [
+    "phi0",
+    "amplitude",
+    "period",
+    "elasticity",
+    "permeability",
+    "formulation",
+    "discretisation",
+    "n",
+    "integrator",
+    "rtol",
+    "atol",
+    "cycles",
+    "samples",
+    "probes",
+];
+
+proptest! {
+    // Each case starts a process; the runs that get through are one cycle on ≤ 12 nodes.
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn random_arguments_exit_0_2_or_3_never_panic(
+        options in proptest::collection::vec((0usize..OPTIONS.len(), option_value()), 0..4),
+    ) {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out");
+        let mut args: Vec<String> = vec!["run".into()];
+        for (k, v) in &options {
+            args.push(format!("--{}", OPTIONS[*k]));
+            args.push(v.clone());
+        }
+        // Keep the runs that are valid short (later options override earlier ones).
+        args.extend(["--n", "12", "--cycles", "1", "--samples", "5", "--discretisation",
+            "chebyshev"].map(String::from));
+        args.push("--out".into());
+        args.push(out.to_string_lossy().into_owned());
+        let result = Command::new(env!("CARGO_BIN_EXE_poro")).args(&args).output().unwrap();
+        let code = result.status.code();
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        prop_assert!(matches!(code, Some(0 | 2 | 3)), "{args:?}: {code:?} {stderr}");
+        if code == Some(2) {
+            prop_assert!(!out.exists(), "{args:?} wrote outputs");
+            let named = OPTIONS.iter().any(|o| stderr.contains(&format!("`{o}`"))
+                || stderr.contains(&format!("--{o}")));
+            prop_assert!(named, "{args:?}: {stderr}");
+        }
+    }
+}
