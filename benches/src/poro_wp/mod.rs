@@ -4,7 +4,7 @@
 //! `docs/benchmarks.md` §6): three loading cases ([`cases`]), a sampled grid of
 //! discretisations, resolutions, integrators and tolerances ([`configurations`], walked by
 //! [`grid`]), each run 10 cycles from rest ([`runner`]), its error against a high-accuracy
-//! reference with a cross-check ([`reference`]), its median time of ≥ 5 in-process runs
+//! reference with a cross-check ([`mod@reference`]), its median time of ≥ 5 in-process runs
 //! ([`timing`]), the Pareto fronts ([`pareto`]), the paper's set-up measured like for like
 //! ([`paper`]), the scaling study ([`scaling`]), the peers' saved points ([`peers`]), the
 //! figures ([`plot`]), the Markdown tables

@@ -31,7 +31,7 @@ fn source(r: &WpRecord) -> &str {
 /// The Markdown of one case. The Pareto front is that of our points and the peers' points of
 /// the case together (column `source`); the cheapest configuration per error level and the
 /// comparison with the paper are ours alone; the peers' own fronts follow in a table of their
-/// own ([`peer_table`]).
+/// own (`peer_table`).
 pub fn case_tables(
     case: &str,
     points: &[WpRecord],

@@ -17,7 +17,7 @@
 //!   this difference.
 //!
 //! Outcomes: `pass` (defaults verified), `corrected` (defaults failed, the correction of
-//! [`correction`] verified), `error` (a typed error, with the advice of
+//! [`corrections`] verified), `error` (a typed error, with the advice of
 //! `poroelastic::defaults::failure_advice`), and `defect` for what must never happen: a panic,
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 

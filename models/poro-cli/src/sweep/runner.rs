@@ -2,7 +2,7 @@
 //! before it counts as done, with a progress bar on a terminal (indicatif).
 //!
 //! A case runs the model exactly as `poro run` does ([`crate::run::settings`] and
-//! [`poroelastic::simulation::run`]) but records piston values only (no profiles, no probes).
+//! [`poroelastic::simulation::run()`]) but records piston values only (no profiles, no probes).
 //! A numerical failure of the model is the outcome of that case (an `error` row with the
 //! message), not a failure of the sweep.
 
