@@ -23,7 +23,7 @@
 
 use super::design::Case;
 use crate::run::settings;
-use crate::scenario::{PiNumber, Scenario, ScenarioFile};
+use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::cycles::CycleStop;
 use poroelastic::defaults::{failure_advice, not_periodic_advice};
 use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
@@ -120,7 +120,8 @@ enum Failure {
     Defect(String),
 }
 
-fn scenario(case: &Case) -> Scenario {
+/// The scenario of a case; an invalid one is a defect of the design (it is reported, not run).
+fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
     ScenarioFile {
         phi0: Some(case.phi0),
         amplitude: Some(case.amplitude),
@@ -132,7 +133,6 @@ fn scenario(case: &Case) -> Scenario {
         ..ScenarioFile::default()
     }
     .resolve()
-    .expect("every case of the design is valid input")
 }
 
 fn resolution(grid: &Grid) -> usize {
@@ -343,7 +343,6 @@ fn attempt(
 /// Runs one case: the defaults, then (if they fail other than by a defect) the correction.
 pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
     let start = Instant::now();
-    let scenario = scenario(case);
     let outcome = |class, v: Option<Verified>, n, correction: String, message: String| {
         let v = v.unwrap_or(Verified {
             n,
@@ -369,6 +368,13 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
             agreement: v.agreement,
             wall_seconds: start.elapsed().as_secs_f64(),
             message,
+        }
+    };
+    let scenario = match scenario(case) {
+        Ok(s) => s,
+        Err(e) => {
+            let message = format!("the design produced invalid input: {e}");
+            return outcome(Class::Defect, None, 0, String::new(), message);
         }
     };
     // `poro run`'s grid for these inputs (clustered finite volumes at short periods).
