@@ -24,50 +24,19 @@
 //! periodic state is known only to the integrator's cycle-to-cycle noise.
 //!
 //! **Wall-clock budget.** [`run_cycles_within`] also takes an optional [`WallClock`] budget,
-//! checked before every output phase (and so at least `phases.len()` times a cycle); when it
-//! has run out the run ends with [`SolverError::WallClock`], naming the time reached. The
-//! steppers are not interrupted within a phase interval: their own step budget
-//! (`Options::max_steps`) bounds that.
+//! checked before every output phase; when it has run out the run ends with
+//! [`SolverError::WallClock`], naming the time reached. Within a phase interval the stepper's
+//! own budget bounds the run: `Options::wall_clock` (checked before every step attempt) and
+//! `Options::max_steps`.
 
+pub use crate::wall_clock::WallClock;
 use crate::{SolverError, Stepper};
 use mol_core::OdeSystem;
-use std::time::Instant;
 
 /// Cycles over which a difference that stopped falling counts as the noise floor.
 pub const NOISE_WINDOW: usize = 5;
 /// Largest multiple of the periodic tolerance accepted as the noise floor.
 pub const NOISE_FACTOR: f64 = 10.0;
-
-/// A wall-clock budget: `seconds` from `start`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WallClock {
-    /// When the budget started.
-    pub start: Instant,
-    /// Seconds allowed.
-    pub seconds: f64,
-}
-
-impl WallClock {
-    /// A budget of `seconds` starting now.
-    pub fn from_now(seconds: f64) -> Self {
-        Self {
-            start: Instant::now(),
-            seconds,
-        }
-    }
-
-    /// The error at time `t` if the budget has run out.
-    pub fn check(&self, t: f64) -> Result<(), SolverError> {
-        if self.start.elapsed().as_secs_f64() > self.seconds {
-            Err(SolverError::WallClock {
-                t,
-                seconds: self.seconds,
-            })
-        } else {
-            Ok(())
-        }
-    }
-}
 
 /// Whether `history` (cycle-to-cycle differences, oldest first) ends at a noise floor below
 /// `NOISE_FACTOR · tolerance` (module documentation).
@@ -300,21 +269,5 @@ mod tests {
         // Still falling over the window (last below first): not a floor.
         let falling = [3.1e-8, 3.3e-8, 3.0e-8, 3.2e-8, 2.8e-8, 3.0e-8];
         assert!(!at_noise_floor(&falling, 1e-8));
-    }
-
-    #[test]
-    fn an_exhausted_wall_clock_names_the_time() {
-        let b = WallClock {
-            start: Instant::now() - std::time::Duration::from_millis(10),
-            seconds: 1e-3,
-        };
-        assert_eq!(
-            b.check(2.5),
-            Err(SolverError::WallClock {
-                t: 2.5,
-                seconds: 1e-3
-            })
-        );
-        assert_eq!(WallClock::from_now(3600.0).check(0.0), Ok(()));
     }
 }

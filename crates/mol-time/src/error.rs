@@ -60,7 +60,7 @@ pub enum SolverError {
     /// again (to linearise a cycle for shooting).
     #[error("the right-hand side refused the state of the computed cycle at t = {t}: {refusal}")]
     TrajectoryRefused { t: f64, refusal: StateRefused },
-    /// The wall-clock budget of a cycle-by-cycle run ran out (checked between output phases).
+    /// The wall-clock budget (`Options::wall_clock`, or the cycle runner's) ran out.
     #[error("wall-clock budget of {seconds} s exhausted at t = {t}")]
     WallClock { t: f64, seconds: f64 },
     /// The problem's structure or mass matrix is inconsistent.

@@ -30,6 +30,7 @@ pub mod radau;
 pub mod sdirk;
 mod stats;
 mod stepper;
+pub mod wall_clock;
 
 pub use error::SolverError;
 pub use method::{AnyStepper, Method, UnknownMethod, METHOD_NAMES};
@@ -37,3 +38,4 @@ pub use options::{Options, Tolerance};
 pub use output::{integrate, solve, OutputSpec, Solution};
 pub use stats::Stats;
 pub use stepper::{check_initial_state, check_state, check_stop_time, step_floor, Stepper};
+pub use wall_clock::WallClock;

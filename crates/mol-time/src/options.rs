@@ -3,6 +3,7 @@
 //! Local errors are measured in the weighted RMS norm of [`crate::norm`] with weights
 //! `w_i = atol_i + rtol·|y_i|`; a step is accepted when that norm is ≤ 1.
 
+use crate::wall_clock::WallClock;
 use crate::SolverError;
 
 /// Absolute tolerance: one value for all components, or one per component.
@@ -53,6 +54,9 @@ pub struct Options {
     /// Fixed-step mode: take steps of exactly this size (the last one clipped to the end time),
     /// with no error control; Newton is iterated to convergence. Default `None` (adaptive).
     pub fixed_step: Option<f64>,
+    /// Wall-clock budget, checked before every step attempt; past it the step ends with
+    /// [`SolverError::WallClock`]. Default `None` (unlimited).
+    pub wall_clock: Option<WallClock>,
 }
 
 impl Default for Options {
@@ -67,6 +71,7 @@ impl Default for Options {
             max_refusals: 20,
             max_newton_failures: 20,
             fixed_step: None,
+            wall_clock: None,
         }
     }
 }
@@ -139,7 +144,18 @@ impl Options {
                 return Err(invalid("fixed_step", h, "finite and > 0"));
             }
         }
+        if let Some(w) = &self.wall_clock {
+            if !(w.seconds > 0.0 && w.seconds.is_finite()) {
+                return Err(invalid("wall_clock (seconds)", w.seconds, "finite and > 0"));
+            }
+        }
         Ok(())
+    }
+
+    /// The wall-clock check of a step attempt at time `t`: [`SolverError::WallClock`] once
+    /// [`Options::wall_clock`] has run out.
+    pub fn check_wall_clock(&self, t: f64) -> Result<(), SolverError> {
+        crate::wall_clock::check_budget(self.wall_clock.as_ref(), t)
     }
 }
 

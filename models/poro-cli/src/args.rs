@@ -125,7 +125,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "E")]
     pub target_error: Option<f64>,
     /// Wall-clock budget of the run in seconds: past it the run stops with a numerical
-    /// failure (exit 3) naming the time reached (checked between output samples).
+    /// failure (exit 3) naming the time reached (checked before every integrator step and
+    /// every GMRES product of the shooting method).
     #[arg(long, value_name = "S")]
     pub max_seconds: Option<f64>,
 }

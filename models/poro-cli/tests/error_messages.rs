@@ -5,9 +5,10 @@
 //! beyond the law's positive diffusivity, an under-resolved boundary layer and an exhausted
 //! step budget.
 
+use mol_time::cycles::CycleStop;
 use mol_time::SolverError;
 use poroelastic::defaults::failure_advice;
-use poroelastic::simulation::{run, Grid, RunSettings};
+use poroelastic::simulation::{run, Grid, PeriodicMethod, RunSettings};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 use std::f64::consts::PI;
 use std::path::Path;
@@ -128,7 +129,7 @@ fn poro_run_appends_what_to_change() {
 
 #[test]
 fn a_wall_clock_budget_ends_the_run_with_the_time_reached() {
-    // A budget of 1 ns is over before the first output phase (building the model alone takes
+    // A budget of 1 ns is over before the first step (building the model alone takes
     // longer), so the run stops at its start, t = 0, exit 3, nothing written; a budget that is
     // not positive is bad input (exit 2).
     let dir = tempfile::tempdir().unwrap();
@@ -179,6 +180,35 @@ fn a_generous_wall_clock_budget_changes_nothing() {
         free.samples.last().unwrap().piston.phi,
         timed.samples.last().unwrap().piston.phi
     );
+}
+
+#[test]
+fn the_wall_clock_budget_bounds_shooting_too() {
+    // T = 1e-4π by Newton–Krylov shooting at the default degree 198 takes seconds (stability
+    // map: median 0.47 s, up to 3 s); a 50 ms budget must end it with the typed error, checked
+    // inside the steps of every period integration and before every GMRES product.
+    let t = 1e-4 * PI;
+    let mut s = settings(0.75, 0.01, t, Grid::Chebyshev(198));
+    s.periodic = PeriodicMethod::Shooting;
+    s.stop = CycleStop::Periodic {
+        tolerance: 3e-6 * t,
+        max_cycles: 10_000,
+    };
+    s.max_seconds = Some(0.05);
+    let c = StandardConstitutive::from_names("hencky", "kozeny-carman", 0.75).unwrap();
+    match run(c, s.parameters.loading(), &s) {
+        Err(PoroError::Integration(SolverError::WallClock {
+            t: reached,
+            seconds,
+        })) => {
+            assert_eq!(seconds, 0.05);
+            assert!(reached.is_finite() && reached >= 0.0, "{reached}");
+        }
+        other => panic!(
+            "expected the wall-clock error, got {:?}",
+            other.map(|r| r.cycles)
+        ),
+    }
 }
 
 #[test]

@@ -223,7 +223,7 @@ fn sdirk_at_t_100pi_stops_at_its_noise_floor() {
     assert!((end(&sdirk) - end(&bdf)).abs() < 1e-6 * end(&bdf));
 }
 
-/// `poro stress --max-seconds`: a budget of 1 ns is over before the first output phase of quick
+/// `poro stress --max-seconds`: a budget of 1 ns is over before the first step of quick
 /// case 20 (T = 100π, integrated from rest), so the case ends as an `error` row whose message is
 /// the typed wall-clock error naming the time reached (t = 0) and the advice; the map itself
 /// still completes (exit 0).

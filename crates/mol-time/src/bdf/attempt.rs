@@ -47,6 +47,7 @@ impl Bdf {
         let mut failures = 0;
         let mut error_test_failures = 0;
         loop {
+            self.options.check_wall_clock(self.t)?;
             if self.attempts >= self.options.max_steps {
                 return Err(SolverError::TooManySteps {
                     t: self.t,

@@ -39,6 +39,11 @@
 //!
 //! **Globalisation.** A Newton iterate the integrator cannot integrate (a refused state, a step
 //! size collapse) is retried with the step halved, up to [`MAX_HALVINGS`] times.
+//!
+//! **Budgets.** The period integrations are bounded by `max_period_integrations`, each step by
+//! the stepper's `Options::max_steps` and `Options::wall_clock`; the wall clock is also checked
+//! before every GMRES product (with the `options` passed to [`shoot`]), and a
+//! [`SolverError::WallClock`] is never retried by halving.
 
 use super::gmres::gmres;
 use super::linearisation::Linearisation;
@@ -382,9 +387,11 @@ where
         // Newton from x = start of B: r = Φ(x) − x.
         let r: Vec<f64> = b.end.iter().zip(&b.start).map(|(e, s)| e - s).collect();
         let mut mv = vec![0.0; n];
+        let t_reached = runner.stepper.t();
         let outcome = gmres(
             &r,
             |v: &[f64], out: &mut [f64]| -> Result<(), SolverError> {
+                options.check_wall_clock(t_reached)?;
                 lin.apply(v, &mut mv)?;
                 for i in 0..n {
                     out[i] = v[i] - mv[i];
@@ -412,7 +419,11 @@ where
             project(&mut x);
             match runner.cycle(Some(&x), None) {
                 Ok(cycle) => break cycle,
-                Err(e) if halvings == MAX_HALVINGS => return Err(e),
+                Err(e)
+                    if halvings == MAX_HALVINGS || matches!(e, SolverError::WallClock { .. }) =>
+                {
+                    return Err(e)
+                }
                 Err(_) => {
                     halvings += 1;
                     scale *= 0.5;

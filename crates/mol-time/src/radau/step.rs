@@ -56,6 +56,7 @@ impl Radau5 {
             let t = self.t;
             let last = t + 1.0001 * h >= t_stop;
             let h_try = if last { t_stop - t } else { h };
+            self.options.check_wall_clock(t)?;
             self.attempts += 1;
             if self.attempts > self.options.max_steps {
                 return Err(SolverError::TooManySteps {

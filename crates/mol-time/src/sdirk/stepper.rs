@@ -337,6 +337,7 @@ impl Stepper for Sdirk {
         let (mut newton_failures, mut refusals) = (0, 0);
         let mut last_refusal = None;
         loop {
+            self.options.check_wall_clock(self.t)?;
             if self.stats.accepted_steps + self.stats.rejected_steps >= self.options.max_steps {
                 return Err(SolverError::TooManySteps {
                     t: self.t,

@@ -109,10 +109,10 @@ pub struct RunSettings {
     pub outputs: Outputs,
     /// How the periodic regime is reached.
     pub periodic: PeriodicMethod,
-    /// Wall-clock budget of the run in seconds (`None`: none), checked between output phases
-    /// of the cycle-by-cycle integration (`mol_time::cycles::run_cycles_within`); when it runs
-    /// out the run fails with `SolverError::WallClock`. Shooting is bounded by its period
-    /// integrations instead.
+    /// Wall-clock budget of the run in seconds (`None`: none), checked before every step
+    /// attempt of the integrator (`mol_time::Options::wall_clock`), between output phases of
+    /// the cycle-by-cycle integration and before every GMRES product of the shooting method;
+    /// when it runs out the run fails with `SolverError::WallClock`.
     pub max_seconds: Option<f64>,
 }
 
@@ -273,7 +273,12 @@ where
     };
     let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;
     let sys = model.system();
-    let options = model.options(&settings.options);
+    let mut options = model.options(&settings.options);
+    // The wall-clock budget bounds every step of every path (transient, shooting).
+    let budget = settings
+        .max_seconds
+        .map(|seconds| WallClock { start, seconds });
+    options.wall_clock = budget.or(options.wall_clock);
     let mut stepper = settings
         .method
         .build(sys, 0.0, model.initial_state(), &options)?;
@@ -339,9 +344,6 @@ where
             (report, periodic)
         }
         _ => {
-            let budget = settings
-                .max_seconds
-                .map(|seconds| WallClock { start, seconds });
             let report = run_cycles_within(
                 &mut stepper,
                 sys,
