@@ -157,7 +157,7 @@ pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
     remove_if_present(&args.out.join("probes.csv"))?;
     write_atomic(&args.out.join("cycle.csv"), cycle.as_bytes())?;
     write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
-    println!(
+    say!(
         "poro analytic {:?}: cycle starting at t = {t0:.6}; wrote {}/cycle.csv, profiles.csv",
         args.solution,
         args.out.display()

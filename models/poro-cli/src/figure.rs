@@ -44,7 +44,7 @@ pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
         )));
     };
     let font = ensure_font().map_err(|e| CliError::Io(std::io::Error::other(e.to_string())))?;
-    println!("font: {}", font.display());
+    say!("font: {}", font.display());
     let quality = if args.quick {
         Quality::Quick
     } else {
@@ -60,17 +60,17 @@ pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
         let t0 = Instant::now();
         match build(name, quality).and_then(|fig| write_figure(&fig, &args.out)) {
             Ok(files) => {
-                println!(
+                say!(
                     "{name} ({label}): {} files in {:.1} s",
                     files.len(),
                     t0.elapsed().as_secs_f64()
                 );
                 for f in files {
-                    println!("  {}", f.display());
+                    say!("  {}", f.display());
                 }
             }
             Err(e) => {
-                println!(
+                say!(
                     "{name} ({label}): not made after {:.1} s: {e}",
                     t0.elapsed().as_secs_f64()
                 );
@@ -79,7 +79,7 @@ pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
         }
     }
     if names.len() > 1 {
-        println!(
+        say!(
             "all: {} of {} figures made in {:.1} s",
             names.len() - failures.len(),
             names.len(),

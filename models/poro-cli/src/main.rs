@@ -3,6 +3,8 @@
 //! Exit codes: 0 success; 2 bad input (nothing written); 3 numerical failure (the typed error is
 //! printed; files of earlier runs stay complete); 1 an I/O error while writing the outputs.
 
+#[macro_use]
+mod console;
 mod analytic;
 mod args;
 mod figure;
@@ -74,7 +76,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("poro: {e}");
+            complain!("poro: {e}");
             ExitCode::from(e.exit_code())
         }
     }

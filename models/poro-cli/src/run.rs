@@ -108,7 +108,7 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     })?;
     write_run(&args.out, &scenario, &result)?;
     let e = &result.extremes;
-    println!(
+    say!(
         "poro: φ0 = {}, A = {}, T = {:.6} ({} elasticity, {} permeability, {} on {} n = {}, {})",
         scenario.phi0,
         scenario.amplitude,
@@ -134,19 +134,19 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     } else {
         format!("{} cycles", result.cycles)
     };
-    println!(
+    say!(
         "  {regime}; cycle-to-cycle RMS difference {:.2e}",
         result.periodic_rms
     );
     let p = &result.periodic;
-    println!(
+    say!(
         "  periodic regime by {}: {} Newton, {} Krylov iterations, {} period integrations",
         p.method.name(),
         p.newton_iterations,
         p.krylov_iterations,
         p.period_integrations
     );
-    println!(
+    say!(
         "  piston: Δφ in [{:.5}, {:.5}], σ' in [{:.5}, {:.5}], q_f in [{:.5}, {:.5}]",
         e.dphi_piston.min,
         e.dphi_piston.max,
@@ -155,15 +155,19 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         e.qf_piston.min,
         e.qf_piston.max
     );
-    println!(
+    say!(
         "  mass error {:.1e}; work per cycle {:.6e}, dissipation {:.6e}",
-        result.mass_error, result.energy.work_per_cycle, result.energy.dissipation_per_cycle
+        result.mass_error,
+        result.energy.work_per_cycle,
+        result.energy.dissipation_per_cycle
     );
-    println!(
+    say!(
         "  {} steps, {} rejected, {:.2} s",
-        result.stats.accepted_steps, result.stats.rejected_steps, result.wall_seconds
+        result.stats.accepted_steps,
+        result.stats.rejected_steps,
+        result.wall_seconds
     );
-    println!(
+    say!(
         "  wrote {}/summary.json, cycle.csv, profiles.csv{}",
         args.out.display(),
         if scenario.probes.is_empty() {

@@ -210,7 +210,7 @@ pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Sce
         s.periodic_tol = default_periodic_tolerance(s.rtol, s.period);
     }
     let exact = (p.phi0, p.amplitude, p.period) == (s.phi0, s.amplitude, s.period);
-    println!(
+    say!(
         "poro: --target-error {target:e}: picked {} n = {}, {}, rtol {:e}, atol {:e} (measured \
          on case `{}`, φ0 = {}, A = {}, T = {:.4}: RMS error {:.2e}, max {:.2e}, {:.1} ms for 10 \
          cycles{}); options given on the command line override it",

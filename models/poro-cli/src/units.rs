@@ -22,9 +22,9 @@ pub fn execute(args: &UnitsArgs) -> Result<(), CliError> {
     let parameters = problem
         .to_parameters()
         .map_err(|e| CliError::Input(e.to_string()))?;
-    println!("T_pe = {t_pe:.6e} s");
-    println!("A = {:.6e}", parameters.amplitude());
-    println!(
+    say!("T_pe = {t_pe:.6e} s");
+    say!("A = {:.6e}", parameters.amplitude());
+    say!(
         "T = {:.6e} (= {:.6e} pi)",
         parameters.period(),
         parameters.period() / std::f64::consts::PI

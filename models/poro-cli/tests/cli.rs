@@ -298,3 +298,24 @@ fn outputs_of_an_earlier_run_do_not_linger() {
         assert_eq!(r.status.code(), Some(2), "{args:?}");
     }
 }
+
+/// A reader that has gone (`poro | head`, the pipe closed before anything is printed): the run
+/// still exits 0 and writes its files; printing to a closed pipe is not a panic (exit 101).
+#[test]
+fn a_closed_standard_output_is_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_poro"))
+        .args(["run", "--n", "16", "--out"])
+        .arg(&out)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let result = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(0), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(out.join("summary.json").exists() && out.join("cycle.csv").exists());
+}

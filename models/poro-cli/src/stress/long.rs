@@ -93,7 +93,7 @@ pub fn execute(out: &Path, cycles: usize) -> Result<(), CliError> {
     );
     std::fs::create_dir_all(out)?;
     mol_io::write_atomic(&out.join("long.csv"), text.as_bytes())?;
-    println!(
+    say!(
         "long run: {} cycles at T = π, A = 0.2: mass identity {mass_rel:.2e} relative; periodic \
          (RMS < {tol:e}) from cycle {}; largest RMS after that {max_after:.2e}; drift of φ(a, t) \
          between cycle {} and {} {drift:.2e}; peak RSS {rss_short} kB after {} cycles, \

@@ -92,19 +92,19 @@ pub fn execute(args: &StressArgs) -> Result<(), CliError> {
     std::fs::create_dir_all(&args.out)?;
     let path = args.out.join("stress.csv");
     mol_io::write_atomic(&path, report::csv(&outcomes).as_bytes())?;
-    print!("{}", report::summary(&outcomes));
-    println!("wrote {}", path.display());
+    say!("{}", report::summary(&outcomes).trim_end_matches('\n'));
+    say!("wrote {}", path.display());
     // The picture needs a font; without one the map (stress.csv) still stands.
     match poro_figures::render::font::ensure_font() {
         Ok(_) => {
             poro_figures::write_figure(&figure::figure(&outcomes), &args.out)
                 .map_err(|e| CliError::Io(std::io::Error::other(e.to_string())))?;
-            println!(
+            say!(
                 "wrote {}",
                 args.out.join(format!("{}.png", figure::NAME)).display()
             );
         }
-        Err(e) => println!("{}.png not made: {e}", figure::NAME),
+        Err(e) => say!("{}.png not made: {e}", figure::NAME),
     }
     if outcomes
         .iter()

@@ -178,7 +178,7 @@ pub fn execute(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
     let csv = out.join(csv_name(None));
     mol_io::write_atomic(&csv, document(rows.values()).as_bytes())?;
     Manifest::new(&hash, cases, None, cases).write(&manifest_path)?;
-    println!(
+    say!(
         "poro sweep: merged {} shards, {cases} cases; wrote {}",
         found.len(),
         csv.display()

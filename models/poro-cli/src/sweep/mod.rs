@@ -95,7 +95,7 @@ fn run_sweep(path: &Path, args: &SweepArgs) -> Result<(), CliError> {
     mol_io::write_atomic(&csv_path, csv::document(rows.values()).as_bytes())?;
     Manifest::new(&hash, all.len(), shard, rows.len()).write(&manifest_path)?;
     let errors = rows.values().filter(|r| csv::is_error(r)).count();
-    println!(
+    say!(
         "poro sweep: {} cases{} ({resumed} from the journal, {} run now, {errors} numerical \
          failures); wrote {}",
         mine.len(),
