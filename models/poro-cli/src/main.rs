@@ -10,6 +10,7 @@ mod args;
 mod figure;
 mod output;
 mod period;
+mod refine;
 mod run;
 mod scenario;
 mod stress;

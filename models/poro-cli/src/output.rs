@@ -1,6 +1,7 @@
 //! The files a run writes (names and columns are documented in `docs/cli.md` and are a contract):
 //!
-//! * `summary.json`: parameters as run, cycles, periodic_rms, periodic (method, Newton and
+//! * `summary.json`: parameters as run, the grid (description, n, clustering, and the grid
+//!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic (method, Newton and
 //!   Krylov iterations, period integrations), stats, extremes, mass_error, energy;
 //! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
 //!   last cycle;
@@ -10,9 +11,10 @@
 //!
 //! Every file is written atomically ([`mol_io::write_atomic`]).
 
+use crate::refine::{describe, Refinement};
 use crate::scenario::Scenario;
 use mol_io::write_atomic;
-use poroelastic::simulation::RunResult;
+use poroelastic::simulation::{Grid, RunResult};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::io;
@@ -43,11 +45,30 @@ pub fn probes_csv(result: &RunResult) -> String {
 }
 
 /// `summary.json` of a run.
-pub fn summary_json(scenario: &Scenario, result: &RunResult) -> serde_json::Value {
+pub fn summary_json(
+    scenario: &Scenario,
+    result: &RunResult,
+    grid: &Grid,
+    refinement: Option<&Refinement>,
+) -> serde_json::Value {
     let s = &result.stats;
     let e = &result.extremes;
     json!({
         "parameters": scenario,
+        "grid": {
+            "description": describe(grid),
+            "n": grid.resolution(),
+            "clustering": match *grid {
+                Grid::FiniteVolumeClustered(_, beta) => Some(beta),
+                _ => None,
+            },
+            "refined_from": refinement.map(|r| json!({
+                "description": describe(&r.from),
+                "n": r.from.resolution(),
+                "estimated_error": r.estimate,
+                "phi_min": r.phi_min,
+            })),
+        },
         "cycles": result.cycles,
         "converged": result.converged,
         "noise_floor": result.noise_floor,
@@ -146,10 +167,16 @@ pub fn remove_if_present(path: &Path) -> io::Result<()> {
 }
 
 /// Writes the files of a run into `dir` (created if needed).
-pub fn write_run(dir: &Path, scenario: &Scenario, result: &RunResult) -> io::Result<()> {
+pub fn write_run(
+    dir: &Path,
+    scenario: &Scenario,
+    result: &RunResult,
+    grid: &Grid,
+    refinement: Option<&Refinement>,
+) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    let summary =
-        serde_json::to_string_pretty(&summary_json(scenario, result)).map_err(io::Error::other)?;
+    let summary = serde_json::to_string_pretty(&summary_json(scenario, result, grid, refinement))
+        .map_err(io::Error::other)?;
     write_atomic(&dir.join("cycle.csv"), cycle_csv(result).as_bytes())?;
     write_atomic(&dir.join("profiles.csv"), profiles_csv(result).as_bytes())?;
     let probes = dir.join("probes.csv");

@@ -7,7 +7,7 @@ use crate::CliError;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::simulation::{
-    run, Formulation, Grid, Outputs, PeriodicMethod, RunSettings, PERIODIC_METHOD_NAMES,
+    Formulation, Grid, Outputs, PeriodicMethod, RunSettings, PERIODIC_METHOD_NAMES,
 };
 use poroelastic::{Parameters, StandardConstitutive};
 
@@ -52,7 +52,12 @@ pub fn settings(scenario: &Scenario) -> Result<(RunSettings, StandardConstitutiv
     })?;
     let grid = match scenario.discretisation.as_str() {
         "chebyshev" => Grid::Chebyshev(scenario.n),
-        _ => poroelastic::defaults::default_finite_volume_grid(scenario.n, scenario.period),
+        _ => poroelastic::defaults::default_finite_volume_grid(
+            Some(scenario.n),
+            scenario.phi0,
+            scenario.amplitude,
+            scenario.period,
+        ),
     };
     let method = Method::from_name(&scenario.integrator).map_err(|e| input(&e))?;
     let stop = if scenario.cycles == 0 {
@@ -97,16 +102,18 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     }
     let (mut settings, constitutive) = settings(&scenario)?;
     settings.max_seconds = crate::args::max_seconds(args.max_seconds)?;
-    let loading = settings.parameters.loading();
-    let result = run(constitutive, loading, &settings).map_err(|e| {
-        let advice = poroelastic::defaults::failure_advice(&settings, &e);
-        CliError::Numerical(if advice.is_empty() {
-            e.to_string()
-        } else {
-            format!("{e}; {advice}")
-        })
-    })?;
-    write_run(&args.out, &scenario, &result)?;
+    let (result, refinement) = crate::refine::run_checked(&scenario, &settings, constitutive)
+        .map_err(|e| {
+            let advice = poroelastic::defaults::failure_advice(&settings, &e);
+            CliError::Numerical(if advice.is_empty() {
+                e.to_string()
+            } else {
+                format!("{e}; {advice}")
+            })
+        })?;
+    let grid = refinement.as_ref().map_or(settings.grid, |r| r.to);
+    scenario.n = grid.resolution();
+    write_run(&args.out, &scenario, &result, &grid, refinement.as_ref())?;
     let e = &result.extremes;
     say!(
         "poro: φ0 = {}, A = {}, T = {:.6} ({} elasticity, {} permeability, {} on {} n = {}, {})",
@@ -120,6 +127,16 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         scenario.n,
         scenario.integrator
     );
+    if let Some(r) = &refinement {
+        say!(
+            "  finite volumes refined after the first run: {} → {} (its estimated error \
+             {:.1e} > 1e-6 with the piston porosity down to {:.4}; docs/stability.md)",
+            crate::refine::describe(&r.from),
+            crate::refine::describe(&r.to),
+            r.estimate,
+            r.phi_min
+        );
+    }
     let regime = if result.noise_floor {
         format!(
             "periodic regime after {} cycles, at the integrator's noise floor (the \

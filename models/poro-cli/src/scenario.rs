@@ -9,7 +9,8 @@
 //! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant
 //! formulation = "eulerian" # eulerian | lagrangian | linearised
 //! discretisation = "chebyshev"    # chebyshev | finite-volume
-//! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default 400)
+//! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default
+//!                          # ≥ 400 from φ0, A and T: poroelastic::defaults::default_finite_volume_grid)
 //! integrator = "bdf"       # bdf | radau5 | sdirk
 //! rtol = 1e-8
 //! atol = 1e-10
@@ -82,8 +83,8 @@ pub const DISCRETISATION_NAMES: [&str; 2] = ["chebyshev", "finite-volume"];
 pub const INTEGRATOR_NAMES: [&str; 3] = ["bdf", "radau5", "sdirk"];
 
 pub use poroelastic::defaults::{
-    default_chebyshev_degree, default_periodic_tolerance, DEFAULT_CHEBYSHEV_DEGREE,
-    DEFAULT_FINITE_VOLUME_CELLS, MAX_N,
+    default_chebyshev_degree, default_finite_volume_grid, default_periodic_tolerance,
+    DEFAULT_CHEBYSHEV_DEGREE, MAX_N,
 };
 /// Accepted periods: beyond this range the loading is static or faster than any material
 /// response resolvable in double precision.
@@ -125,6 +126,10 @@ pub struct Scenario {
     /// shooting when the transient is estimated to last more than 10 cycles, so the paper's
     /// cases with T ≳ 0.2π run exactly as before and fast loading is ~20–200× cheaper).
     pub periodic: String,
+    /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
+    /// after the run (`crate::refine`).
+    #[serde(skip)]
+    pub n_default: bool,
 }
 
 impl Default for Scenario {
@@ -148,6 +153,7 @@ impl Default for Scenario {
             max_cycles: 10_000,
             probes: Vec::new(),
             periodic: "auto".into(),
+            n_default: true,
         }
     }
 }
@@ -243,10 +249,12 @@ impl ScenarioFile {
             &DISCRETISATION_NAMES,
         )?;
         let n_min = if discretisation == "chebyshev" { 4 } else { 8 };
-        let n = self.n.unwrap_or(if discretisation == "chebyshev" {
-            default_chebyshev_degree(period)
-        } else {
-            DEFAULT_FINITE_VOLUME_CELLS
+        let n = self.n.unwrap_or_else(|| {
+            if discretisation == "chebyshev" {
+                default_chebyshev_degree(period)
+            } else {
+                default_finite_volume_grid(None, phi0, amplitude, period).resolution()
+            }
         });
         if !(n_min..=MAX_N).contains(&n) {
             return Err(out_of_range(
@@ -305,6 +313,7 @@ impl ScenarioFile {
             &PERIODIC_METHOD_NAMES,
         )?;
         Ok(Scenario {
+            n_default: self.n.is_none(),
             periodic,
             probes,
             phi0,
@@ -393,11 +402,27 @@ mod tests {
             .unwrap();
         assert_eq!(fast.n, 63);
         assert!((fast.periodic_tol - 3e-6 * 0.001 * std::f64::consts::PI).abs() < 1e-20);
+        // Finite volumes at the figure-2 case: the estimate 1.5 (1/400)²/(0.3π) · (1/3) ·
+        // 0.2/√0.3 = 1.21e-6 misses 1e-6, so 500 cells (`defaults::default_finite_volume_grid`);
+        // at T = 100π, 400 (the smallest default).
         let fv = ScenarioFile::from_toml("s.toml", "discretisation = \"finite-volume\"")
             .unwrap()
             .resolve()
             .unwrap();
-        assert_eq!(fv.n, 400);
+        assert_eq!((fv.n, fv.n_default), (500, true));
+        let slow_fv = ScenarioFile::from_toml(
+            "s.toml",
+            "discretisation = \"finite-volume\"\nperiod = \"100pi\"",
+        )
+        .unwrap()
+        .resolve()
+        .unwrap();
+        assert_eq!(slow_fv.n, 400);
+        let given = ScenarioFile::from_toml("s.toml", "discretisation = \"finite-volume\"\nn = 64")
+            .unwrap()
+            .resolve()
+            .unwrap();
+        assert_eq!((given.n, given.n_default), (64, false));
     }
 
     #[test]

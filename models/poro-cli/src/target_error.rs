@@ -199,6 +199,7 @@ pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Sce
     let default_periodic = default_periodic_tolerance(s.rtol, s.period);
     s.discretisation = p.discretisation.clone();
     s.n = p.n;
+    s.n_default = false;
     s.integrator = p.integrator.clone();
     if cli.rtol.is_none() {
         s.rtol = p.rtol;

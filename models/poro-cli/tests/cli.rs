@@ -319,3 +319,59 @@ fn a_closed_standard_output_is_not_a_panic() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(out.join("summary.json").exists() && out.join("cycle.csv").exists());
 }
+
+/// Quick-map case 39 (φ0 = 0.25, A = 0.1, T = π, Hencky/Kozeny–Carman, finite volumes): the a
+/// priori rule gives 400 uniform cells, whose error is 1.7e-4 (`fv-resolution --long`) because
+/// the Kozeny–Carman layer compacts to φ = 0.081 (linear theory: 0.175). The a posteriori check
+/// sees it (estimate 1.9e-4) and reruns on 4096 cells; summary.json records both grids. With
+/// `--n 400` given, the grid is the user's and stays.
+#[test]
+fn a_default_finite_volume_grid_is_refined_when_the_run_shows_a_thinner_layer() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = [
+        "run",
+        "--phi0",
+        "0.25",
+        "--amplitude",
+        "0.1",
+        "--period",
+        "1pi",
+        "--discretisation",
+        "finite-volume",
+    ];
+    let summary = |out: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+    };
+    let out = dir.path().join("default");
+    let mut args = base.to_vec();
+    args.extend(["--out", out.to_str().unwrap()]);
+    let result = poro(&args, dir.path());
+    let stdout = String::from_utf8_lossy(&result.stdout);
+    assert_eq!(result.status.code(), Some(0), "{stdout}");
+    assert!(
+        stdout.contains(
+            "finite volumes refined after the first run: 400 uniform cells → 4096 uniform cells"
+        ),
+        "{stdout}"
+    );
+    let s = summary(&out);
+    assert_eq!(s["parameters"]["n"], 4096);
+    assert_eq!(s["grid"]["description"], "4096 uniform cells");
+    assert_eq!(s["grid"]["refined_from"]["n"], 400);
+    let estimate = s["grid"]["refined_from"]["estimated_error"]
+        .as_f64()
+        .unwrap();
+    assert!(estimate > 1e-4 && estimate < 3e-4, "{estimate}");
+    let phi_min = s["grid"]["refined_from"]["phi_min"].as_f64().unwrap();
+    assert!((phi_min - 0.0807).abs() < 5e-4, "{phi_min}");
+
+    let out = dir.path().join("given");
+    let mut args = base.to_vec();
+    args.extend(["--n", "400", "--out", out.to_str().unwrap()]);
+    let result = poro(&args, dir.path());
+    assert_eq!(result.status.code(), Some(0));
+    assert!(!String::from_utf8_lossy(&result.stdout).contains("refined"));
+    let s = summary(&out);
+    assert_eq!(s["grid"]["description"], "400 uniform cells");
+    assert!(s["grid"]["refined_from"].is_null());
+}

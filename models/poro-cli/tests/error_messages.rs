@@ -184,11 +184,12 @@ fn a_generous_wall_clock_budget_changes_nothing() {
 
 #[test]
 fn the_wall_clock_budget_bounds_shooting_too() {
-    // T = 1e-4π by Newton–Krylov shooting at the default degree 198 takes seconds (stability
-    // map: median 0.47 s, up to 3 s); a 50 ms budget must end it with the typed error, checked
-    // inside the steps of every period integration and before every GMRES product.
+    // φ0 = 0.75, A = 0.001, T = 1e-4π (a case with a solution) by Newton–Krylov shooting at
+    // the default degree 198 takes 0.74 s in a release build; a 50 ms budget must end it with
+    // the typed error, checked inside the steps of every period integration and before every
+    // GMRES product.
     let t = 1e-4 * PI;
-    let mut s = settings(0.75, 0.01, t, Grid::Chebyshev(198));
+    let mut s = settings(0.75, 0.001, t, Grid::Chebyshev(198));
     s.periodic = PeriodicMethod::Shooting;
     s.stop = CycleStop::Periodic {
         tolerance: 3e-6 * t,
@@ -331,6 +332,42 @@ fn an_unresolved_layer_and_a_step_budget_are_named() {
         "{e}"
     );
     assert!(failure_advice(&short, &e).starts_with("the step budget (100 steps) ran out"));
+}
+
+#[test]
+fn a_failure_of_a_well_resolved_layer_is_not_blamed_on_resolution() {
+    // Stability-map case 168: φ0 = 0.75, A = 0.2, T = 1e-4π (linear piston strain 20),
+    // linear/Kozeny–Carman, default degree 198 (17 nodes within √T = 0.0177 of the piston),
+    // SDIRK: the step size collapses at cycle ≈ 0.02 without a refused state.
+    let mut s = settings(0.75, 0.2, 1e-4 * PI, Grid::Chebyshev(198));
+    s.method = mol_time::Method::from_name("sdirk").unwrap();
+    let e = failure(&s, "linear", "kozeny-carman");
+    assert!(
+        matches!(
+            e,
+            PoroError::Integration(SolverError::StepSizeTooSmall {
+                last_refusal: None,
+                ..
+            })
+        ),
+        "{e}"
+    );
+    let advice = failure_advice(&s, &e);
+    assert!(
+        advice.starts_with(
+            "boundary layer of width ~√T = 0.018 is resolved by 17 points, so a finer grid will \
+             not help: the solution breaks down at t = "
+        ),
+        "{advice}"
+    );
+    assert!(
+        advice.ends_with(
+            "without a refused state, as the layer steepens; at A = 0.2 and T = 3.1416e-4 the \
+             pores most likely close at the piston: reduce A or lengthen T (another integrator \
+             may report the refused porosity)"
+        ),
+        "{advice}"
+    );
 }
 
 #[test]

@@ -56,7 +56,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         header.join(","),
         "id,phi0,amplitude,period_over_pi,elasticity,permeability,discretisation,integrator,\
          outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,phi_max,agreement,\
-         wall_seconds,message"
+         wall_seconds,message,check_n"
     );
     let rows: Vec<HashMap<String, String>> = lines
         .map(|l| header.iter().cloned().zip(split_csv(l)).collect())
@@ -99,6 +99,11 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
                 // The verification of src/stress/case.rs, re-checked from the file.
                 assert!(num(r, "mass_rel") <= 1e-10, "{id}: {r:?}");
                 assert!(num(r, "agreement") <= 1e-5, "{id}: {r:?}");
+                // Verified against a different resolution (coarse, or fine).
+                assert!(
+                    num(r, "check_n") >= 4.0 && r["check_n"] != r["n"],
+                    "{id}: {r:?}"
+                );
                 assert!(
                     num(r, "phi_min") > 0.0 && num(r, "phi_max") < 1.0,
                     "{id}: {r:?}"

@@ -12,9 +12,16 @@
 //!   when the transient is estimated to exceed 10 cycles (T ≲ 0.06π); column `regime`
 //!   (`transient`, `shooting` or `noise-floor`);
 //! - a second run at a coarser resolution (2/3 of the Chebyshev degree, half the cells) agrees
-//!   in φ(a, t) over the last cycle to [`AGREEMENT_TOL`] RMS relative. Both runs are periodic
-//!   and compared at equal phase. With monotone convergence the finer run's error is below
-//!   this difference.
+//!   in φ(a, t) over the last cycle to [`AGREEMENT_TOL`] RMS relative, or, where it does not,
+//!   a finer one (1.5 × the degree, twice the cells) does. Both runs are periodic and compared
+//!   at equal phase. With monotone convergence the default's error is below the coarse
+//!   difference, and about the fine difference (the fine run's own error is smaller); the fine
+//!   check is needed under spectral convergence, where the coarse run's error can be 40× the
+//!   default's. Column `check_n` names the resolution that verified.
+//!
+//! The defaults are `poro run`'s, including the a posteriori check of a default finite-volume
+//! grid (`crate::refine`): the verified run and column `n` are those of the refined grid when
+//! the check refined it.
 //!
 //! Outcomes: `pass` (defaults verified), `corrected` (defaults failed, the correction of
 //! [`corrections`] verified), `error` (a typed error, with the advice of
@@ -22,6 +29,7 @@
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 
 use super::design::Case;
+use crate::refine::run_checked;
 use crate::run::settings;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::cycles::CycleStop;
@@ -91,8 +99,11 @@ pub struct Outcome {
     pub mass_rel: f64,
     pub phi_min: f64,
     pub phi_max: f64,
-    /// RMS relative difference of φ(a, t) to the coarse run.
+    /// RMS relative difference of φ(a, t) to the check run (coarse, or fine when the coarse
+    /// one disagrees).
     pub agreement: f64,
+    /// Resolution of that check run (0 when nothing was verified).
+    pub check_n: usize,
     pub wall_seconds: f64,
     /// The typed error and advice (errors), or why the defaults were not verified (corrected).
     pub message: String,
@@ -108,6 +119,7 @@ struct Verified {
     phi_min: f64,
     phi_max: f64,
     agreement: f64,
+    check_n: usize,
 }
 
 /// Why a run was not verified.
@@ -135,12 +147,6 @@ fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
     .resolve()
 }
 
-fn resolution(grid: &Grid) -> usize {
-    match *grid {
-        Grid::Chebyshev(n) | Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => n,
-    }
-}
-
 /// The coarse grid of the agreement check.
 fn coarse(grid: &Grid) -> Grid {
     match *grid {
@@ -150,43 +156,55 @@ fn coarse(grid: &Grid) -> Grid {
     }
 }
 
+/// The fine grid of the agreement check, when the coarse one disagrees: 1.5 × the Chebyshev
+/// degree, twice the cells (none beyond `MAX_N`).
+fn fine(grid: &Grid) -> Option<Grid> {
+    let max = poroelastic::defaults::MAX_N;
+    let finer = match *grid {
+        Grid::Chebyshev(n) => Grid::Chebyshev(3 * n / 2),
+        Grid::FiniteVolume(n) => Grid::FiniteVolume(2 * n),
+        Grid::FiniteVolumeClustered(n, beta) => Grid::FiniteVolumeClustered(2 * n, beta),
+    };
+    (finer.resolution() <= max).then_some(finer)
+}
+
 /// The corrections tried in turn when the defaults fail: twice the Chebyshev degree; for
-/// finite volumes the same cells clustered toward the piston (tanh map, β = 2: cells ≈ 14×
-/// smaller at the piston than at the wall), then four times the cells clustered with β = 3.
+/// finite volumes twice the cells clustered with β = 3 (at most `MAX_N`; none when the default
+/// is already `MAX_N` cells with β = 3).
 pub fn corrections(grid: &Grid) -> Vec<(Grid, String)> {
+    let max = poroelastic::defaults::MAX_N;
     match *grid {
         Grid::Chebyshev(n) => {
-            let m = (2 * n).min(poroelastic::defaults::MAX_N);
+            let m = (2 * n).min(max);
             vec![(Grid::Chebyshev(m), format!("chebyshev n = {m}"))]
         }
         Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => {
-            let m = (4 * n).min(poroelastic::defaults::MAX_N);
-            let finer = (
-                Grid::FiniteVolumeClustered(m, 3.0),
-                format!("finite-volume clustered β = 3, n = {m}"),
-            );
-            if matches!(grid, Grid::FiniteVolume(_)) {
-                vec![
-                    (
-                        Grid::FiniteVolumeClustered(n, 2.0),
-                        format!("finite-volume clustered β = 2, n = {n}"),
-                    ),
-                    finer,
-                ]
+            let m = (2 * n).min(max);
+            let finer = Grid::FiniteVolumeClustered(m, 3.0);
+            if finer == *grid {
+                Vec::new()
             } else {
-                // The default is already clustered (`defaults::default_finite_volume_grid`).
-                vec![finer]
+                vec![(finer, format!("finite-volume clustered β = 3, n = {m}"))]
             }
         }
     }
 }
 
+/// Runs `settings` (with the a posteriori finite-volume check of `crate::refine` when `refine`
+/// gives the scenario), catching panics; returns the result and the grid it was computed on.
 fn guarded(
     constitutive: StandardConstitutive,
     settings: &RunSettings,
-) -> Result<RunResult, Failure> {
-    let loading = settings.parameters.loading();
-    match catch_unwind(AssertUnwindSafe(|| run(constitutive, loading, settings))) {
+    refine: Option<&Scenario>,
+) -> Result<(RunResult, Grid), Failure> {
+    let outcome = catch_unwind(AssertUnwindSafe(|| match refine {
+        Some(scenario) => run_checked(scenario, settings, constitutive)
+            .map(|(r, refinement)| (r, refinement.map_or(settings.grid, |x| x.to))),
+        None => {
+            run(constitutive, settings.parameters.loading(), settings).map(|r| (r, settings.grid))
+        }
+    }));
+    match outcome {
         Ok(Ok(result)) => Ok(result),
         Ok(Err(e)) => {
             let advice = failure_advice(settings, &e);
@@ -264,9 +282,9 @@ fn attempt(
     scenario: &Scenario,
     grid: Grid,
     budget: &Budget,
+    refine: bool,
 ) -> Result<Verified, (usize, Failure)> {
-    let n = resolution(&grid);
-    let fail = |f| (n, f);
+    let fail = |f| (grid.resolution(), f);
     let (mut base, constitutive) =
         settings(scenario).map_err(|e| fail(Failure::Typed(e.to_string())))?;
     base.options.max_steps = budget.max_steps;
@@ -279,7 +297,10 @@ fn attempt(
         grid,
         ..base.clone()
     };
-    let primary = guarded(constitutive, &primary_settings).map_err(fail)?;
+    let (primary, grid) =
+        guarded(constitutive, &primary_settings, refine.then_some(scenario)).map_err(fail)?;
+    let n = grid.resolution();
+    let fail = |f| (n, f);
     if !all_finite(&primary) {
         return Err(fail(Failure::Defect("non-finite output".into())));
     }
@@ -306,23 +327,44 @@ fn attempt(
             scenario.period,
         ))));
     }
-    let check_settings = RunSettings {
-        grid: coarse(&grid),
-        ..base
+    let agree = |grid: Grid| -> Result<f64, (usize, Failure)> {
+        let check_settings = RunSettings {
+            grid,
+            ..base.clone()
+        };
+        let (check, _) = guarded(constitutive, &check_settings, None).map_err(|f| match f {
+            Failure::Typed(m) => fail(Failure::Unverified(format!(
+                "the check run ({}) failed: {m}",
+                grid.resolution()
+            ))),
+            other => fail(other),
+        })?;
+        Ok(rms_relative(
+            &piston_series(&primary),
+            &piston_series(&check),
+        ))
     };
-    let check = guarded(constitutive, &check_settings).map_err(|f| match f {
-        Failure::Typed(m) => fail(Failure::Unverified(format!(
-            "the coarse check run failed: {m}"
-        ))),
-        other => fail(other),
-    })?;
-    let agreement = rms_relative(&piston_series(&primary), &piston_series(&check));
+    let coarse_grid = coarse(&grid);
+    let mut check_n = coarse_grid.resolution();
+    let mut agreement = agree(coarse_grid)?;
     if !(agreement <= AGREEMENT_TOL) {
-        return Err(fail(Failure::Unverified(format!(
-            "φ(a, t) differs from the coarse run ({}) by {agreement:.2e} RMS relative \
-             (tolerance {AGREEMENT_TOL:e}): under-resolved",
-            resolution(&check_settings.grid)
-        ))));
+        // The coarse run's own error can exceed the tolerance while the default's does not
+        // (spectral convergence: degree 32 vs 48 differ by 2.1e-5 where 48 is within 4.7e-7 of
+        // degree 128); a finer run's difference bounds the default's error directly.
+        let coarse_message = format!(
+            "φ(a, t) differs from the coarse run ({check_n}) by {agreement:.2e} RMS relative \
+             (tolerance {AGREEMENT_TOL:e}): under-resolved"
+        );
+        let finer = fine(&grid).ok_or_else(|| fail(Failure::Unverified(coarse_message.clone())))?;
+        let fine_agreement = agree(finer)?;
+        if !(fine_agreement <= AGREEMENT_TOL) {
+            return Err(fail(Failure::Unverified(format!(
+                "{coarse_message}; the fine run ({}) by {fine_agreement:.2e}",
+                finer.resolution()
+            ))));
+        }
+        check_n = finer.resolution();
+        agreement = fine_agreement;
     }
     Ok(Verified {
         n,
@@ -337,6 +379,7 @@ fn attempt(
         phi_min,
         phi_max,
         agreement,
+        check_n,
     })
 }
 
@@ -353,6 +396,7 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
             phi_min: f64::NAN,
             phi_max: f64::NAN,
             agreement: f64::NAN,
+            check_n: 0,
         });
         Outcome {
             case: case.clone(),
@@ -366,6 +410,7 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
             phi_min: v.phi_min,
             phi_max: v.phi_max,
             agreement: v.agreement,
+            check_n: v.check_n,
             wall_seconds: start.elapsed().as_secs_f64(),
             message,
         }
@@ -382,8 +427,8 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
         Ok((s, _)) => s.grid,
         Err(e) => return outcome(Class::Error, None, scenario.n, String::new(), e.to_string()),
     };
-    let n0 = resolution(&default_grid);
-    let first = match attempt(case, &scenario, default_grid, budget) {
+    let n0 = default_grid.resolution();
+    let first = match attempt(case, &scenario, default_grid, budget, scenario.n_default) {
         Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
         Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
         Err((_, f)) => f,
@@ -393,7 +438,7 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
     };
     let mut last = first;
     for (grid, name) in corrections(&default_grid) {
-        match attempt(case, &scenario, grid, budget) {
+        match attempt(case, &scenario, grid, budget, false) {
             Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
             Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
             // A typed error of a finer grid is the answer (the coarser result was not

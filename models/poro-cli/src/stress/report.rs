@@ -7,7 +7,7 @@ use std::fmt::Write;
 /// Header of `stress.csv`.
 pub const HEADER: &str = "id,phi0,amplitude,period_over_pi,elasticity,permeability,\
 discretisation,integrator,outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,\
-phi_max,agreement,wall_seconds,message";
+phi_max,agreement,wall_seconds,message,check_n";
 
 fn quoted(text: &str) -> String {
     format!("\"{}\"", text.replace('"', "\"\""))
@@ -21,7 +21,7 @@ pub fn csv(outcomes: &[Outcome]) -> String {
         let c = &o.case;
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:e},{:e},{},{},{:e},{:.3},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:e},{:e},{},{},{:e},{:.3},{},{}",
             c.id,
             c.phi0,
             c.amplitude,
@@ -41,7 +41,8 @@ pub fn csv(outcomes: &[Outcome]) -> String {
             o.phi_max,
             o.agreement,
             o.wall_seconds,
-            quoted(&o.message)
+            quoted(&o.message),
+            o.check_n
         );
     }
     out

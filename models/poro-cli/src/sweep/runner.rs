@@ -2,7 +2,9 @@
 //! before it counts as done, with a progress bar on a terminal (indicatif).
 //!
 //! A case runs the model exactly as `poro run` does ([`crate::run::settings`] and
-//! [`poroelastic::simulation::run()`]) but records piston values only (no profiles, no probes).
+//! [`crate::refine::run_checked`]: a default finite-volume grid is refined after the run when
+//! its a posteriori estimate asks for it, and the row's `n` is the grid of the result) but
+//! records piston values only (no profiles, no probes).
 //! A numerical failure of the model is the outcome of that case (an `error` row with the
 //! message), not a failure of the sweep.
 
@@ -11,13 +13,13 @@ use super::csv::row;
 use super::journal::Journal;
 use crate::CliError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use poroelastic::simulation::{run, Outputs, RunResult};
+use poroelastic::simulation::{Outputs, RunResult};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-/// Runs one case; returns the result or the message of its failure.
-fn simulate(case: &Case) -> Result<RunResult, String> {
+/// Runs one case; returns the result and its resolution, or the message of its failure.
+fn simulate(case: &Case) -> Result<(RunResult, usize), String> {
     let (mut settings, constitutive) =
         crate::run::settings(&case.scenario).map_err(|e| e.to_string())?;
     settings.outputs = Outputs {
@@ -25,20 +27,26 @@ fn simulate(case: &Case) -> Result<RunResult, String> {
         profile_points: 0,
         probes: Vec::new(),
     };
-    let loading = settings.parameters.loading();
-    run(constitutive, loading, &settings).map_err(|e| e.to_string())
+    let (result, refinement) = crate::refine::run_checked(&case.scenario, &settings, constitutive)
+        .map_err(|e| e.to_string())?;
+    let n = refinement.map_or(settings.grid, |r| r.to).resolution();
+    Ok((result, n))
 }
 
 /// The CSV row of one case, run now.
 pub fn run_case(case: &Case) -> String {
     let start = Instant::now();
-    let result = simulate(case);
-    row(
-        case.id,
-        &case.scenario,
-        &result,
-        start.elapsed().as_secs_f64(),
-    )
+    let (result, scenario) = match simulate(case) {
+        Ok((result, n)) => (
+            Ok(result),
+            crate::scenario::Scenario {
+                n,
+                ..case.scenario.clone()
+            },
+        ),
+        Err(e) => (Err(e), case.scenario.clone()),
+    };
+    row(case.id, &scenario, &result, start.elapsed().as_secs_f64())
 }
 
 /// Runs `pending` on `jobs` threads (all cores if `None`), appending each row to `journal` as

@@ -54,6 +54,13 @@ pub enum Grid {
 }
 
 impl Grid {
+    /// The resolution: Chebyshev degree or number of cells.
+    pub fn resolution(&self) -> usize {
+        match *self {
+            Grid::Chebyshev(n) | Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => n,
+        }
+    }
+
     /// Builds the discretisation.
     pub fn build(&self) -> Result<AnyDiscretisation, PoroError> {
         Ok(match *self {

@@ -1,0 +1,186 @@
+//! Measures the error of finite-volume grids at short periods, where the piston layer (width
+//! ~√T, thinner still when the piston strain A√(π/T) is large) decides the resolution, and
+//! (`--long`) of uniform cells at long periods near pore closure (A close to φ0), where the
+//! low permeability of the compacted layer at the piston does.
+//!
+//! For each case (φ0, A, T, elasticity/permeability) the reference is a Chebyshev collocation
+//! of 1.5 × the default degree max(48, ⌈3.5/√T⌉), at least 128, with rtol 1e-10; each
+//! finite-volume grid (N cells, tanh clustering β toward the piston) runs with `poro run`'s
+//! defaults (BDF, rtol 1e-8, periodic by shooting where the transient is long). Printed: the
+//! RMS relative difference of φ(a, t) over the last cycle (101 samples), the lowest piston
+//! porosity and the run time, or the typed error (the grids run also where the reference ends
+//! in one: a grid must then end in an error too, not return a result); the reference row also
+//! gives the diffusivity contrast D(φ0)/D(φ_min). `poroelastic::defaults::finite_volume_error`
+//! and its constant are fitted to these tables (`docs/stability.md`, "Finite-volume
+//! resolution"; the measured tables are in `benches/results/fv-resolution/`).
+//!
+//! ```text
+//! cargo run --release -p mol-benches --bin fv-resolution [-- --quick | --long]
+//! ```
+
+use poroelastic::defaults::default_chebyshev_degree;
+use poroelastic::simulation::{run, Grid, PeriodicMethod, RunResult, RunSettings};
+use poroelastic::{Parameters, PoroError, StandardConstitutive};
+use std::f64::consts::PI;
+
+fn settings(phi0: f64, a: f64, t: f64, grid: Grid, rtol: f64) -> Result<RunSettings, PoroError> {
+    let mut s = RunSettings::recommended(Parameters::new(phi0, a, t)?);
+    s.grid = grid;
+    s.periodic = PeriodicMethod::Auto;
+    s.options.rtol = rtol;
+    s.stop = mol_time::cycles::CycleStop::Periodic {
+        tolerance: poroelastic::defaults::default_periodic_tolerance(rtol, t),
+        max_cycles: 10_000,
+    };
+    s.max_seconds = Some(300.0);
+    Ok(s)
+}
+
+fn piston(r: &RunResult) -> Vec<f64> {
+    r.samples.iter().map(|s| s.piston.phi).collect()
+}
+
+fn rms_relative(a: &[f64], b: &[f64]) -> f64 {
+    let sum: f64 = a.iter().zip(b).map(|(x, y)| ((x - y) / y).powi(2)).sum();
+    (sum / a.len().max(1) as f64).sqrt()
+}
+
+fn solve(
+    phi0: f64,
+    a: f64,
+    t: f64,
+    laws: (&str, &str),
+    grid: Grid,
+    rtol: f64,
+) -> Result<RunResult, PoroError> {
+    let s = settings(phi0, a, t, grid, rtol)?;
+    let c = StandardConstitutive::from_names(laws.0, laws.1, phi0)?;
+    run(c, s.parameters.loading(), &s)
+}
+
+/// What to measure: periods T/π, (φ0, A) pairs and finite-volume grids (cells, β; 0 uniform).
+struct Plan {
+    periods: Vec<f64>,
+    pairs: Vec<(f64, f64)>,
+    grids: Vec<Grid>,
+}
+
+fn plan(mode: &str) -> Plan {
+    let clustered = vec![
+        Grid::FiniteVolumeClustered(400, 2.0),
+        Grid::FiniteVolumeClustered(400, 3.0),
+        Grid::FiniteVolumeClustered(800, 3.0),
+        Grid::FiniteVolumeClustered(1600, 3.0),
+    ];
+    match mode {
+        "--quick" => Plan {
+            periods: vec![1e-4],
+            pairs: vec![(0.5, 0.01)],
+            grids: clustered,
+        },
+        // Long periods near pore closure (A close to φ0): uniform cells.
+        "--long" => Plan {
+            periods: vec![0.1, 1.0, 10.0, 100.0],
+            pairs: vec![
+                (0.1, 0.05),
+                (0.25, 0.1),
+                (0.25, 0.2),
+                (0.5, 0.2),
+                (0.5, 0.45),
+                (0.75, 0.2),
+                (0.9, 0.2),
+            ],
+            grids: vec![
+                Grid::FiniteVolume(400),
+                Grid::FiniteVolume(800),
+                Grid::FiniteVolume(1600),
+            ],
+        },
+        _ => Plan {
+            periods: vec![1e-4, 1e-3, 0.01],
+            pairs: vec![
+                (0.25, 0.001),
+                (0.5, 0.001),
+                (0.9, 0.001),
+                (0.25, 0.01),
+                (0.5, 0.01),
+                (0.75, 0.01),
+                (0.9, 0.01),
+                (0.5, 0.05),
+                (0.9, 0.05),
+                (0.9, 0.1),
+            ],
+            grids: clustered,
+        },
+    }
+}
+
+fn main() {
+    let mode = std::env::args().nth(1).unwrap_or_default();
+    let Plan {
+        periods,
+        pairs,
+        grids,
+    } = plan(&mode);
+    let laws = [
+        ("hencky", "kozeny-carman"),
+        ("linear", "constant"),
+        ("neo-hookean", "kozeny-carman"),
+    ];
+    println!("t_over_pi,phi0,amplitude,strain,elasticity,permeability,grid,n,beta,error,phi_min,seconds,outcome");
+    for &tp in &periods {
+        let t = tp * PI;
+        for &(phi0, a) in &pairs {
+            for &law in &laws {
+                let strain = a * (PI / t).sqrt();
+                let head = format!("{tp:e},{phi0},{a},{strain:.3},{},{}", law.0, law.1);
+                let degree = (default_chebyshev_degree(t) * 3 / 2).max(128);
+                let reference = solve(phi0, a, t, law, Grid::Chebyshev(degree), 1e-10);
+                let exact = match &reference {
+                    Ok(r) => {
+                        let exact = piston(r);
+                        let phi_min = exact.iter().copied().fold(f64::INFINITY, f64::min);
+                        // The diffusivity contrast between the relaxed and the most compacted
+                        // piston state (the layer there is √(D T) wide).
+                        let contrast = StandardConstitutive::from_names(law.0, law.1, phi0)
+                            .and_then(|c| Ok(c.diffusivity(phi0)? / c.diffusivity(phi_min)?))
+                            .unwrap_or(f64::NAN);
+                        println!(
+                            "{head},chebyshev,{degree},0,0,{phi_min:.4},{:.2},reference D0/Dmin = {contrast:.4}",
+                            r.wall_seconds
+                        );
+                        Some(exact)
+                    }
+                    Err(e) => {
+                        println!("{head},chebyshev,{degree},0,,,,\"{e}\"");
+                        None
+                    }
+                };
+                for &grid in &grids {
+                    let (n, beta) = match grid {
+                        Grid::FiniteVolumeClustered(n, b) => (n, b),
+                        other => (other.resolution(), 0.0),
+                    };
+                    match solve(phi0, a, t, law, grid, 1e-8) {
+                        Ok(r) => {
+                            let p = piston(&r);
+                            let error = exact.as_ref().map(|e| rms_relative(&p, e));
+                            println!(
+                                "{head},fv,{n},{beta},{},{:.4},{:.2},{}",
+                                error.map_or(String::new(), |e| format!("{e:.3e}")),
+                                p.iter().copied().fold(f64::INFINITY, f64::min),
+                                r.wall_seconds,
+                                if error.is_some() {
+                                    "ok"
+                                } else {
+                                    "result without reference"
+                                }
+                            );
+                        }
+                        Err(e) => println!("{head},fv,{n},{beta},,,,\"{e}\""),
+                    }
+                }
+            }
+        }
+    }
+}
