@@ -1,7 +1,7 @@
 //! Printing to the terminal that survives a reader who has gone.
 //!
-//! `println!` panics when standard output is a closed pipe (`poro stress | head`); [`say!`] and
-//! [`complain!`] write a line and drop the error instead, so the command goes on to write its
+//! `println!` panics when standard output is a closed pipe (`poro stress | head`); `say!` and
+//! `complain!` write a line and drop the error instead, so the command goes on to write its
 //! files and exits with its own code.
 
 /// `println!` that ignores write errors (a closed pipe).
