@@ -124,11 +124,20 @@ pub struct RunArgs {
     /// whose RMS relative error of φ(a, t) is at most E; explicit options override it.
     #[arg(long, value_name = "E")]
     pub target_error: Option<f64>,
-    /// Wall-clock budget of the run in seconds: past it the run stops with a numerical
-    /// failure (exit 3) naming the time reached (checked before every integrator step and
-    /// every GMRES product of the shooting method).
+    /// Wall-clock budget of the run in seconds (default 3600): past it the run stops with a
+    /// numerical failure (exit 3) naming the time reached (checked before every integrator
+    /// step and every GMRES product of the shooting method).
     #[arg(long, value_name = "S")]
     pub max_seconds: Option<f64>,
+}
+
+/// Wall-clock budget of a `poro run` and of each `poro sweep` case when none is given: 100×
+/// the slowest case of the stability map (`docs/stability.md`), so that every run ends.
+pub const DEFAULT_RUN_SECONDS: f64 = 3600.0;
+
+/// `--max-seconds` of `poro run`, validated, or [`DEFAULT_RUN_SECONDS`].
+pub fn run_seconds(value: Option<f64>) -> Result<f64, crate::CliError> {
+    Ok(max_seconds(value)?.unwrap_or(DEFAULT_RUN_SECONDS))
 }
 
 /// Validates `--max-seconds` (positive and finite).
@@ -180,4 +189,18 @@ pub struct UnitsArgs {
     /// Relaxed porosity φ0.
     #[arg(long)]
     pub porosity: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_run_gets_a_wall_clock_budget() {
+        assert_eq!(run_seconds(None).unwrap(), 3600.0);
+        assert_eq!(run_seconds(Some(2.5)).unwrap(), 2.5);
+        for bad in [0.0, -1.0, f64::INFINITY, f64::NAN] {
+            assert!(run_seconds(Some(bad)).is_err(), "{bad}");
+        }
+    }
 }

@@ -101,7 +101,7 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         scenario = crate::target_error::apply(target, &scenario, &args.options)?;
     }
     let (mut settings, constitutive) = settings(&scenario)?;
-    settings.max_seconds = crate::args::max_seconds(args.max_seconds)?;
+    settings.max_seconds = Some(crate::args::run_seconds(args.max_seconds)?);
     let (result, refinement) = crate::refine::run_checked(&scenario, &settings, constitutive)
         .map_err(|e| {
             let advice = poroelastic::defaults::failure_advice(&settings, &e);

@@ -4,7 +4,8 @@
 //! A case runs the model exactly as `poro run` does ([`crate::run::settings`] and
 //! [`crate::refine::run_checked`]: a default finite-volume grid is refined after the run when
 //! its a posteriori estimate asks for it, and the row's `n` is the grid of the result) but
-//! records piston values only (no profiles, no probes).
+//! records piston values only (no profiles, no probes), within the wall-clock budget
+//! [`crate::args::DEFAULT_RUN_SECONDS`] per case.
 //! A numerical failure of the model is the outcome of that case (an `error` row with the
 //! message), not a failure of the sweep.
 
@@ -27,6 +28,7 @@ fn simulate(case: &Case) -> Result<(RunResult, usize), String> {
         profile_points: 0,
         probes: Vec::new(),
     };
+    settings.max_seconds = Some(crate::args::DEFAULT_RUN_SECONDS);
     let (result, refinement) = crate::refine::run_checked(&case.scenario, &settings, constitutive)
         .map_err(|e| e.to_string())?;
     let n = refinement.map_or(settings.grid, |r| r.to).resolution();
