@@ -7,11 +7,43 @@
 //! misses the 1e-6 target (a Kozeny–Carman layer compacting far below the linear estimate, for
 //! instance), the run is repeated once on the grid the estimate asks for
 //! (`defaults::refined_finite_volume_grid`). A grid the user chose (`n` given) is never changed.
+//!
+//! A failure is returned with the settings of the run that failed ([`FailedRun`]), so that the
+//! advice (`poroelastic::diagnosis::explain_failure`) is about the grid that failed.
 
 use crate::scenario::Scenario;
 use poroelastic::defaults::{finite_volume_error, observed_layer, refined_finite_volume_grid};
+use poroelastic::diagnosis::explain_failure;
 use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
 use poroelastic::{PoroError, StandardConstitutive};
+use std::time::Instant;
+
+/// A run that failed: the error, the settings of the failed run (the refined grid when the
+/// rerun failed), and the wall-clock budget of both runs with the time they started.
+#[derive(Debug)]
+pub struct FailedRun {
+    pub error: PoroError,
+    pub settings: RunSettings,
+    budget: Option<f64>,
+    started: Instant,
+}
+
+impl FailedRun {
+    /// The error and what to change, with a second integrator's opinion where the advice alone
+    /// cannot tell (`poroelastic::diagnosis`), within what is left of the wall-clock budget.
+    pub fn explain(&self, constitutive: StandardConstitutive) -> String {
+        let seconds_left = self
+            .budget
+            .map(|s| s - self.started.elapsed().as_secs_f64());
+        explain_failure(
+            constitutive,
+            self.settings.parameters.loading(),
+            &self.settings,
+            &self.error,
+            seconds_left,
+        )
+    }
+}
 
 /// What the check changed.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,8 +83,19 @@ pub fn run_checked(
     scenario: &Scenario,
     settings: &RunSettings,
     constitutive: StandardConstitutive,
-) -> Result<(RunResult, Option<Refinement>), PoroError> {
-    let first = run(constitutive, settings.parameters.loading(), settings)?;
+) -> Result<(RunResult, Option<Refinement>), Box<FailedRun>> {
+    let started = Instant::now();
+    let original = settings;
+    let failed = |error, settings: &RunSettings| {
+        Box::new(FailedRun {
+            error,
+            settings: settings.clone(),
+            budget: original.max_seconds,
+            started,
+        })
+    };
+    let first = run(constitutive, settings.parameters.loading(), settings)
+        .map_err(|e| failed(e, settings))?;
     if !scenario.n_default {
         return Ok((first, None));
     }
@@ -83,7 +126,8 @@ pub fn run_checked(
             .map(|s| (s - first.wall_seconds).max(f64::MIN_POSITIVE)),
         ..settings.clone()
     };
-    let result = run(constitutive, refined.parameters.loading(), &refined)?;
+    let result = run(constitutive, refined.parameters.loading(), &refined)
+        .map_err(|e| failed(e, &refined))?;
     Ok((result, Some(refinement)))
 }
 

@@ -103,14 +103,7 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     let (mut settings, constitutive) = settings(&scenario)?;
     settings.max_seconds = Some(crate::args::run_seconds(args.max_seconds)?);
     let (result, refinement) = crate::refine::run_checked(&scenario, &settings, constitutive)
-        .map_err(|e| {
-            let advice = poroelastic::defaults::failure_advice(&settings, &e);
-            CliError::Numerical(if advice.is_empty() {
-                e.to_string()
-            } else {
-                format!("{e}; {advice}")
-            })
-        })?;
+        .map_err(|failed| CliError::Numerical(failed.explain(constitutive)))?;
     let grid = refinement.as_ref().map_or(settings.grid, |r| r.to);
     scenario.n = grid.resolution();
     write_run(&args.out, &scenario, &result, &grid, refinement.as_ref())?;

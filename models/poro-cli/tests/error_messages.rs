@@ -3,7 +3,7 @@
 //! (exit 3, the time and the refused value), unwritable outputs (exit 1), and the advice of
 //! `poroelastic::defaults::failure_advice` for pores closing at the piston, a layer stretched
 //! beyond the law's positive diffusivity, an under-resolved boundary layer and an exhausted
-//! step budget.
+//! step budget, and the second integrator's confirmation of `poroelastic::diagnosis`.
 
 use mol_time::cycles::CycleStop;
 use mol_time::SolverError;
@@ -368,6 +368,35 @@ fn a_failure_of_a_well_resolved_layer_is_not_blamed_on_resolution() {
         ),
         "{advice}"
     );
+    // `poro run` asks BDF (`poroelastic::diagnosis`), which refuses the closed pores.
+    let dir = tempfile::tempdir().unwrap();
+    let (code, stderr) = poro(
+        &[
+            "run",
+            "--phi0",
+            "0.75",
+            "--amplitude",
+            "0.2",
+            "--period",
+            "1e-4pi",
+            "--elasticity",
+            "linear",
+            "--integrator",
+            "sdirk",
+            "--out",
+            "out",
+        ],
+        dir.path(),
+    );
+    assert_eq!(code, Some(3), "{stderr}");
+    assert!(
+        stderr.contains(
+            "without a refused state; the bdf integrator, rerun with the same settings, refuses \
+             the state there: the pores close at the piston (φ = -"
+        ),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out").exists());
 }
 
 #[test]

@@ -254,6 +254,26 @@ fn failure_time(error: &SolverError) -> f64 {
     }
 }
 
+/// The time of a breakdown that resolution does not explain: a step-size collapse without a
+/// refused state, a Newton or finiteness failure, with at least
+/// [`WELL_RESOLVED_LAYER_POINTS`] nodes in the piston layer (`None` for every other error).
+/// [`crate::diagnosis`] asks a second integrator about such a failure.
+pub fn unexplained_breakdown(settings: &RunSettings, error: &PoroError) -> Option<f64> {
+    let PoroError::Integration(solver) = error else {
+        return None;
+    };
+    let unrefused = matches!(
+        solver,
+        SolverError::StepSizeTooSmall {
+            last_refusal: None,
+            ..
+        } | SolverError::NewtonFailure { .. }
+            | SolverError::NonFinite { .. }
+    );
+    let points = points_in_layer(&settings.grid, settings.parameters.period()).unwrap_or(0);
+    (unrefused && points >= WELL_RESOLVED_LAYER_POINTS).then(|| failure_time(solver))
+}
+
 /// What to change after `error` ended the run of `settings`: one sentence naming the cause
 /// and the change (empty when there is nothing to add to the error itself).
 pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
@@ -303,8 +323,7 @@ pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
         | SolverError::NonFinite { .. } => {
             let width = boundary_layer_width(t);
             let points = points_in_layer(&settings.grid, t).unwrap_or(0);
-            if points >= WELL_RESOLVED_LAYER_POINTS {
-                let time = failure_time(solver);
+            if let Some(time) = unexplained_breakdown(settings, error) {
                 return format!(
                     "boundary layer of width ~√T = {width:.3} is resolved by {points} points, so \
                      a finer grid will not help: the solution breaks down at t = {time:.4e} \

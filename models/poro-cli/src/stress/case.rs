@@ -25,7 +25,7 @@
 //!
 //! Outcomes: `pass` (defaults verified), `corrected` (defaults failed, the correction of
 //! [`corrections`] verified), `error` (a typed error, with the advice of
-//! `poroelastic::defaults::failure_advice`), and `defect` for what must never happen: a panic,
+//! `poroelastic::diagnosis::explain_failure`), and `defect` for what must never happen: a panic,
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 
 use super::design::Case;
@@ -33,7 +33,8 @@ use crate::refine::run_checked;
 use crate::run::settings;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::cycles::CycleStop;
-use poroelastic::defaults::{failure_advice, not_periodic_advice};
+use poroelastic::defaults::not_periodic_advice;
+use poroelastic::diagnosis::explain_failure;
 use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
 use poroelastic::StandardConstitutive;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -199,21 +200,29 @@ fn guarded(
 ) -> Result<(RunResult, Grid), Failure> {
     let outcome = catch_unwind(AssertUnwindSafe(|| match refine {
         Some(scenario) => run_checked(scenario, settings, constitutive)
-            .map(|(r, refinement)| (r, refinement.map_or(settings.grid, |x| x.to))),
+            .map(|(r, refinement)| (r, refinement.map_or(settings.grid, |x| x.to)))
+            .map_err(|failed| failed.explain(constitutive)),
         None => {
-            run(constitutive, settings.parameters.loading(), settings).map(|r| (r, settings.grid))
+            let started = Instant::now();
+            run(constitutive, settings.parameters.loading(), settings)
+                .map(|r| (r, settings.grid))
+                .map_err(|e| {
+                    let left = settings
+                        .max_seconds
+                        .map(|s| s - started.elapsed().as_secs_f64());
+                    explain_failure(
+                        constitutive,
+                        settings.parameters.loading(),
+                        settings,
+                        &e,
+                        left,
+                    )
+                })
         }
     }));
     match outcome {
         Ok(Ok(result)) => Ok(result),
-        Ok(Err(e)) => {
-            let advice = failure_advice(settings, &e);
-            Err(Failure::Typed(if advice.is_empty() {
-                e.to_string()
-            } else {
-                format!("{e}; {advice}")
-            }))
-        }
+        Ok(Err(message)) => Err(Failure::Typed(message)),
         Err(payload) => {
             let what = payload
                 .downcast_ref::<String>()

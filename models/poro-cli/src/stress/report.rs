@@ -73,7 +73,7 @@ pub fn summary(outcomes: &[Outcome]) -> String {
     let _ = writeln!(out, "|---|---|---|");
     for class in classes {
         let of: Vec<_> = outcomes.iter().filter(|o| o.class == class).collect();
-        let wall: f64 = of.iter().map(|o| o.wall_seconds).sum();
+        let wall = of.iter().fold(0.0, |sum, o| sum + o.wall_seconds);
         let _ = writeln!(out, "| {} | {} | {wall:.1} |", class.name(), of.len());
     }
     let _ = writeln!(out, "| total | {} | |", outcomes.len());

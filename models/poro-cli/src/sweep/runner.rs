@@ -30,7 +30,7 @@ fn simulate(case: &Case) -> Result<(RunResult, usize), String> {
     };
     settings.max_seconds = Some(crate::args::DEFAULT_RUN_SECONDS);
     let (result, refinement) = crate::refine::run_checked(&case.scenario, &settings, constitutive)
-        .map_err(|e| e.to_string())?;
+        .map_err(|failed| failed.explain(constitutive))?;
     let n = refinement.map_or(settings.grid, |r| r.to).resolution();
     Ok((result, n))
 }
