@@ -14,11 +14,24 @@
 //! and its constant are fitted to these tables (`docs/stability.md`, "Finite-volume
 //! resolution"; the measured tables are in `benches/results/fv-resolution/`).
 //!
+//! Each finite-volume row also gives the a posteriori estimate of its error
+//! (`defaults::finite_volume_error` with the layer `defaults::observed_layer` of its own piston
+//! porosities, as `poro run` evaluates it) and the ratio of the measured error to it, which the
+//! estimate must keep below 1; then the a priori estimate (`defaults::a_priori_layer`) and
+//! whether the default rule, given that number of cells, picks this clustering
+//! (`rule_picks`: `defaults::default_finite_volume_grid(Some(n), …)` is this grid).
+//!
 //! ```text
-//! cargo run --release -p mol-benches --bin fv-resolution [-- --quick | --long]
+//! cargo run --release -p mol-benches --bin fv-resolution [-- --quick | --long] [--laws E/K,...]
 //! ```
+//!
+//! `--laws` replaces the default law pairs (Hencky/Kozeny–Carman, linear/constant,
+//! neo-Hookean/Kozeny–Carman), e.g. `--laws log-neo-hookean/power-law,linear/power-law`.
 
-use poroelastic::defaults::default_chebyshev_degree;
+use poroelastic::defaults::{
+    a_priori_layer, default_chebyshev_degree, default_finite_volume_grid, finite_volume_error,
+    observed_layer,
+};
 use poroelastic::simulation::{run, Grid, PeriodicMethod, RunResult, RunSettings};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 use std::f64::consts::PI;
@@ -115,23 +128,91 @@ fn plan(mode: &str) -> Plan {
     }
 }
 
+/// The a posteriori estimate of the error of `result` on `grid` (what `poro run` evaluates).
+fn estimate(result: &RunResult, laws: (&str, &str), phi0: f64, t: f64, grid: Grid) -> f64 {
+    let Ok(c) = StandardConstitutive::from_names(laws.0, laws.1, phi0) else {
+        return f64::NAN;
+    };
+    let layer = observed_layer(
+        phi0,
+        result
+            .samples
+            .iter()
+            .filter_map(|s| Some((s.piston.phi, c.diffusivity(s.piston.phi).ok()?))),
+    );
+    let beta = match grid {
+        Grid::FiniteVolumeClustered(_, b) => Some(b),
+        _ => None,
+    };
+    finite_volume_error(grid.resolution(), beta, t, layer)
+}
+
+/// The a priori estimate of `grid`'s error, and whether the default rule picks its clustering
+/// for its number of cells.
+fn a_priori(grid: Grid, phi0: f64, a: f64, t: f64) -> (f64, bool) {
+    let beta = match grid {
+        Grid::FiniteVolumeClustered(_, b) => Some(b),
+        _ => None,
+    };
+    let n = grid.resolution();
+    (
+        finite_volume_error(n, beta, t, a_priori_layer(phi0, a, t)),
+        default_finite_volume_grid(Some(n), phi0, a, t) == grid,
+    )
+}
+
+/// The law pairs of `--laws E/K,...` (`None` without the option).
+fn law_pairs(args: &[String]) -> Result<Option<Vec<(String, String)>>, String> {
+    let Some(i) = args.iter().position(|a| a == "--laws") else {
+        return Ok(None);
+    };
+    let list = args
+        .get(i + 1)
+        .ok_or("--laws needs a list: elasticity/permeability,...")?;
+    list.split(',')
+        .map(|pair| {
+            let (e, k) = pair
+                .split_once('/')
+                .ok_or(format!("--laws: `{pair}` is not elasticity/permeability"))?;
+            StandardConstitutive::from_names(e, k, 0.5).map_err(|err| err.to_string())?;
+            Ok((e.to_string(), k.to_string()))
+        })
+        .collect::<Result<Vec<_>, String>>()
+        .map(Some)
+}
+
 fn main() {
-    let mode = std::env::args().nth(1).unwrap_or_default();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mode = args
+        .iter()
+        .find(|a| *a == "--quick" || *a == "--long")
+        .cloned()
+        .unwrap_or_default();
     let Plan {
         periods,
         pairs,
         grids,
     } = plan(&mode);
-    let laws = [
-        ("hencky", "kozeny-carman"),
-        ("linear", "constant"),
-        ("neo-hookean", "kozeny-carman"),
-    ];
-    println!("t_over_pi,phi0,amplitude,strain,elasticity,permeability,grid,n,beta,error,phi_min,seconds,outcome");
+    let laws = match law_pairs(&args) {
+        Ok(Some(pairs)) => pairs,
+        Ok(None) => [
+            ("hencky", "kozeny-carman"),
+            ("linear", "constant"),
+            ("neo-hookean", "kozeny-carman"),
+        ]
+        .map(|(e, k)| (e.to_string(), k.to_string()))
+        .to_vec(),
+        Err(message) => {
+            eprintln!("fv-resolution: {message}");
+            std::process::exit(2);
+        }
+    };
+    println!("t_over_pi,phi0,amplitude,strain,elasticity,permeability,grid,n,beta,error,phi_min,seconds,outcome,estimate,ratio,a_priori_estimate,rule_picks");
     for &tp in &periods {
         let t = tp * PI;
         for &(phi0, a) in &pairs {
-            for &law in &laws {
+            for (elasticity, permeability) in &laws {
+                let law = (elasticity.as_str(), permeability.as_str());
                 let strain = a * (PI / t).sqrt();
                 let head = format!("{tp:e},{phi0},{a},{strain:.3},{},{}", law.0, law.1);
                 let degree = (default_chebyshev_degree(t) * 3 / 2).max(128);
@@ -165,8 +246,10 @@ fn main() {
                         Ok(r) => {
                             let p = piston(&r);
                             let error = exact.as_ref().map(|e| rms_relative(&p, e));
+                            let estimate = estimate(&r, law, phi0, t, grid);
+                            let (prior, picks) = a_priori(grid, phi0, a, t);
                             println!(
-                                "{head},fv,{n},{beta},{},{:.4},{:.2},{}",
+                                "{head},fv,{n},{beta},{},{:.4},{:.2},{},{estimate:.3e},{},{prior:.3e},{picks}",
                                 error.map_or(String::new(), |e| format!("{e:.3e}")),
                                 p.iter().copied().fold(f64::INFINITY, f64::min),
                                 r.wall_seconds,
@@ -174,7 +257,8 @@ fn main() {
                                     "ok"
                                 } else {
                                     "result without reference"
-                                }
+                                },
+                                error.map_or(String::new(), |e| format!("{:.3}", e / estimate)),
                             );
                         }
                         Err(e) => println!("{head},fv,{n},{beta},,,,\"{e}\""),

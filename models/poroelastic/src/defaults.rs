@@ -53,11 +53,11 @@ pub fn default_chebyshev_degree(period: f64) -> usize {
 
 /// Constant of the finite-volume error estimate [`finite_volume_error`], set so that every
 /// measured error lies below the estimate with the [`observed_layer`]: the measured ratio error /
-/// estimate is at most 0.91 (and 0.58 with the [`a_priori_layer`] at T ≤ 0.01π, for every grid
-/// the rule can pick) over 394 runs: 7 periods (1e-4π … 100π) × 17 (φ0, A) pairs × 3 law
-/// pairs × uniform and clustered grids of 400 … 1600 cells, against Chebyshev references
-/// (`cargo run --release -p mol-benches --bin fv-resolution [-- --long]`, data in
-/// `benches/results/fv-resolution/`, `docs/stability.md`).
+/// estimate is at most 0.92 (and 0.42 with the [`a_priori_layer`] at T ≤ 0.01π, for the
+/// clustering the rule picks) over 959 runs: 7 periods (1e-4π … 100π) × 17 (φ0, A) pairs × 7
+/// law pairs (every law) × uniform and clustered grids of 400 … 1600 cells, against Chebyshev
+/// references (`cargo run --release -p mol-benches --bin fv-resolution [-- --long] [--laws
+/// …]`, data in `benches/results/fv-resolution/`, `docs/stability.md`).
 pub const FV_ERROR_CONSTANT: f64 = 1.5;
 /// Accuracy target of the defaults in φ(a, t), RMS relative (`docs/model-defaults.md`).
 pub const DEFAULT_TARGET_ERROR: f64 = 1e-6;
@@ -102,13 +102,17 @@ pub fn a_priori_layer(phi0: f64, amplitude: f64, period: f64) -> f64 {
 }
 
 /// The layer strength of [`finite_volume_error`] from the piston porosities `phi` of a run and
-/// the diffusivity `D(φ)/D(φ0)` there: the largest `|φ − φ0| / (φ D(φ))`. This sees what the
-/// linear estimate cannot: a Kozeny–Carman layer compacted to φ = 0.08 at φ0 = 0.25, A = 0.1,
-/// T = π (linear theory: 0.175), where `D(φ0)/D(φ)` = 30 (`docs/stability.md`).
+/// the diffusivity `D(φ)/D(φ0)` there: the largest `|φ − φ0| / (φ min(D(φ), 1))`. This sees
+/// what the linear estimate cannot: a Kozeny–Carman layer compacted to φ = 0.08 at φ0 = 0.25,
+/// A = 0.1, T = π (linear theory: 0.175), where `D(φ0)/D(φ)` = 30 (`docs/stability.md`). The
+/// layer is as narrow as its least diffusive part, and between the piston and the relaxed
+/// state a monotone D lies between D(φ) and D(φ0) = 1: where compaction raises D
+/// (log-neo-Hookean with constant permeability at φ0 = 0.9, D(φ)/D(φ0) = 2.7 at the piston),
+/// the front toward the relaxed state keeps the width of D(φ0), hence `min(D(φ), 1)`.
 pub fn observed_layer(phi0: f64, piston: impl IntoIterator<Item = (f64, f64)>) -> f64 {
     piston
         .into_iter()
-        .map(|(phi, diffusivity)| (phi - phi0).abs() / (phi * diffusivity))
+        .map(|(phi, diffusivity)| (phi - phi0).abs() / (phi * diffusivity.min(1.0)))
         .filter(|v| v.is_finite())
         .fold(0.0, f64::max)
 }
@@ -430,6 +434,11 @@ mod tests {
         // (clustering is worse at T = π), so 4096 uniform cells.
         let layer = observed_layer(0.25, [(0.3, 1.0), (0.0806, 1.0 / 30.39)]);
         assert!((layer - 63.87).abs() < 0.01, "{layer}");
+        // Compaction that raises D (log-neo-Hookean/constant, φ0 = 0.9, A = 0.05, T = 1e-4π:
+        // φ = 0.6889 at the piston, D = 2.725) counts with D(φ0) = 1: 0.2111/0.6889 = 0.3064,
+        // not 0.1125 (which measured 1.5× below the error of 400 … 1600 cells).
+        let raised = observed_layer(0.9, [(0.6889, 2.725)]);
+        assert!((raised - 0.30643).abs() < 1e-4, "{raised}");
         let e = finite_volume_error(600, None, PI, layer);
         assert!((e - 8.471e-5).abs() < 1e-8, "{e}");
         assert_eq!(
