@@ -278,6 +278,19 @@ pub fn unexplained_breakdown(settings: &RunSettings, error: &PoroError) -> Optio
     (unrefused && points >= WELL_RESOLVED_LAYER_POINTS).then(|| failure_time(solver))
 }
 
+/// The first half of the advice on an [`unexplained_breakdown`] at `time`: that the layer is
+/// resolved, so a finer grid will not help, and when the solution broke down.
+pub fn well_resolved_breakdown(settings: &RunSettings, time: f64) -> String {
+    let t = settings.parameters.period();
+    format!(
+        "boundary layer of width ~√T = {:.3} is resolved by {} points, so a finer grid will not \
+         help: the solution breaks down at t = {time:.4e} (cycle {:.2}) without a refused state",
+        boundary_layer_width(t),
+        points_in_layer(&settings.grid, t).unwrap_or(0),
+        time / t
+    )
+}
+
 /// What to change after `error` ended the run of `settings`: one sentence naming the cause
 /// and the change (empty when there is nothing to add to the error itself).
 pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
@@ -329,12 +342,10 @@ pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
             let points = points_in_layer(&settings.grid, t).unwrap_or(0);
             if let Some(time) = unexplained_breakdown(settings, error) {
                 return format!(
-                    "boundary layer of width ~√T = {width:.3} is resolved by {points} points, so \
-                     a finer grid will not help: the solution breaks down at t = {time:.4e} \
-                     (cycle {:.2}) without a refused state, as the layer steepens; at A = {a} \
-                     and T = {t:.4e} the pores most likely close at the piston: reduce A or \
-                     lengthen T (another integrator may report the refused porosity)",
-                    time / t
+                    "{}, as the layer steepens; at A = {a} and T = {t:.4e} the pores most likely \
+                     close at the piston: reduce A or lengthen T (another integrator may report \
+                     the refused porosity)",
+                    well_resolved_breakdown(settings, time)
                 );
             }
             let n = resolution_for_layer(&settings.grid, t);

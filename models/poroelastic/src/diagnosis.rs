@@ -22,7 +22,7 @@
 //! Every other failure gets [`defaults::failure_advice`] without a rerun.
 
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
-use crate::defaults::{self, failure_advice, unexplained_breakdown};
+use crate::defaults::{failure_advice, unexplained_breakdown, well_resolved_breakdown};
 use crate::simulation::{run, RunSettings};
 use crate::{Loading, PoroError};
 use mol_time::Method;
@@ -72,14 +72,7 @@ where
         max_seconds: seconds_left,
         ..settings.clone()
     };
-    let period = settings.parameters.period();
-    let breakdown = format!(
-        "boundary layer of width ~√T = {:.3} is resolved by {} points, so a finer grid will not \
-         help: the solution breaks down at t = {time:.4e} (cycle {:.2}) without a refused state",
-        defaults::boundary_layer_width(period),
-        defaults::points_in_layer(&settings.grid, period).unwrap_or(0),
-        time / period
-    );
+    let breakdown = well_resolved_breakdown(settings, time);
     match run(constitutive, loading, &rerun) {
         Ok(_) => joined(format!(
             "{breakdown}, but the {name} integrator completes the same run: use integrator = \

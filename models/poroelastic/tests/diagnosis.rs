@@ -21,6 +21,19 @@ fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive
     StandardConstitutive::from_names(elasticity, permeability, phi0).unwrap()
 }
 
+/// Figure-2 parameters (φ0 = 0.75, A = 0.2, T = 0.3π), which every integrator solves, with
+/// an SDIRK whose Newton iteration may take one iteration and must reach κ = 1e-300: it never
+/// converges, and its step size collapses. The laws, the settings and the failure.
+fn newton_cannot_converge() -> (StandardConstitutive, RunSettings, PoroError) {
+    let mut sdirk = SdirkOptions::default();
+    sdirk.newton.max_iterations = 1;
+    sdirk.newton.kappa = 1e-300;
+    let s = sdirk_settings(0.75, 0.2, 0.3 * PI, Grid::Chebyshev(48), sdirk);
+    let c = laws("hencky", "kozeny-carman", 0.75);
+    let e = run(c, s.parameters.loading(), &s).unwrap_err();
+    (c, s, e)
+}
+
 fn unrefused(e: &PoroError) -> bool {
     matches!(
         e,
@@ -81,15 +94,8 @@ fn the_pore_closure_sdirk_cannot_see_is_confirmed_by_bdf() {
 
 #[test]
 fn an_integrator_that_cannot_converge_is_told_to_make_way() {
-    // Figure-2 parameters (φ0 = 0.75, A = 0.2, T = 0.3π), which every integrator solves; an
-    // SDIRK whose Newton iteration may take one iteration and must reach κ = 1e-300 never
-    // converges, and its step size collapses. BDF completes the same run.
-    let mut sdirk = SdirkOptions::default();
-    sdirk.newton.max_iterations = 1;
-    sdirk.newton.kappa = 1e-300;
-    let s = sdirk_settings(0.75, 0.2, 0.3 * PI, Grid::Chebyshev(48), sdirk);
-    let c = laws("hencky", "kozeny-carman", 0.75);
-    let e = run(c, s.parameters.loading(), &s).unwrap_err();
+    // BDF completes the run the crippled SDIRK cannot.
+    let (c, s, e) = newton_cannot_converge();
     assert!(unrefused(&e), "{e}");
     let message = explain_failure(c, s.parameters.loading(), &s, &e, None);
     assert!(
@@ -105,12 +111,7 @@ fn an_integrator_that_cannot_converge_is_told_to_make_way() {
 fn no_budget_left_means_no_rerun() {
     // The same failure as above with the wall-clock budget spent: the advice of
     // `defaults::failure_advice`, unconfirmed.
-    let mut sdirk = SdirkOptions::default();
-    sdirk.newton.max_iterations = 1;
-    sdirk.newton.kappa = 1e-300;
-    let s = sdirk_settings(0.75, 0.2, 0.3 * PI, Grid::Chebyshev(48), sdirk);
-    let c = laws("hencky", "kozeny-carman", 0.75);
-    let e = run(c, s.parameters.loading(), &s).unwrap_err();
+    let (c, s, e) = newton_cannot_converge();
     let message = explain_failure(c, s.parameters.loading(), &s, &e, Some(0.0));
     assert!(
         message.ends_with("(another integrator may report the refused porosity)"),
