@@ -85,9 +85,10 @@ pub fn finite_volume_layer_cell(n: usize, clustering: Option<f64>, period: f64) 
 /// with strength β) for a piston layer of strength `layer`:
 /// `C (h/δ)² · layer`, with `C` = [`FV_ERROR_CONSTANT`]. A second-order scheme's error is
 /// `∝ (h/δ)²` in the cell width `h` of [`finite_volume_layer_cell`] relative to the layer
-/// width `δ = √T` (at long periods the part of φ that varies in space falls as 1/T); `layer` is the amplitude of the porosity wave at the piston relative
-/// to φ, divided by the diffusivity there relative to the relaxed state (the layer is
-/// `√(D T)` wide): [`a_priori_layer`] before a run, [`observed_layer`] after it.
+/// width `δ = √T` (at long periods the part of φ that varies in space falls as 1/T); `layer`
+/// is the amplitude of the porosity wave at the piston relative to φ, divided by the
+/// diffusivity there relative to the relaxed state (the layer is `√(D T)` wide; at most 1,
+/// [`observed_layer`]): [`a_priori_layer`] before a run, [`observed_layer`] after it.
 pub fn finite_volume_error(n: usize, clustering: Option<f64>, period: f64, layer: f64) -> f64 {
     let h = finite_volume_layer_cell(n, clustering, period) / boundary_layer_width(period);
     FV_ERROR_CONSTANT * h * h * layer
