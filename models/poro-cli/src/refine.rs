@@ -19,13 +19,27 @@ use poroelastic::{PoroError, StandardConstitutive};
 use std::time::Instant;
 
 /// A run that failed: the error, the settings of the failed run (the refined grid when the
-/// rerun failed), and the wall-clock budget of both runs with the time they started.
+/// rerun failed), and when it started (its budget is `settings.max_seconds`).
 #[derive(Debug)]
 pub struct FailedRun {
     pub error: PoroError,
     pub settings: RunSettings,
-    budget: Option<f64>,
     started: Instant,
+}
+
+/// One run of `settings`; a failure keeps its settings and start for [`FailedRun::explain`].
+pub fn run_once(
+    settings: &RunSettings,
+    constitutive: StandardConstitutive,
+) -> Result<RunResult, Box<FailedRun>> {
+    let started = Instant::now();
+    run(constitutive, settings.parameters.loading(), settings).map_err(|error| {
+        Box::new(FailedRun {
+            error,
+            settings: settings.clone(),
+            started,
+        })
+    })
 }
 
 impl FailedRun {
@@ -33,7 +47,8 @@ impl FailedRun {
     /// cannot tell (`poroelastic::diagnosis`), within what is left of the wall-clock budget.
     pub fn explain(&self, constitutive: StandardConstitutive) -> String {
         let seconds_left = self
-            .budget
+            .settings
+            .max_seconds
             .map(|s| s - self.started.elapsed().as_secs_f64());
         explain_failure(
             constitutive,
@@ -78,24 +93,13 @@ fn clustering(grid: &Grid) -> Option<f64> {
 
 /// Runs `settings`; with a default finite-volume grid, checks the result and reruns once on
 /// the refined grid when the check asks for it (module documentation). The wall-clock budget
-/// covers both runs.
+/// covers both runs (the rerun has what the first left).
 pub fn run_checked(
     scenario: &Scenario,
     settings: &RunSettings,
     constitutive: StandardConstitutive,
 ) -> Result<(RunResult, Option<Refinement>), Box<FailedRun>> {
-    let started = Instant::now();
-    let original = settings;
-    let failed = |error, settings: &RunSettings| {
-        Box::new(FailedRun {
-            error,
-            settings: settings.clone(),
-            budget: original.max_seconds,
-            started,
-        })
-    };
-    let first = run(constitutive, settings.parameters.loading(), settings)
-        .map_err(|e| failed(e, settings))?;
+    let first = run_once(settings, constitutive)?;
     if !scenario.n_default {
         return Ok((first, None));
     }
@@ -126,8 +130,7 @@ pub fn run_checked(
             .map(|s| (s - first.wall_seconds).max(f64::MIN_POSITIVE)),
         ..settings.clone()
     };
-    let result = run(constitutive, refined.parameters.loading(), &refined)
-        .map_err(|e| failed(e, &refined))?;
+    let result = run_once(&refined, constitutive)?;
     Ok((result, Some(refinement)))
 }
 

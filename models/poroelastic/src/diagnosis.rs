@@ -1,8 +1,8 @@
 //! A second integrator's opinion on a breakdown the first one cannot explain.
 //!
 //! When the layer at the piston is well resolved and the step size still collapses without a
-//! refused state (or Newton fails), [`crate::defaults::failure_advice`] can only say that the pores
-//! most likely close: as φ(a) → 0 the diffusivity degenerates, the layer steepens without bound
+//! refused state (or Newton fails), [`crate::defaults::failure_advice`] can only say that the
+//! pores most likely close: as φ(a) → 0 the diffusivity degenerates, the layer steepens without bound
 //! and the error test rejects every step before any iterate crosses φ = 0. That is what SDIRK
 //! does on the stability map (`docs/stability.md`): its stage predictors stay on the positive
 //! side, while BDF's polynomial predictor (and Radau IIA's collocation extrapolation) steps past
@@ -37,8 +37,8 @@ fn second_integrator(method: &Method) -> (Method, &'static str) {
 
 /// `error` (which ended the run of `settings` with `loading`) and what to change, in one
 /// message: `"{error}; {advice}"`, or the error alone when there is no advice. An unexplained
-/// breakdown of a well-resolved layer ([`crate::defaults::unexplained_breakdown`]) is rerun with a
-/// second integrator first (module documentation); `seconds_left` bounds that rerun (`None`:
+/// breakdown of a well-resolved layer ([`crate::defaults::unexplained_breakdown`]) is rerun
+/// with a second integrator first (module documentation); `seconds_left` bounds that rerun (`None`:
 /// no bound; zero or less: no rerun).
 pub fn explain_failure<E, K, L>(
     constitutive: Constitutive<E, K>,

@@ -29,13 +29,12 @@
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 
 use super::design::Case;
-use crate::refine::run_checked;
+use crate::refine::{run_checked, run_once};
 use crate::run::settings;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::cycles::CycleStop;
 use poroelastic::defaults::not_periodic_advice;
-use poroelastic::diagnosis::explain_failure;
-use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
+use poroelastic::simulation::{Grid, RunResult, RunSettings};
 use poroelastic::StandardConstitutive;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
@@ -202,23 +201,9 @@ fn guarded(
         Some(scenario) => run_checked(scenario, settings, constitutive)
             .map(|(r, refinement)| (r, refinement.map_or(settings.grid, |x| x.to)))
             .map_err(|failed| failed.explain(constitutive)),
-        None => {
-            let started = Instant::now();
-            run(constitutive, settings.parameters.loading(), settings)
-                .map(|r| (r, settings.grid))
-                .map_err(|e| {
-                    let left = settings
-                        .max_seconds
-                        .map(|s| s - started.elapsed().as_secs_f64());
-                    explain_failure(
-                        constitutive,
-                        settings.parameters.loading(),
-                        settings,
-                        &e,
-                        left,
-                    )
-                })
-        }
+        None => run_once(settings, constitutive)
+            .map(|r| (r, settings.grid))
+            .map_err(|failed| failed.explain(constitutive)),
     }));
     match outcome {
         Ok(Ok(result)) => Ok(result),
