@@ -1,9 +1,8 @@
 //! Discrete conservation over long runs, and the two Chebyshev boundary treatments compared on
 //! the poroelastic problem (the figures quoted in docs/discretisations.md).
 
-mod common;
 
-use common::{radau, HeatFlux, Poro};
+use crate::common::{radau, HeatFlux, Poro};
 use mol_core::OdeSystem;
 use mol_space::{
     AnyDiscretisation, Chebyshev, ChebyshevBoundary, ConservationLaw, FiniteVolume, MethodOfLines,
@@ -132,7 +131,7 @@ fn chebyshev_boundary_treatments_on_the_poroelastic_problem() {
     for n in [16usize, 32, 64] {
         for mode in [ChebyshevBoundary::Substituted, ChebyshevBoundary::Algebraic] {
             let (p, stats, mass, secs) = run(Chebyshev::new(n).unwrap().with_boundary(mode).into());
-            let err = common::max_diff(&p, &reference);
+            let err = crate::common::max_diff(&p, &reference);
             println!(
                 "N = {n:3} {mode:?}: piston error {err:.2e}, steps {}, jacobians {}, LU {}, mass drift {mass:.2e}, {secs:.3} s",
                 stats.accepted_steps, stats.jacobian_evals, stats.lu_factorisations
@@ -144,7 +143,7 @@ fn chebyshev_boundary_treatments_on_the_poroelastic_problem() {
     }
     let fv = FiniteVolume::clustered(200, Side::Left, 2.0).unwrap();
     let (p, stats, mass, secs) = run(fv.into());
-    let err = common::max_diff(&p, &reference);
+    let err = crate::common::max_diff(&p, &reference);
     println!(
         "FV 200 clustered: piston error {err:.2e}, steps {}, jacobians {}, mass drift {mass:.2e}, {secs:.3} s",
         stats.accepted_steps, stats.jacobian_evals

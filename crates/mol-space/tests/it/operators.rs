@@ -3,9 +3,8 @@
 //! conservation, analytic Jacobians against finite differences, declared structure and mass,
 //! refusals.
 
-mod common;
 
-use common::{Everything, Poro};
+use crate::common::{Everything, Poro};
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
 use mol_core::{JacobianStructure, MassMatrix, Matrix, OdeSystem, StateRefused};

@@ -2,12 +2,11 @@
 //! same `sweep.csv` as an uninterrupted one (wall times aside): with a journal cut off by hand
 //! (a torn last line included) and with a `poro sweep` process killed mid-way.
 
-mod sweep_common;
 
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use sweep_common::*;
+use crate::sweep_common::*;
 
 fn sweep(file: &str, out: &Path, extra: &[&str], cwd: &Path) {
     let out = out.to_string_lossy();

@@ -6,9 +6,8 @@
 //! Finite-volume errors are checked through their second-order behaviour (the error ratio
 //! between n and 2n cells), and the two discretisations must agree to within the FV error.
 
-mod common;
 
-use common::{
+use crate::common::{
     max_diff, radau, Barenblatt, Burgers, CompressedLayer, Heat, HeatFlux, MovingHeat, Stokes,
 };
 use mol_space::{

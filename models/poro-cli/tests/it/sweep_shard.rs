@@ -1,9 +1,8 @@
 //! `--shard K/N` runs the cases with id mod N = K − 1; `--merge` joins the shards into the
 //! unsharded `sweep.csv` (wall times aside), and refuses incomplete or foreign sets of shards.
 
-mod sweep_common;
 
-use sweep_common::*;
+use crate::sweep_common::*;
 
 #[test]
 fn three_shards_merged_equal_the_unsharded_sweep() {

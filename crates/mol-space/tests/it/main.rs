@@ -1,0 +1,8 @@
+//! Integration tests of this crate, one binary (one link) with a module per topic.
+
+mod common;
+mod chebyshev;
+mod conservation;
+mod exact_solutions;
+mod integrators;
+mod operators;

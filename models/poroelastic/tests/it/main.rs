@@ -1,0 +1,21 @@
+//! Integration tests of this crate, one binary (one link) with a module per topic.
+
+mod common;
+mod alloc_step_loop;
+mod constitutive;
+mod diagnosis;
+mod dimensional;
+mod fresnel;
+mod linear_solutions;
+mod loading_parameters;
+mod prop_constitutive;
+mod quadrature;
+mod quasi_static;
+mod shooting_brute_force;
+mod shooting_linear;
+mod simulation_defaults;
+mod simulation_early_time;
+mod simulation_formulations;
+mod simulation_identities;
+mod simulation_linear;
+mod simulation_quasi_static;
