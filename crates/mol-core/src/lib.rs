@@ -25,6 +25,7 @@ mod csc;
 mod error;
 mod mass;
 mod matrix;
+pub mod metrics;
 mod structure;
 mod system;
 
