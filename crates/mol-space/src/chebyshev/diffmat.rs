@@ -52,7 +52,7 @@ pub fn differentiation_matrices(n: usize) -> (Mat<f64>, Mat<f64>) {
         }
     }
     let c = |k: usize| {
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let s = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
         if k == 0 || k == n {
             2.0 * s
         } else {

@@ -178,7 +178,7 @@ fn barycentric_interpolation_is_spectrally_accurate() {
 fn naive_d1(n: usize) -> (Vec<f64>, Vec<Vec<f64>>) {
     let x: Vec<f64> = (0..=n).map(|k| (PI * k as f64 / n as f64).cos()).collect();
     let c = |k: usize| {
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let s = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
         if k == 0 || k == n {
             2.0 * s
         } else {
