@@ -13,18 +13,13 @@
 //!   cycle), so fast loading needs a smaller δ for the same accuracy.
 //! - Time integration: BDF, rtol 1e-8 (the paper's), atol 1e-10; 101 samples per cycle.
 //!
-//! When a run fails, [`failure_advice`] says what to change, from the physics of the failure
-//! (`docs/stability.md`): a refused porosity φ ≤ 0 means the pores close at the piston (no
-//! solution of the model: reduce A or lengthen T); φ ≥ 1 means the solid fraction vanishes
-//! there; a refused porosity in (φ0, 1) means the layer is stretched beyond where the law's
-//! diffusivity is positive; a step-size or Newton failure
-//! without a refused state points at the piston boundary layer, of width ~√T, and says how many
-//! grid points resolve it and which resolution gives [`MIN_LAYER_POINTS`].
+//! The piston boundary layer, of width ~√T, also measures how well a grid resolves a run
+//! ([`points_in_layer`], [`resolution_for_layer`]); `crate::diagnosis` uses it to say what to
+//! change after a failure.
 
-use crate::simulation::{Formulation, Grid, RunSettings};
+use crate::simulation::Grid;
 use crate::PoroError;
 use mol_space::Discretisation;
-use mol_time::SolverError;
 
 /// Smallest default Chebyshev degree; the default is [`default_chebyshev_degree`].
 pub const DEFAULT_CHEBYSHEV_DEGREE: usize = 48;
@@ -241,145 +236,6 @@ pub fn resolution_for_layer(grid: &Grid, period: f64) -> usize {
         Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => (n, (points / width).ceil()),
     };
     (needed.max(2.0 * n as f64) as usize).min(MAX_N)
-}
-
-/// Grid points within `√T` of the piston from which a step-size or Newton failure is not
-/// blamed on resolution (four times [`MIN_LAYER_POINTS`]; the default Chebyshev degree puts 17
-/// there at T = 1e-4π, the default finite volumes hundreds): on the stability map every such
-/// failure is at parameters where the pores close at the piston (`docs/stability.md`).
-pub const WELL_RESOLVED_LAYER_POINTS: usize = 4 * MIN_LAYER_POINTS;
-
-/// The time at which a step-size, Newton or finiteness failure happened.
-fn failure_time(error: &SolverError) -> f64 {
-    match *error {
-        SolverError::StepSizeTooSmall { t, .. }
-        | SolverError::NewtonFailure { t, .. }
-        | SolverError::NonFinite { t, .. } => t,
-        _ => f64::NAN,
-    }
-}
-
-/// The time of a breakdown that resolution does not explain: a step-size collapse without a
-/// refused state, a Newton or finiteness failure, with at least
-/// [`WELL_RESOLVED_LAYER_POINTS`] nodes in the piston layer (`None` for every other error).
-/// [`crate::diagnosis`] asks a second integrator about such a failure.
-pub fn unexplained_breakdown(settings: &RunSettings, error: &PoroError) -> Option<f64> {
-    let PoroError::Integration(solver) = error else {
-        return None;
-    };
-    let unrefused = matches!(
-        solver,
-        SolverError::StepSizeTooSmall {
-            last_refusal: None,
-            ..
-        } | SolverError::NewtonFailure { .. }
-            | SolverError::NonFinite { .. }
-    );
-    let points = points_in_layer(&settings.grid, settings.parameters.period()).unwrap_or(0);
-    (unrefused && points >= WELL_RESOLVED_LAYER_POINTS).then(|| failure_time(solver))
-}
-
-/// The first half of the advice on an [`unexplained_breakdown`] at `time`: that the layer is
-/// resolved, so a finer grid will not help, and when the solution broke down.
-pub fn well_resolved_breakdown(settings: &RunSettings, time: f64) -> String {
-    let t = settings.parameters.period();
-    format!(
-        "boundary layer of width ~√T = {:.3} is resolved by {} points, so a finer grid will not \
-         help: the solution breaks down at t = {time:.4e} (cycle {:.2}) without a refused state",
-        boundary_layer_width(t),
-        points_in_layer(&settings.grid, t).unwrap_or(0),
-        time / t
-    )
-}
-
-/// What to change after `error` ended the run of `settings`: one sentence naming the cause
-/// and the change (empty when there is nothing to add to the error itself).
-pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
-    let p = &settings.parameters;
-    let (phi0, a, t) = (p.phi0(), p.amplitude(), p.period());
-    let solver = match error {
-        PoroError::Integration(e) => e,
-        _ => return String::new(),
-    };
-    let refused = match solver {
-        SolverError::StepSizeTooSmall {
-            last_refusal: Some(r),
-            t,
-            ..
-        } => Some((r.value, *t)),
-        SolverError::PersistentRefusal { refusal, t, .. } => Some((refusal.value, *t)),
-        _ => None,
-    };
-    if let Some((value, time)) = refused {
-        let phi = match settings.formulation {
-            Formulation::Lagrangian => 1.0 - (1.0 - phi0) / value,
-            _ => value,
-        };
-        let when = format!("at t = {time:.4e} (cycle {:.2})", time / t);
-        return if phi < phi0 {
-            format!(
-                "the pores close at the piston (φ = {phi:.3e} refused {when}): the model has \
-                 no solution for A = {a} at T = {t:.4e} with these laws; reduce A or lengthen T"
-            )
-        } else if phi >= 1.0 {
-            format!(
-                "the solid fraction vanishes at the piston (φ = {phi} refused {when}): the model \
-                 has no solution for A = {a} at T = {t:.4e} with these laws; reduce A or \
-                 lengthen T"
-            )
-        } else {
-            format!(
-                "the layer at the piston is stretched to φ = {phi:.4} {when}, beyond where the \
-                 diffusivity of these laws is positive: reduce A, lengthen T or use another \
-                 elasticity law"
-            )
-        };
-    }
-    match solver {
-        SolverError::StepSizeTooSmall { .. }
-        | SolverError::NewtonFailure { .. }
-        | SolverError::NonFinite { .. } => {
-            let width = boundary_layer_width(t);
-            let points = points_in_layer(&settings.grid, t).unwrap_or(0);
-            if let Some(time) = unexplained_breakdown(settings, error) {
-                return format!(
-                    "{}, as the layer steepens; at A = {a} and T = {t:.4e} the pores most likely \
-                     close at the piston: reduce A or lengthen T (another integrator may report \
-                     the refused porosity)",
-                    well_resolved_breakdown(settings, time)
-                );
-            }
-            let n = resolution_for_layer(&settings.grid, t);
-            format!(
-                "boundary layer of width ~√T = {width:.3} is resolved by {points} points; \
-                 use n ≥ {n} or the clustered finite-volume grid (if a finer grid fails at the \
-                 same time, the solution itself breaks down there: the pores close at the piston)"
-            )
-        }
-        SolverError::WallClock { t: time, seconds } => format!(
-            "the wall-clock budget ({seconds} s) ran out at t = {time:.4e} (cycle {:.2}); raise \
-             max-seconds, use a coarser resolution, or the periodic shooting method for a long \
-             transient",
-            time / t
-        ),
-        SolverError::TooManySteps { max_steps, .. } => format!(
-            "the step budget ({max_steps} steps) ran out: the run needs more cycles than the \
-             budget allows; raise the budget or use the periodic shooting method"
-        ),
-        _ => String::new(),
-    }
-}
-
-/// What to change when a run to the periodic regime ran out of cycles: `cycles` integrated,
-/// the last cycle-to-cycle RMS difference `rms` above `tolerance`.
-pub fn not_periodic_advice(cycles: usize, rms: f64, tolerance: f64, period: f64) -> String {
-    let decay = (-std::f64::consts::PI.powi(2) * period).exp();
-    format!(
-        "not periodic after {cycles} cycles (cycle-to-cycle RMS {rms:.2e} > {tolerance:.2e}): the \
-         transient decays by about e^(-π²T) = {decay:.3e} per cycle; raise max_cycles, use the \
-         periodic shooting method, or (if the RMS has stopped decreasing) loosen periodic_tol \
-         to above the integrator's cycle-to-cycle noise"
-    )
 }
 
 #[cfg(test)]

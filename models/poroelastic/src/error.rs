@@ -76,6 +76,25 @@ pub enum PoroError {
         /// φ0 of the permeability law.
         permeability: f64,
     },
+    /// A law that breaks the normalisation of the dimensionless model, k(φ0) = 1, σ'(1) = 0
+    /// and σ'_J(1) = 1 (stress scaled by the oedometric modulus, permeability by k(φ0)).
+    #[error(
+        "the {law} law is not normalised: {quantity} = {value}, expected {expected} (within \
+         {tolerance:e}); scale the stress by the oedometric modulus and the permeability by \
+         k(φ0)"
+    )]
+    NotNormalised {
+        /// Name of the law.
+        law: String,
+        /// What was evaluated: `k(φ0)`, `σ'(J = 1)` or `σ'_J(J = 1)`.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// The value the normalisation requires.
+        expected: f64,
+        /// The accepted absolute deviation.
+        tolerance: f64,
+    },
     /// A series or quadrature did not reach its tolerance within its work limit.
     #[error("{what} did not converge to {tolerance:e} within {limit} {unit}")]
     NotConverged {
@@ -97,6 +116,16 @@ pub enum PoroError {
     /// A run to the periodic regime needs a periodic loading.
     #[error("the loading is not periodic: a cycle-by-cycle run needs a period")]
     NotPeriodic,
+    /// Newton–Krylov shooting was asked for with a fixed number of cycles: shooting solves
+    /// for the periodic state and needs the periodic tolerance of a run until periodic.
+    #[error(
+        "run setting periodic = shooting needs a run until periodic, not a fixed number of \
+         cycles ({cycles}): use periodic = transient or auto with a fixed number of cycles"
+    )]
+    ShootingWithFixedCycles {
+        /// The fixed number of cycles asked for.
+        cycles: usize,
+    },
     /// A run setting outside its allowed range.
     #[error("run setting {name} = {value} is outside its allowed range {allowed}")]
     InvalidSetting {

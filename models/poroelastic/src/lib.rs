@@ -19,7 +19,8 @@
 //! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`]).
 //! - [`parameters`]: validated (φ0, A, T).
 //! - [`defaults`]: the measured default numerics (resolution, tolerances).
-//! - [`diagnosis`]: a second integrator's opinion on a breakdown, and the advice it supports.
+//! - [`diagnosis`]: what to change after a failed run, with a second integrator's opinion on
+//!   a breakdown the advice alone cannot explain.
 //! - [`analytic`]: the analytical solutions of §3 ("lpe", "et", "vf", "qs") and scales.
 //! - [`dimensional`]: T_pe = μL²/(k0 M) and the paper's Table 1.
 //! - [`simulation`]: the formulations on the spatial layer, derived fields, and runs to the

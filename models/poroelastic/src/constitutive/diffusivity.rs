@@ -50,8 +50,36 @@ impl StandardConstitutive {
     }
 }
 
+/// Accepted deviation from the normalisation k(φ0) = 1, σ'(1) = 0, σ'_J(1) = 1: far above the
+/// round-off of a closed form (Kozeny–Carman's c φ0³/(1 − φ0)² is off by a few ulps), far below
+/// any change of the model's scales.
+pub const NORMALISATION_TOLERANCE: f64 = 1e-12;
+
+/// Checks `value` against `expected` within [`NORMALISATION_TOLERANCE`] (NaN fails).
+fn normalised(
+    law: &str,
+    quantity: &'static str,
+    value: f64,
+    expected: f64,
+) -> Result<(), PoroError> {
+    if (value - expected).abs() <= NORMALISATION_TOLERANCE {
+        Ok(())
+    } else {
+        Err(PoroError::NotNormalised {
+            law: law.to_owned(),
+            quantity,
+            value,
+            expected,
+            tolerance: NORMALISATION_TOLERANCE,
+        })
+    }
+}
+
 impl<E: Elasticity, K: Permeability> Constitutive<E, K> {
-    /// Pairs two laws; their relaxed porosities must agree (to 1e-14 relative).
+    /// Pairs two laws. Their relaxed porosities must agree (to 1e-14 relative), and they must
+    /// satisfy the normalisation of the dimensionless model (module documentation of
+    /// [`crate::constitutive`]): k(φ0) = 1, σ'(1) = 0 and σ'_J(1) = 1, each within
+    /// [`NORMALISATION_TOLERANCE`]; the error names the law and the quantity that fails.
     pub fn new(elasticity: E, permeability: K) -> Result<Self, PoroError> {
         let pe = elasticity.relaxed_porosity();
         let pk = permeability.relaxed_porosity();
@@ -61,6 +89,11 @@ impl<E: Elasticity, K: Permeability> Constitutive<E, K> {
                 permeability: pk,
             });
         }
+        let k0 = permeability.response(pk)?.value;
+        normalised(permeability.name(), "k(φ0)", k0, 1.0)?;
+        let relaxed = elasticity.response_j(1.0)?;
+        normalised(elasticity.name(), "σ'(J = 1)", relaxed.value, 0.0)?;
+        normalised(elasticity.name(), "σ'_J(J = 1)", relaxed.first, 1.0)?;
         Ok(Self {
             elasticity,
             permeability,
@@ -122,5 +155,129 @@ impl<E: Elasticity, K: Permeability> Constitutive<E, K> {
                 permeability: self.permeability.name().to_owned(),
             })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::constitutive::{Derivatives1, Derivatives2, Hencky, KozenyCarman};
+    use crate::ElasticityKind;
+
+    /// A permeability law k = scale · (φ/φ0): normalised only for scale = 1.
+    #[derive(Debug)]
+    struct Scaled {
+        phi0: f64,
+        scale: f64,
+    }
+
+    impl Permeability for Scaled {
+        fn name(&self) -> &str {
+            "scaled"
+        }
+        fn relaxed_porosity(&self) -> f64 {
+            self.phi0
+        }
+        fn evaluate(&self, phi: f64) -> Derivatives1 {
+            Derivatives1 {
+                value: self.scale * phi / self.phi0,
+                first: self.scale / self.phi0,
+            }
+        }
+    }
+
+    /// An elasticity law σ' = offset + slope (J − 1).
+    #[derive(Debug)]
+    struct Affine {
+        phi0: f64,
+        offset: f64,
+        slope: f64,
+    }
+
+    impl Elasticity for Affine {
+        fn name(&self) -> &str {
+            "affine"
+        }
+        fn relaxed_porosity(&self) -> f64 {
+            self.phi0
+        }
+        fn evaluate_j(&self, j: f64) -> Derivatives2 {
+            Derivatives2 {
+                value: self.offset + self.slope * (j - 1.0),
+                first: self.slope,
+                second: 0.0,
+            }
+        }
+    }
+
+    fn affine(offset: f64, slope: f64) -> Affine {
+        Affine {
+            phi0: 0.5,
+            offset,
+            slope,
+        }
+    }
+
+    fn scaled(scale: f64) -> Scaled {
+        Scaled { phi0: 0.5, scale }
+    }
+
+    #[test]
+    fn every_broken_normalisation_is_named() {
+        let cases = [
+            (affine(0.0, 1.0), scaled(1.1), "scaled", "k(φ0)", 1.1),
+            (affine(0.1, 1.0), scaled(1.0), "affine", "σ'(J = 1)", 0.1),
+            (affine(0.0, 2.0), scaled(1.0), "affine", "σ'_J(J = 1)", 2.0),
+        ];
+        for (e, k, law_name, what, found) in cases {
+            match Constitutive::new(e, k) {
+                Err(PoroError::NotNormalised {
+                    law,
+                    quantity,
+                    value,
+                    ..
+                }) => {
+                    assert_eq!((law.as_str(), quantity), (law_name, what));
+                    approx::assert_relative_eq!(value, found, max_relative = 1e-15);
+                }
+                other => panic!("{what}: {other:?}"),
+            }
+        }
+        let message = Constitutive::new(affine(0.0, 1.0), scaled(f64::NAN))
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("k(φ0) = NaN"), "{message}");
+        // Within round-off: accepted.
+        assert!(Constitutive::new(affine(1e-14, 1.0 + 1e-14), scaled(1.0 - 1e-14)).is_ok());
+    }
+
+    #[test]
+    fn every_built_in_pair_is_normalised_at_extreme_porosities() {
+        for phi0 in [1e-3, 0.1, 0.5, 0.9, 0.999] {
+            for e in ElasticityKind::ALL {
+                for k in crate::PermeabilityKind::ALL {
+                    let pair = StandardConstitutive::from_names(e.name(), k.name(), phi0);
+                    assert!(pair.is_ok(), "{e} × {k} at φ0 = {phi0}: {pair:?}");
+                }
+            }
+            assert!(Constitutive::new(
+                Hencky::new(phi0).unwrap(),
+                KozenyCarman::new(phi0).unwrap()
+            )
+            .is_ok());
+        }
+    }
+
+    #[test]
+    fn law_names_are_read_in_any_case() {
+        let pair = StandardConstitutive::from_names("Hencky", "KOZENY-CARMAN", 0.75).unwrap();
+        assert_eq!(pair.elasticity().kind(), ElasticityKind::Hencky);
+        assert_eq!(pair.elasticity().name(), "hencky");
+        let message = "rubber".parse::<ElasticityKind>().unwrap_err().to_string();
+        assert_eq!(
+            message,
+            "unknown elasticity law `rubber`; allowed: linear, hencky, neo-hookean, \
+             log-neo-hookean"
+        );
     }
 }

@@ -12,8 +12,9 @@
 //! has σ'(1) = 0 and σ'_J(1) = 1. Hencky's σ'_J changes sign at J = e (the stress peaks at
 //! σ' = 1/e in tension), so its diffusivity is positive only for φ < 1 − (1 − φ0)/e.
 
-use super::{check_phi0, Derivatives2, Elasticity};
+use super::{check_phi0, Derivatives2, Elasticity, ElasticityKind};
 use crate::error::PoroError;
+use std::marker::PhantomData;
 
 /// Λ/G used for both Neo-Hookean laws in the paper's appendix A.
 pub const DEFAULT_LAME_RATIO: f64 = 0.515;
@@ -47,7 +48,7 @@ impl LinearElastic {
 
 impl Elasticity for LinearElastic {
     fn name(&self) -> &str {
-        "linear"
+        ElasticityKind::Linear.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0
@@ -79,7 +80,7 @@ impl Hencky {
 
 impl Elasticity for Hencky {
     fn name(&self) -> &str {
-        "hencky"
+        ElasticityKind::Hencky.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0
@@ -95,61 +96,70 @@ impl Elasticity for Hencky {
     }
 }
 
-/// Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ(J − 1)]/(Λ + 2G) (paper appendix A).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NeoHookean {
-    phi0: f64,
-    ratio: f64,
+/// The volumetric term of the compressible Neo-Hookean family (paper appendix A): with the
+/// Lamé ratio r = Λ/G,
+///
+/// ```text
+/// σ'(J) = [(J − 1/J) + r g(J)]/(r + 2),
+/// ```
+///
+/// `g(J) = J − 1` for [`NeoHookean`] and `g(J) = ln J / J` for [`LogNeoHookean`]; g(1) = 0 and
+/// g'(1) = 1 give σ'(1) = 0 and σ'_J(1) = 1.
+pub trait VolumetricTerm {
+    /// Which built-in law the term makes.
+    const KIND: ElasticityKind;
+    /// r g(J), r g'(J), r g''(J), given `inv` = 1/J.
+    fn scaled(r: f64, j: f64, inv: f64) -> Derivatives2;
 }
 
-impl NeoHookean {
-    /// The law with the paper's Λ/G = 0.515.
-    pub fn new(phi0: f64) -> Result<Self, PoroError> {
-        Self::with_lame_ratio(phi0, DEFAULT_LAME_RATIO)
-    }
+/// `g(J) = J − 1`: the Neo-Hookean law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Standard;
 
-    /// The law with Lamé ratio Λ/G ∈ [0, ∞).
-    pub fn with_lame_ratio(phi0: f64, lame_ratio: f64) -> Result<Self, PoroError> {
-        Ok(Self {
-            phi0: check_phi0(phi0)?,
-            ratio: check_lame_ratio(lame_ratio)?,
-        })
-    }
-
-    /// Λ/G.
-    pub fn lame_ratio(&self) -> f64 {
-        self.ratio
-    }
-}
-
-impl Elasticity for NeoHookean {
-    fn name(&self) -> &str {
-        "neo-hookean"
-    }
-    fn relaxed_porosity(&self) -> f64 {
-        self.phi0
-    }
-    fn evaluate_j(&self, j: f64) -> Derivatives2 {
-        let r = self.ratio;
-        let inv = 1.0 / j;
-        let scale = 1.0 / (r + 2.0);
+impl VolumetricTerm for Standard {
+    const KIND: ElasticityKind = ElasticityKind::NeoHookean;
+    fn scaled(r: f64, j: f64, _inv: f64) -> Derivatives2 {
         Derivatives2 {
-            value: ((j - inv) + r * (j - 1.0)) * scale,
-            first: (1.0 + inv * inv + r) * scale,
-            second: -2.0 * inv * inv * inv * scale,
+            value: r * (j - 1.0),
+            first: r,
+            second: 0.0,
         }
     }
 }
 
-/// Logarithmic Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ ln J / J]/(Λ + 2G)
-/// (paper appendix A).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LogNeoHookean {
-    phi0: f64,
-    ratio: f64,
+/// `g(J) = ln J / J`: the logarithmic Neo-Hookean law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Logarithmic;
+
+impl VolumetricTerm for Logarithmic {
+    const KIND: ElasticityKind = ElasticityKind::LogNeoHookean;
+    fn scaled(r: f64, j: f64, inv: f64) -> Derivatives2 {
+        let l = j.ln();
+        Derivatives2 {
+            value: r * l * inv,
+            first: r * (1.0 - l) * inv * inv,
+            second: r * (2.0 * l - 3.0) * inv * inv * inv,
+        }
+    }
 }
 
-impl LogNeoHookean {
+/// A compressible Neo-Hookean law σ' = [G(J² − 1)/J + Λ g(J)]/(Λ + 2G) with the volumetric
+/// term `V` ([`VolumetricTerm`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompressibleNeoHookean<V> {
+    phi0: f64,
+    ratio: f64,
+    term: PhantomData<V>,
+}
+
+/// Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ(J − 1)]/(Λ + 2G) (paper appendix A).
+pub type NeoHookean = CompressibleNeoHookean<Standard>;
+
+/// Logarithmic Neo-Hookean elasticity σ' = [G(J² − 1)/J + Λ ln J / J]/(Λ + 2G)
+/// (paper appendix A).
+pub type LogNeoHookean = CompressibleNeoHookean<Logarithmic>;
+
+impl<V> CompressibleNeoHookean<V> {
     /// The law with the paper's Λ/G = 0.515.
     pub fn new(phi0: f64) -> Result<Self, PoroError> {
         Self::with_lame_ratio(phi0, DEFAULT_LAME_RATIO)
@@ -160,6 +170,7 @@ impl LogNeoHookean {
         Ok(Self {
             phi0: check_phi0(phi0)?,
             ratio: check_lame_ratio(lame_ratio)?,
+            term: PhantomData,
         })
     }
 
@@ -169,22 +180,21 @@ impl LogNeoHookean {
     }
 }
 
-impl Elasticity for LogNeoHookean {
+impl<V: VolumetricTerm> Elasticity for CompressibleNeoHookean<V> {
     fn name(&self) -> &str {
-        "log-neo-hookean"
+        V::KIND.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0
     }
     fn evaluate_j(&self, j: f64) -> Derivatives2 {
-        let r = self.ratio;
-        let l = j.ln();
         let inv = 1.0 / j;
-        let scale = 1.0 / (r + 2.0);
+        let scale = 1.0 / (self.ratio + 2.0);
+        let g = V::scaled(self.ratio, j, inv);
         Derivatives2 {
-            value: ((j - inv) + r * l * inv) * scale,
-            first: (1.0 + inv * inv + r * (1.0 - l) * inv * inv) * scale,
-            second: (-2.0 + r * (2.0 * l - 3.0)) * inv * inv * inv * scale,
+            value: ((j - inv) + g.value) * scale,
+            first: (1.0 + inv * inv + g.first) * scale,
+            second: (-2.0 * inv * inv * inv + g.second) * scale,
         }
     }
 }

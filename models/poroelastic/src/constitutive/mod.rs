@@ -23,14 +23,18 @@
 //! `examples/custom_permeability.rs`); the model code is generic over
 //! [`Constitutive<E, K>`](Constitutive).
 
+mod builtin;
 mod diffusivity;
 mod elasticity;
 mod elasticity_law;
 mod permeability;
 mod permeability_law;
 
-pub use diffusivity::{Constitutive, Diffusivity, StandardConstitutive};
-pub use elasticity::{Hencky, LinearElastic, LogNeoHookean, NeoHookean, DEFAULT_LAME_RATIO};
+pub use diffusivity::{Constitutive, Diffusivity, StandardConstitutive, NORMALISATION_TOLERANCE};
+pub use elasticity::{
+    CompressibleNeoHookean, Hencky, LinearElastic, LogNeoHookean, Logarithmic, NeoHookean,
+    Standard, VolumetricTerm, DEFAULT_LAME_RATIO,
+};
 pub use elasticity_law::{ElasticityKind, ElasticityLaw};
 pub use permeability::{ConstantPermeability, KozenyCarman, PowerLaw, DEFAULT_POWER_EXPONENT};
 pub use permeability_law::{PermeabilityKind, PermeabilityLaw};

@@ -8,7 +8,7 @@
 //!
 //! All three have k(φ0) = 1 and k > 0 on (0, 1).
 
-use super::{check_phi0, Derivatives1, Permeability};
+use super::{check_phi0, Derivatives1, Permeability, PermeabilityKind};
 use crate::error::PoroError;
 
 /// The power-law exponent used in the paper's appendix A.
@@ -35,7 +35,7 @@ impl KozenyCarman {
 
 impl Permeability for KozenyCarman {
     fn name(&self) -> &str {
-        "kozeny-carman"
+        PermeabilityKind::KozenyCarman.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0
@@ -84,7 +84,7 @@ impl PowerLaw {
 
 impl Permeability for PowerLaw {
     fn name(&self) -> &str {
-        "power-law"
+        PermeabilityKind::PowerLaw.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0
@@ -117,7 +117,7 @@ impl ConstantPermeability {
 
 impl Permeability for ConstantPermeability {
     fn name(&self) -> &str {
-        "constant"
+        PermeabilityKind::Constant.name()
     }
     fn relaxed_porosity(&self) -> f64 {
         self.phi0

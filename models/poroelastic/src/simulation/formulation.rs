@@ -46,14 +46,18 @@ impl Formulation {
         }
     }
 
-    /// The formulation of a name in [`FORMULATION_NAMES`].
+    /// Every formulation, in the order of [`FORMULATION_NAMES`].
+    pub const ALL: [Formulation; 3] = [
+        Formulation::Eulerian,
+        Formulation::Lagrangian,
+        Formulation::Linearised,
+    ];
+
+    /// The formulation of a name in [`FORMULATION_NAMES`], in any case.
     pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "eulerian" => Some(Formulation::Eulerian),
-            "lagrangian" => Some(Formulation::Lagrangian),
-            "linearised" => Some(Formulation::Linearised),
-            _ => None,
-        }
+        Self::ALL
+            .into_iter()
+            .find(|f| f.name().eq_ignore_ascii_case(name.trim()))
     }
 }
 

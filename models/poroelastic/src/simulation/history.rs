@@ -7,8 +7,8 @@
 //! since a non-periodic history has no cycle mean.
 
 use super::formulation::Formulation;
+use super::grid::Grid;
 use super::model::{check_probes, Model, Sample};
-use super::run::Grid;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::PoroError;
@@ -159,7 +159,7 @@ mod tests {
             super::super::run::run(
                 StandardConstitutive::from_names("hencky", "kozeny-carman", phi0).unwrap(),
                 loading,
-                &super::super::run::RunSettings {
+                &super::super::settings::RunSettings {
                     parameters: crate::Parameters::new(phi0, amplitude, 1.0).unwrap(),
                     formulation: Formulation::Eulerian,
                     grid: Grid::Chebyshev(8),

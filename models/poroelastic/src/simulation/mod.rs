@@ -9,16 +9,17 @@
 mod cumulative;
 pub mod fields;
 pub mod formulation;
+pub mod grid;
 pub mod history;
 pub mod model;
 pub mod periodic;
 pub mod run;
+pub mod settings;
 pub mod shifted;
 
 pub use fields::{PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
+pub use grid::Grid;
 pub use periodic::{PeriodicMethod, PERIODIC_METHOD_NAMES};
-pub use run::{
-    run, CycleSample, Energy, Extremes, Grid, Outputs, ProfileSnapshot, Range, RunResult,
-    RunSettings,
-};
+pub use run::{run, CycleSample, Energy, Extremes, ProfileSnapshot, Range, RunResult};
+pub use settings::{Outputs, RunSettings};

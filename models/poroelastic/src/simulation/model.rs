@@ -5,7 +5,7 @@
 
 use super::fields::{PointFields, Profile};
 use super::formulation::{Formulation, PoroLaw};
-use super::run::Grid;
+use super::grid::Grid;
 use super::shifted::{KnownTotal, ShiftedTotal};
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;

@@ -45,14 +45,14 @@ pub const PERIODIC_METHOD_NAMES: [&str; 3] = ["transient", "shooting", "auto"];
 pub const AUTO_SHOOTING_CYCLES: f64 = 10.0;
 
 impl PeriodicMethod {
-    /// Parses `transient`, `shooting` or `auto`.
+    /// Every method, in the order of [`PERIODIC_METHOD_NAMES`].
+    pub const ALL: [PeriodicMethod; 3] = [Self::Transient, Self::Shooting, Self::Auto];
+
+    /// Parses `transient`, `shooting` or `auto`, in any case.
     pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "transient" => Some(Self::Transient),
-            "shooting" => Some(Self::Shooting),
-            "auto" => Some(Self::Auto),
-            _ => None,
-        }
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name().eq_ignore_ascii_case(name.trim()))
     }
 
     /// The name [`parse`](Self::parse) accepts.

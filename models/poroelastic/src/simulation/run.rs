@@ -26,127 +26,19 @@
 //! spectrally for a periodic integrand. In the periodic regime `W = Φ`.
 
 use super::fields::PointFields;
-use super::formulation::Formulation;
 use super::model::{check_probes, Model, Sample};
 use super::periodic::{invariants, PeriodicMethod, PeriodicReport};
+use super::settings::RunSettings;
 use crate::analytic::Scales;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
-use crate::defaults;
 use crate::loading::Loading;
-use crate::{Parameters, PoroError};
-use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, Side};
+use crate::PoroError;
 use mol_time::cycles::{
     rms_relative_difference, run_cycles_within, CycleReport, CycleStop, WallClock,
 };
 use mol_time::periodic::{shoot, ShootingSettings};
-use mol_time::{Method, Options, Stats, Stepper};
+use mol_time::{Stats, Stepper};
 use std::time::Instant;
-
-/// Spatial discretisation of a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Grid {
-    /// Chebyshev collocation of this degree (`n + 1` points).
-    Chebyshev(usize),
-    /// Uniform finite volumes, this many cells.
-    FiniteVolume(usize),
-    /// Finite volumes clustered toward the piston (cells, clustering strength β).
-    FiniteVolumeClustered(usize, f64),
-}
-
-impl Grid {
-    /// The resolution: Chebyshev degree or number of cells.
-    pub fn resolution(&self) -> usize {
-        match *self {
-            Grid::Chebyshev(n) | Grid::FiniteVolume(n) | Grid::FiniteVolumeClustered(n, _) => n,
-        }
-    }
-
-    /// Builds the discretisation.
-    pub fn build(&self) -> Result<AnyDiscretisation, PoroError> {
-        Ok(match *self {
-            Grid::Chebyshev(n) => Chebyshev::new(n)?.into(),
-            Grid::FiniteVolume(n) => FiniteVolume::uniform(n)?.into(),
-            Grid::FiniteVolumeClustered(n, beta) => {
-                FiniteVolume::clustered(n, Side::Left, beta)?.into()
-            }
-        })
-    }
-}
-
-/// Which outputs of the last cycle to compute.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Outputs {
-    /// Profiles at t_frac = 0, 0.1, …, 1 on `profile_points` evenly spaced X.
-    pub profiles: bool,
-    /// Number of X points of each profile.
-    pub profile_points: usize,
-    /// Lagrangian coordinates X ∈ [0, 1] at which every sample also records all fields
-    /// (time series at fixed material points).
-    pub probes: Vec<f64>,
-}
-
-impl Default for Outputs {
-    fn default() -> Self {
-        Self {
-            profiles: true,
-            profile_points: 101,
-            probes: Vec::new(),
-        }
-    }
-}
-
-/// Everything that defines a run besides the constitutive laws.
-#[derive(Debug, Clone)]
-pub struct RunSettings {
-    /// φ0, A, T.
-    pub parameters: Parameters,
-    /// The formulation.
-    pub formulation: Formulation,
-    /// The grid.
-    pub grid: Grid,
-    /// The integrator.
-    pub method: Method,
-    /// Integrator tolerances.
-    pub options: Options,
-    /// Fixed number of cycles or until periodic.
-    pub stop: CycleStop,
-    /// Samples of the last cycle (≥ 3; first and last at its ends).
-    pub samples: usize,
-    /// What else to compute.
-    pub outputs: Outputs,
-    /// How the periodic regime is reached.
-    pub periodic: PeriodicMethod,
-    /// Wall-clock budget of the run in seconds (`None`: none), checked before every step
-    /// attempt of the integrator (`mol_time::Options::wall_clock`), between output phases of
-    /// the cycle-by-cycle integration and before every GMRES product of the shooting method;
-    /// when it runs out the run fails with `SolverError::WallClock`.
-    pub max_seconds: Option<f64>,
-}
-
-impl RunSettings {
-    /// The measured defaults ([`crate::defaults`]) for `parameters`: the Eulerian formulation
-    /// on Chebyshev collocation of degree `max(48, ⌈3.5/√T⌉)`, BDF at rtol 1e-8, atol 1e-10,
-    /// integrated from rest until the cycle-to-cycle difference is below `min(rtol, 3e-6·T)`,
-    /// 101 samples of the last cycle, profiles on, no probes.
-    pub fn recommended(parameters: Parameters) -> Self {
-        let period = parameters.period();
-        Self {
-            parameters,
-            formulation: Formulation::Eulerian,
-            grid: Grid::Chebyshev(defaults::default_chebyshev_degree(period)),
-            method: Method::Bdf(Default::default()),
-            options: Options::with_tolerances(defaults::DEFAULT_RTOL, defaults::DEFAULT_ATOL),
-            stop: CycleStop::Periodic {
-                tolerance: defaults::default_periodic_tolerance(defaults::DEFAULT_RTOL, period),
-                max_cycles: defaults::DEFAULT_MAX_CYCLES,
-            },
-            samples: defaults::DEFAULT_SAMPLES,
-            outputs: Outputs::default(),
-            periodic: PeriodicMethod::Transient,
-            max_seconds: None,
-        }
-    }
-}
 
 /// One sample of the last cycle.
 pub type CycleSample = Sample;
@@ -269,12 +161,8 @@ where
     }
     let method = match settings.stop {
         CycleStop::Periodic { tolerance, .. } => settings.periodic.resolve(period, tolerance),
-        CycleStop::Fixed(_) if settings.periodic == PeriodicMethod::Shooting => {
-            return Err(PoroError::InvalidSetting {
-                name: "periodic",
-                value: f64::NAN,
-                allowed: "transient or auto with a fixed number of cycles (shooting needs a periodic tolerance)",
-            });
+        CycleStop::Fixed(cycles) if settings.periodic == PeriodicMethod::Shooting => {
+            return Err(PoroError::ShootingWithFixedCycles { cycles });
         }
         CycleStop::Fixed(_) => PeriodicMethod::Transient,
     };

@@ -3,7 +3,6 @@
 //! converged solution, on the figure-2 case and on a fast-loading case (the full table is in
 //! docs/model-defaults.md).
 
-
 use crate::common::{piston_porosity, rms_relative, run_case, Numerics, PI};
 
 /// The CLI defaults (models/poro-cli/src/scenario.rs).

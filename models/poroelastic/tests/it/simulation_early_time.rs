@@ -2,7 +2,6 @@
 //! (issue 4, item 5): A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
 //! I_min) are checked in `fresnel.rs`; here the model's piston strain reproduces them.
 
-
 use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
 use poroelastic::analytic::{piston_extrema, EarlyTime};
 use poroelastic::simulation::{Formulation, RunResult};

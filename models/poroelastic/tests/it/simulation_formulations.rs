@@ -2,7 +2,6 @@
 //! Lagrangian formulations at matched material points X, and Chebyshev collocation against
 //! finite volumes, whose second-order error is estimated from two resolutions.
 
-
 use crate::common::{piston_porosity, rms_relative, run_case, Numerics};
 use poroelastic::simulation::{Formulation, Grid, RunResult};
 use poroelastic::Parameters;

@@ -2,7 +2,6 @@
 //! `∫ φ dx = φ0 − a(t)`, the cycle mean of the spatial mean porosity (paper eq. 3.2) and the
 //! energy balance `W = Φ` over a cycle of the periodic regime.
 
-
 use crate::common::{log_log_slope, run_case, Numerics};
 use poroelastic::simulation::{Formulation, Grid};
 use poroelastic::Parameters;

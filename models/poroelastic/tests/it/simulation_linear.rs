@@ -2,7 +2,6 @@
 //! nonlinear model tends to it like A² for small A, and the linearised formulation matches it
 //! to the discretisation and tolerance level.
 
-
 use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
 use poroelastic::analytic::{AnalyticSolution, LinearPoroelastic};
 use poroelastic::simulation::{Formulation, RunResult};

@@ -1,7 +1,6 @@
 //! The computed model against the nonlinear quasi-static solution for slow loading (issue 4,
 //! item 3; paper's figure 4).
 
-
 use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
 use poroelastic::analytic::QuasiStatic;
 use poroelastic::Parameters;

@@ -1,7 +1,7 @@
 //! A second integrator's opinion on a breakdown the first one cannot explain.
 //!
 //! When the layer at the piston is well resolved and the step size still collapses without a
-//! refused state (or Newton fails), [`crate::defaults::failure_advice`] can only say that the
+//! refused state (or Newton fails), [`failure_advice`] can only say that the
 //! pores most likely close: as φ(a) → 0 the diffusivity degenerates, the layer steepens without bound
 //! and the error test rejects every step before any iterate crosses φ = 0. That is what SDIRK
 //! does on the stability map (`docs/stability.md`): its stage predictors stay on the positive
@@ -19,10 +19,16 @@
 //!   second;
 //! - anything else (its own unexplained breakdown, the budget): the first advice, unchanged.
 //!
-//! Every other failure gets [`crate::defaults::failure_advice`] without a rerun.
+//! Every other failure gets [`failure_advice`] without a rerun.
+
+mod advice;
+
+pub use advice::{
+    failure_advice, not_periodic_advice, unexplained_breakdown, well_resolved_breakdown,
+    WELL_RESOLVED_LAYER_POINTS,
+};
 
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
-use crate::defaults::{failure_advice, unexplained_breakdown, well_resolved_breakdown};
 use crate::simulation::{run, RunSettings};
 use crate::{Loading, PoroError};
 use mol_time::Method;
@@ -37,7 +43,7 @@ fn second_integrator(method: &Method) -> (Method, &'static str) {
 
 /// `error` (which ended the run of `settings` with `loading`) and what to change, in one
 /// message: `"{error}; {advice}"`, or the error alone when there is no advice. An unexplained
-/// breakdown of a well-resolved layer ([`crate::defaults::unexplained_breakdown`]) is rerun
+/// breakdown of a well-resolved layer ([`unexplained_breakdown`]) is rerun
 /// with a second integrator first (module documentation); `seconds_left` bounds that rerun (`None`:
 /// no bound; zero or less: no rerun).
 pub fn explain_failure<E, K, L>(
