@@ -1,50 +1,41 @@
-//! `poro`: the command line of the poroelastic model. See `docs/cli.md`.
+//! `poro`: the command line of the poroelastic model (`docs/cli.md`). This file only parses the
+//! command line and dispatches to the library `poro_cli`.
 //!
 //! Exit codes: 0 success; 2 bad input (nothing written); 3 numerical failure (the typed error is
 //! printed; files of earlier runs stay complete); 1 an I/O error while writing the outputs.
 
-#[macro_use]
-mod console;
-mod analytic;
-mod args;
-mod figure;
-mod output;
-mod period;
-mod refine;
-mod run;
-mod scenario;
-mod stress;
-mod sweep;
-mod target_error;
-mod units;
-
-use args::{Cli, Command, RunArgs, ScenarioArgs};
-use clap::Parser;
-use std::path::PathBuf;
+use clap::{Parser, Subcommand};
+use poro_cli::commands::{analytic, figure, run, units};
+use poro_cli::console::{Console, Terminal};
+use poro_cli::{stress, sweep};
 use std::process::ExitCode;
 
-/// A failure of a command, with its exit code.
-#[derive(Debug, thiserror::Error)]
-pub enum CliError {
-    /// Bad input: exit code 2.
-    #[error("{0}")]
-    Input(String),
-    /// Numerical failure: exit code 3.
-    #[error("numerical failure: {0}")]
-    Numerical(String),
-    /// Writing the outputs failed: exit code 1.
-    #[error("cannot write outputs: {0}")]
-    Io(#[from] std::io::Error),
+/// Periodic loading of a soft porous layer (large-deformation poroelasticity).
+///
+/// Without a subcommand, runs the paper's figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky,
+/// Kozeny–Carman) to the periodic regime and writes its outputs to ./poro-out/.
+#[derive(Debug, Parser)]
+#[command(name = "poro", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
 }
 
-impl CliError {
-    fn exit_code(&self) -> u8 {
-        match self {
-            CliError::Input(_) => 2,
-            CliError::Numerical(_) => 3,
-            CliError::Io(_) => 1,
-        }
-    }
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run a scenario to the periodic regime (or a fixed number of cycles).
+    Run(run::RunArgs),
+    /// Write an analytical solution (lpe, et, vf, qs) in the columns of a run.
+    Analytic(analytic::AnalyticArgs),
+    /// Print the poroelastic time T_pe and the dimensionless A and T of SI inputs.
+    Units(units::UnitsArgs),
+    /// Recompute a figure of the paper (or Table 1), or all of them: PNG, SVG and CSV.
+    Figure(figure::FigureArgs),
+    /// Run a parameter sweep (a grid of scenarios) in parallel: one CSV row per case.
+    Sweep(sweep::SweepArgs),
+    /// Run the stability map over the parameter space.
+    Stress(stress::StressArgs),
 }
 
 fn main() -> ExitCode {
@@ -59,25 +50,20 @@ fn main() -> ExitCode {
             };
         }
     };
+    let console = Terminal;
     let result = match cli.command {
-        None => run::execute(&RunArgs {
-            scenario: None,
-            options: ScenarioArgs::default(),
-            out: PathBuf::from("poro-out"),
-            target_error: None,
-            max_seconds: None,
-        }),
-        Some(Command::Run(args)) => run::execute(&args),
-        Some(Command::Analytic(args)) => analytic::execute(&args),
-        Some(Command::Units(args)) => units::execute(&args),
-        Some(Command::Figure(args)) => figure::execute(&args),
-        Some(Command::Sweep(args)) => sweep::execute(&args),
-        Some(Command::Stress(args)) => stress::execute(&args),
+        None => run::execute(&run::RunArgs::default(), &console),
+        Some(Command::Run(args)) => run::execute(&args, &console),
+        Some(Command::Analytic(args)) => analytic::execute(&args, &console),
+        Some(Command::Units(args)) => units::execute(&args, &console),
+        Some(Command::Figure(args)) => figure::execute(&args, &console),
+        Some(Command::Sweep(args)) => sweep::execute(&args, &console),
+        Some(Command::Stress(args)) => stress::execute(&args, &console),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            complain!("poro: {e}");
+            console.complain(&format!("poro: {e}"));
             ExitCode::from(e.exit_code())
         }
     }

@@ -1,22 +1,27 @@
 //! The files a run writes (names and columns are documented in `docs/cli.md` and are a contract):
 //!
 //! * `summary.json`: parameters as run, the grid (description, n, clustering, and the grid
-//!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic (method, Newton and
-//!   Krylov iterations, period integrations), stats, extremes, mass_error, energy;
+//!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic
+//!   (method, Newton and Krylov iterations, period integrations), stats, extremes, mass_error,
+//!   energy;
 //! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
 //!   last cycle;
 //! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
 //!   every probe.
 //!
-//! Every file is written atomically ([`mol_io::write_atomic`]).
+//! Every file is written atomically ([`mol_io::write_atomic`]); the CSV files by the `csv`
+//! crate, numbers as the shortest decimal that reads back to the same `f64` (Rust's `Display`).
+//!
+//! In `summary.json` the integrator's LU factorisations are `stats.lu_factorisations`, the name
+//! of `mol_time::Stats`; `stats.factorizations`, the key of earlier versions, is kept beside it
+//! with the same value for scripts that read it.
 
-use crate::refine::{describe, Refinement};
-use crate::scenario::Scenario;
+use crate::refine::describe;
+use crate::run::RunResult;
 use mol_io::write_atomic;
-use poroelastic::simulation::{Grid, RunResult};
+use poroelastic::simulation::{self, Grid};
 use serde_json::json;
-use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
@@ -28,33 +33,67 @@ pub const PROFILES_HEADER: &str = "t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p";
 /// Header of `probes.csv`.
 pub const PROBES_HEADER: &str = "t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p";
 
-/// `probes.csv` of a run: every sample of the last cycle at every probe.
-pub fn probes_csv(result: &RunResult) -> String {
-    let mut out = String::from(PROBES_HEADER);
-    out.push('\n');
-    for s in &result.samples {
-        for p in &s.probes {
-            let _ = writeln!(
-                out,
-                "{},{},{},{},{},{},{},{},{},{},{}",
-                s.t, p.lagrangian, p.x, p.phi, p.dphi, p.u_s, p.v_s, p.v_f, p.q_f, p.sigma, p.p
-            );
-        }
+/// A CSV document of `header` and `rows`, each row of fields written with `Display`.
+pub fn csv_document<R, F>(header: &str, rows: R) -> io::Result<String>
+where
+    R: IntoIterator<Item = F>,
+    F: IntoIterator<Item = String>,
+{
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(header.split(','))?;
+    for row in rows {
+        writer.write_record(row)?;
     }
-    out
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| io::Error::other(e.to_string()))?;
+    String::from_utf8(bytes).map_err(io::Error::other)
+}
+
+/// The fields of one point of a profile or probe after its first column: X, x, φ, Δφ, u_s,
+/// v_s, v_f, q_f, σ', p.
+fn point_fields(p: &poroelastic::simulation::PointFields) -> [f64; 10] {
+    [
+        p.lagrangian,
+        p.x,
+        p.phi,
+        p.dphi,
+        p.u_s,
+        p.v_s,
+        p.v_f,
+        p.q_f,
+        p.sigma,
+        p.p,
+    ]
+}
+
+/// `first` then `rest`, as text.
+fn numbers(first: f64, rest: impl IntoIterator<Item = f64>) -> Vec<String> {
+    std::iter::once(first)
+        .chain(rest)
+        .map(|x| x.to_string())
+        .collect()
+}
+
+/// `probes.csv` of a run: every sample of the last cycle at every probe.
+pub fn probes_csv(result: &simulation::RunResult) -> io::Result<String> {
+    csv_document(
+        PROBES_HEADER,
+        result
+            .samples
+            .iter()
+            .flat_map(|s| s.probes.iter().map(|p| numbers(s.t, point_fields(p)))),
+    )
 }
 
 /// `summary.json` of a run.
-pub fn summary_json(
-    scenario: &Scenario,
-    result: &RunResult,
-    grid: &Grid,
-    refinement: Option<&Refinement>,
-) -> serde_json::Value {
+pub fn summary_json(run: &RunResult) -> serde_json::Value {
+    let result = &run.model;
+    let grid = &run.grid;
     let s = &result.stats;
     let e = &result.extremes;
     json!({
-        "parameters": scenario,
+        "parameters": run.scenario,
         "grid": {
             "description": describe(grid),
             "n": grid.resolution(),
@@ -62,7 +101,7 @@ pub fn summary_json(
                 Grid::FiniteVolumeClustered(_, beta) => Some(beta),
                 _ => None,
             },
-            "refined_from": refinement.map(|r| json!({
+            "refined_from": run.refinement.as_ref().map(|r| json!({
                 "description": describe(&r.from),
                 "n": r.from.resolution(),
                 "estimated_error": r.estimate,
@@ -84,6 +123,7 @@ pub fn summary_json(
             "rejected_steps": s.rejected_steps,
             "rhs_evals": s.total_rhs_evals(),
             "jacobian_evals": s.jacobian_evals,
+            "lu_factorisations": s.lu_factorisations,
             "factorizations": s.lu_factorisations,
             "newton_iterations": s.newton_iterations,
             "wall_seconds": result.wall_seconds,
@@ -119,43 +159,35 @@ fn finite_or_null(x: f64) -> serde_json::Value {
 }
 
 /// `cycle.csv` of a run.
-pub fn cycle_csv(result: &RunResult) -> String {
-    let mut out = String::from(CYCLE_HEADER);
-    out.push('\n');
-    for s in &result.samples {
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{}",
-            s.t, s.a, s.piston.phi, s.piston.sigma, s.piston.q_f, s.middle.q_f
-        );
-    }
-    out
+pub fn cycle_csv(result: &simulation::RunResult) -> io::Result<String> {
+    csv_document(
+        CYCLE_HEADER,
+        result.samples.iter().map(|s| {
+            numbers(
+                s.t,
+                [
+                    s.a,
+                    s.piston.phi,
+                    s.piston.sigma,
+                    s.piston.q_f,
+                    s.middle.q_f,
+                ],
+            )
+        }),
+    )
 }
 
 /// `profiles.csv` of a run.
-pub fn profiles_csv(result: &RunResult) -> String {
-    let mut out = String::from(PROFILES_HEADER);
-    out.push('\n');
-    for snapshot in &result.profiles {
-        for p in &snapshot.points {
-            let _ = writeln!(
-                out,
-                "{},{},{},{},{},{},{},{},{},{},{}",
-                snapshot.t_frac,
-                p.lagrangian,
-                p.x,
-                p.phi,
-                p.dphi,
-                p.u_s,
-                p.v_s,
-                p.v_f,
-                p.q_f,
-                p.sigma,
-                p.p
-            );
-        }
-    }
-    out
+pub fn profiles_csv(result: &simulation::RunResult) -> io::Result<String> {
+    csv_document(
+        PROFILES_HEADER,
+        result.profiles.iter().flat_map(|snapshot| {
+            snapshot
+                .points
+                .iter()
+                .map(|p| numbers(snapshot.t_frac, point_fields(p)))
+        }),
+    )
 }
 
 /// Removes `path` if it exists.
@@ -167,24 +199,20 @@ pub fn remove_if_present(path: &Path) -> io::Result<()> {
 }
 
 /// Writes the files of a run into `dir` (created if needed).
-pub fn write_run(
-    dir: &Path,
-    scenario: &Scenario,
-    result: &RunResult,
-    grid: &Grid,
-    refinement: Option<&Refinement>,
-) -> io::Result<()> {
+pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    let summary = serde_json::to_string_pretty(&summary_json(scenario, result, grid, refinement))
-        .map_err(io::Error::other)?;
-    write_atomic(&dir.join("cycle.csv"), cycle_csv(result).as_bytes())?;
-    write_atomic(&dir.join("profiles.csv"), profiles_csv(result).as_bytes())?;
+    let summary = serde_json::to_string_pretty(&summary_json(run)).map_err(io::Error::other)?;
+    write_atomic(&dir.join("cycle.csv"), cycle_csv(&run.model)?.as_bytes())?;
+    write_atomic(
+        &dir.join("profiles.csv"),
+        profiles_csv(&run.model)?.as_bytes(),
+    )?;
     let probes = dir.join("probes.csv");
-    if scenario.probes.is_empty() {
+    if run.scenario.probes.is_empty() {
         // A probes.csv of an earlier run in the same directory would not belong to this one.
         remove_if_present(&probes)?;
     } else {
-        write_atomic(&probes, probes_csv(result).as_bytes())?;
+        write_atomic(&probes, probes_csv(&run.model)?.as_bytes())?;
     }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

@@ -6,12 +6,12 @@
 //! largest `|φ − φ0| / (φ D(φ))` over the last cycle (`defaults::observed_layer`). Where that
 //! misses the 1e-6 target (a Kozeny–Carman layer compacting far below the linear estimate, for
 //! instance), the run is repeated once on the grid the estimate asks for
-//! (`defaults::refined_finite_volume_grid`). A grid the user chose (`n` given) is never changed.
+//! (`defaults::refined_finite_volume_grid`). A grid the user chose (`n` given, `Plan::refine` false) is never changed.
 //!
 //! A failure is returned with the settings of the run that failed ([`FailedRun`]), so that the
 //! advice (`poroelastic::diagnosis::explain_failure`) is about the grid that failed.
 
-use crate::scenario::Scenario;
+use crate::plan::Plan;
 use poroelastic::defaults::{finite_volume_error, observed_layer, refined_finite_volume_grid};
 use poroelastic::diagnosis::explain_failure;
 use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
@@ -22,7 +22,9 @@ use std::time::Instant;
 /// rerun failed), and when it started (its budget is `settings.max_seconds`).
 #[derive(Debug)]
 pub struct FailedRun {
+    /// The model's error.
     pub error: PoroError,
+    /// The settings of the run that failed.
     pub settings: RunSettings,
     started: Instant,
 }
@@ -91,20 +93,18 @@ fn clustering(grid: &Grid) -> Option<f64> {
     }
 }
 
-/// Runs `settings`; with a default finite-volume grid, checks the result and reruns once on
-/// the refined grid when the check asks for it (module documentation). The wall-clock budget
-/// covers both runs (the rerun has what the first left).
-pub fn run_checked(
-    scenario: &Scenario,
-    settings: &RunSettings,
-    constitutive: StandardConstitutive,
-) -> Result<(RunResult, Option<Refinement>), Box<FailedRun>> {
+/// Runs `plan`; with a default finite-volume grid (`plan.refine`), checks the result and
+/// reruns once on the refined grid when the check asks for it (module documentation). The
+/// wall-clock budget covers both runs (the rerun has what the first left).
+pub fn run_checked(plan: &Plan) -> Result<(RunResult, Option<Refinement>), Box<FailedRun>> {
+    let settings = &plan.settings;
+    let constitutive = plan.constitutive;
     let first = run_once(settings, constitutive)?;
-    if !scenario.n_default {
+    if !plan.refine {
         return Ok((first, None));
     }
     let period = settings.parameters.period();
-    let layer = layer_of(&first, &constitutive, scenario.phi0);
+    let layer = layer_of(&first, &constitutive, settings.parameters.phi0());
     let Some(to) = refined_finite_volume_grid(&settings.grid, period, layer) else {
         return Ok((first, None));
     };

@@ -23,20 +23,19 @@
 //! (`min(rtol, 3e-6·T)`). The error is that of the measured case: for another φ0, A, T, or
 //! laws other than Hencky × Kozeny–Carman, it is an estimate, which the printed line says.
 
-use crate::args::ScenarioArgs;
-use crate::scenario::Scenario;
-use crate::CliError;
+use crate::console::Console;
+use crate::error::CliError;
+use crate::scenario::choice::deserialize_optional;
+use crate::scenario::{Discretisation, Integrator, Scenario, ScenarioArgs};
 use poroelastic::defaults::default_periodic_tolerance;
+use serde::Deserialize;
 
 /// The measured fronts (see the module documentation).
 pub const FRONT_CSV: &str = include_str!("../data/front.csv");
 
-/// Header of [`FRONT_CSV`].
-const HEADER: &str =
-    "case,phi0,amplitude,period,integrator,discretisation,n,rtol,atol,error_rms,error_max,seconds_median";
-
-/// One measured front point.
-#[derive(Debug, Clone, PartialEq)]
+/// One measured front point: a row of [`FRONT_CSV`] (columns
+/// `case,phi0,amplitude,period,integrator,discretisation,n,rtol,atol,error_rms,error_max,seconds_median`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct FrontPoint {
     /// Case name.
     pub case: String,
@@ -46,10 +45,12 @@ pub struct FrontPoint {
     pub amplitude: f64,
     /// T of the case.
     pub period: f64,
-    /// `poro run` integrator name.
-    pub integrator: String,
+    /// `poro run` integrator.
+    #[serde(deserialize_with = "required")]
+    pub integrator: Integrator,
     /// `chebyshev` or `finite-volume`.
-    pub discretisation: String,
+    #[serde(deserialize_with = "required")]
+    pub discretisation: Discretisation,
     /// Resolution.
     pub n: usize,
     /// Relative tolerance.
@@ -61,65 +62,44 @@ pub struct FrontPoint {
     /// Measured maximum relative error of φ(a, t).
     pub error_max: f64,
     /// Median time of 10 cycles, seconds.
+    #[serde(rename = "seconds_median")]
     pub seconds: f64,
 }
 
-/// Parses a front file.
-pub fn parse_front(text: &str) -> Result<Vec<FrontPoint>, String> {
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    if lines.next().map(str::trim) != Some(HEADER) {
-        return Err(format!("front table: the first line must be {HEADER}"));
-    }
-    lines
-        .map(|line| {
-            let c: Vec<&str> = line.split(',').collect();
-            if c.len() != 12 {
-                return Err(format!(
-                    "front table line {line:?}: {} columns, expected 12",
-                    c.len()
-                ));
-            }
-            let num = |i: usize| -> Result<f64, String> {
-                c[i].parse()
-                    .map_err(|_| format!("front table line {line:?}: column {i} is not a number"))
-            };
-            Ok(FrontPoint {
-                case: c[0].to_string(),
-                phi0: num(1)?,
-                amplitude: num(2)?,
-                period: num(3)?,
-                integrator: c[4].to_string(),
-                discretisation: c[5].to_string(),
-                n: c[6]
-                    .parse()
-                    .map_err(|_| format!("front table line {line:?}: n is not a count"))?,
-                rtol: num(7)?,
-                atol: num(8)?,
-                error_rms: num(9)?,
-                error_max: num(10)?,
-                seconds: num(11)?,
-            })
-        })
-        .collect()
+/// A named choice that must be present.
+fn required<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: crate::scenario::Choice,
+{
+    deserialize_optional(deserializer)?
+        .ok_or_else(|| serde::de::Error::custom("a name is required"))
+}
+
+/// Parses a front file (a header line, then one row per point; columns named as in
+/// [`FrontPoint`]).
+pub fn parse_front(text: &str) -> Result<Vec<FrontPoint>, CliError> {
+    csv::Reader::from_reader(text.as_bytes())
+        .deserialize()
+        .collect::<Result<Vec<FrontPoint>, _>>()
+        .map_err(CliError::FrontTable)
 }
 
 /// The constraints of explicitly given options.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Constraints {
     /// `--discretisation`.
-    pub discretisation: Option<String>,
+    pub discretisation: Option<Discretisation>,
     /// `--integrator`.
-    pub integrator: Option<String>,
+    pub integrator: Option<Integrator>,
     /// `--n`.
     pub n: Option<usize>,
 }
 
 impl Constraints {
     fn admits(&self, p: &FrontPoint) -> bool {
-        self.discretisation
-            .as_ref()
-            .is_none_or(|d| *d == p.discretisation)
-            && self.integrator.as_ref().is_none_or(|i| *i == p.integrator)
+        self.discretisation.is_none_or(|d| d == p.discretisation)
+            && self.integrator.is_none_or(|i| i == p.integrator)
             && self.n.is_none_or(|n| n == p.n)
     }
 }
@@ -150,12 +130,9 @@ pub fn pick<'a>(
     constraints: &Constraints,
 ) -> Result<&'a FrontPoint, CliError> {
     if !(target > 0.0 && target < 1.0) {
-        return Err(CliError::Input(format!(
-            "parameter `target-error` = {target} is out of range: allowed (0, 1)"
-        )));
+        return Err(CliError::out_of_range("target-error", target, "(0, 1)"));
     }
-    let case = nearest_case(front, amplitude, period)
-        .ok_or_else(|| CliError::Input("the measured front table is empty".to_string()))?;
+    let case = nearest_case(front, amplitude, period).ok_or(CliError::EmptyFront)?;
     let candidates: Vec<&FrontPoint> = front
         .iter()
         .filter(|p| p.case == case && constraints.admits(p))
@@ -170,22 +147,27 @@ pub fn pick<'a>(
                 .iter()
                 .map(|p| p.error_rms)
                 .fold(f64::INFINITY, f64::min);
-            CliError::Input(format!(
-                "parameter `target-error` = {target:e} is out of range: the best measured RMS \
-                 error of φ(a, t) on the nearest case `{case}` with the given options is {best:.2e} \
-                 (allowed: ≥ {best:.2e})"
-            ))
+            CliError::TargetUnreachable {
+                target,
+                case: case.to_string(),
+                best,
+            }
         })
 }
 
 /// Applies `--target-error target` to the resolved `scenario`: picks (see the module
-/// documentation), prints the choice, and returns the scenario with the picked numerics where
-/// the command line (`cli`) did not set them.
-pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Scenario, CliError> {
-    let front = parse_front(FRONT_CSV).map_err(CliError::Input)?;
+/// documentation), tells `console` the choice, and returns the scenario with the picked
+/// numerics where the command line (`cli`) did not set them.
+pub fn apply(
+    target: f64,
+    scenario: &Scenario,
+    cli: &ScenarioArgs,
+    console: &dyn Console,
+) -> Result<Scenario, CliError> {
+    let front = parse_front(FRONT_CSV)?;
     let constraints = Constraints {
-        discretisation: cli.discretisation.clone(),
-        integrator: cli.integrator.clone(),
+        discretisation: cli.discretisation,
+        integrator: cli.integrator,
         n: cli.n,
     };
     let p = pick(
@@ -197,10 +179,10 @@ pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Sce
     )?;
     let mut s = scenario.clone();
     let default_periodic = default_periodic_tolerance(s.rtol, s.period);
-    s.discretisation = p.discretisation.clone();
+    s.discretisation = p.discretisation;
     s.n = p.n;
     s.n_default = false;
-    s.integrator = p.integrator.clone();
+    s.integrator = p.integrator;
     if cli.rtol.is_none() {
         s.rtol = p.rtol;
     }
@@ -212,6 +194,7 @@ pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Sce
     }
     let exact = (p.phi0, p.amplitude, p.period) == (s.phi0, s.amplitude, s.period);
     say!(
+        console,
         "poro: --target-error {target:e}: picked {} n = {}, {}, rtol {:e}, atol {:e} (measured \
          on case `{}`, φ0 = {}, A = {}, T = {:.4}: RMS error {:.2e}, max {:.2e}, {:.1} ms for 10 \
          cycles{}); options given on the command line override it",
@@ -240,14 +223,25 @@ pub fn apply(target: f64, scenario: &Scenario, cli: &ScenarioArgs) -> Result<Sce
 mod tests {
     use super::*;
 
-    fn point(case: &str, a: f64, t: f64, disc: &str, n: usize, err: f64, secs: f64) -> FrontPoint {
+    const CHEBYSHEV: Discretisation = Discretisation::Chebyshev;
+    const FV: Discretisation = Discretisation::FiniteVolume;
+
+    fn point(
+        case: &str,
+        a: f64,
+        t: f64,
+        disc: Discretisation,
+        n: usize,
+        err: f64,
+        secs: f64,
+    ) -> FrontPoint {
         FrontPoint {
             case: case.into(),
             phi0: 0.75,
             amplitude: a,
             period: t,
-            integrator: "bdf".into(),
-            discretisation: disc.into(),
+            integrator: Integrator::Bdf,
+            discretisation: disc,
             n,
             rtol: 1e-6,
             atol: 1e-8,
@@ -259,10 +253,10 @@ mod tests {
 
     fn table() -> Vec<FrontPoint> {
         vec![
-            point("fig", 0.2, 0.94, "chebyshev", 16, 1e-5, 0.006),
-            point("fig", 0.2, 0.94, "chebyshev", 16, 1e-8, 0.009),
-            point("fig", 0.2, 0.94, "finite-volume", 400, 2e-7, 0.04),
-            point("slow", 0.1, 31.4, "chebyshev", 16, 1e-9, 0.02),
+            point("fig", 0.2, 0.94, CHEBYSHEV, 16, 1e-5, 0.006),
+            point("fig", 0.2, 0.94, CHEBYSHEV, 16, 1e-8, 0.009),
+            point("fig", 0.2, 0.94, FV, 400, 2e-7, 0.04),
+            point("slow", 0.1, 31.4, CHEBYSHEV, 16, 1e-9, 0.02),
         ]
     }
 
@@ -285,7 +279,7 @@ mod tests {
         assert_eq!(nearest_case(&front, 0.15, 20.0), Some("slow"));
         // A constraint restricts the choice.
         let fv = Constraints {
-            discretisation: Some("finite-volume".into()),
+            discretisation: Some(FV),
             ..Constraints::default()
         };
         assert_eq!(pick(&front, 1e-6, 0.2, 1.0, &fv).unwrap().n, 400);

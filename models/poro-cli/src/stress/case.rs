@@ -29,13 +29,12 @@
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 
 use super::design::Case;
-use crate::refine::{run_checked, run_once};
-use crate::run::settings;
+use crate::plan::Plan;
+use crate::refine::run_checked;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::cycles::CycleStop;
-use poroelastic::defaults::not_periodic_advice;
+use poroelastic::diagnosis::not_periodic_advice;
 use poroelastic::simulation::{Grid, RunResult, RunSettings};
-use poroelastic::StandardConstitutive;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
 
@@ -61,11 +60,15 @@ pub struct Budget {
 /// How a case ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Class {
+    /// The defaults verified.
     Pass,
+    /// The defaults failed; the correction verified.
     Corrected,
+    /// A typed error (with advice).
     Error,
     /// Returned results that fail a check (mass, agreement) even after the correction.
     Unverified,
+    /// A panic, a non-finite output or a porosity outside (0, 1) in a returned result.
     Defect,
 }
 
@@ -85,25 +88,32 @@ impl Class {
 /// The outcome of a case, with its verification numbers.
 #[derive(Debug, Clone)]
 pub struct Outcome {
+    /// The case.
     pub case: Case,
+    /// How it ended.
     pub class: Class,
     /// The resolution of the verified (or last failed) run.
     pub n: usize,
     /// The correction applied (empty unless corrected).
     pub correction: String,
+    /// Cycles integrated (period integrations when shooting).
     pub cycles: usize,
     /// `transient`, `shooting` or `noise-floor`.
     pub regime: &'static str,
+    /// Last cycle-to-cycle RMS relative difference.
     pub periodic_rms: f64,
     /// Mass error relative to φ0 − A.
     pub mass_rel: f64,
+    /// Smallest porosity of the result.
     pub phi_min: f64,
+    /// Largest porosity of the result.
     pub phi_max: f64,
     /// RMS relative difference of φ(a, t) to the check run (coarse, or fine when the coarse
     /// one disagrees).
     pub agreement: f64,
     /// Resolution of that check run (0 when nothing was verified).
     pub check_n: usize,
+    /// Wall-clock time of the case.
     pub wall_seconds: f64,
     /// The typed error and advice (errors), or why the defaults were not verified (corrected).
     pub message: String,
@@ -138,10 +148,10 @@ fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
         phi0: Some(case.phi0),
         amplitude: Some(case.amplitude),
         period: Some(PiNumber::Number(case.period())),
-        elasticity: Some(case.elasticity.into()),
-        permeability: Some(case.permeability.into()),
-        discretisation: Some(case.discretisation.into()),
-        integrator: Some(case.integrator.into()),
+        elasticity: Some(case.elasticity),
+        permeability: Some(case.permeability),
+        discretisation: Some(case.discretisation),
+        integrator: Some(case.integrator),
         ..ScenarioFile::default()
     }
     .resolve()
@@ -190,20 +200,13 @@ pub fn corrections(grid: &Grid) -> Vec<(Grid, String)> {
     }
 }
 
-/// Runs `settings` (with the a posteriori finite-volume check of `crate::refine` when `refine`
-/// gives the scenario), catching panics; returns the result and the grid it was computed on.
-fn guarded(
-    constitutive: StandardConstitutive,
-    settings: &RunSettings,
-    refine: Option<&Scenario>,
-) -> Result<(RunResult, Grid), Failure> {
-    let outcome = catch_unwind(AssertUnwindSafe(|| match refine {
-        Some(scenario) => run_checked(scenario, settings, constitutive)
-            .map(|(r, refinement)| (r, refinement.map_or(settings.grid, |x| x.to)))
-            .map_err(|failed| failed.explain(constitutive)),
-        None => run_once(settings, constitutive)
-            .map(|r| (r, settings.grid))
-            .map_err(|failed| failed.explain(constitutive)),
+/// Runs `plan` (with the a posteriori finite-volume check of `crate::refine` when
+/// `plan.refine`), catching panics; returns the result and the grid it was computed on.
+fn guarded(plan: &Plan) -> Result<(RunResult, Grid), Failure> {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        run_checked(plan)
+            .map(|(r, refinement)| (r, refinement.map_or(plan.settings.grid, |x| x.to)))
+            .map_err(|failed| failed.explain(plan.constitutive))
     }));
     match outcome {
         Ok(Ok(result)) => Ok(result),
@@ -279,20 +282,22 @@ fn attempt(
     refine: bool,
 ) -> Result<Verified, (usize, Failure)> {
     let fail = |f| (grid.resolution(), f);
-    let (mut base, constitutive) =
-        settings(scenario).map_err(|e| fail(Failure::Typed(e.to_string())))?;
-    base.options.max_steps = budget.max_steps;
-    base.max_seconds = budget.max_seconds;
-    base.stop = CycleStop::Periodic {
+    let mut base = Plan::new(scenario).map_err(|e| fail(Failure::Typed(e.to_string())))?;
+    base.settings.options.max_steps = budget.max_steps;
+    base.settings.max_seconds = budget.max_seconds;
+    base.settings.stop = CycleStop::Periodic {
         tolerance: scenario.periodic_tol,
         max_cycles: budget.max_cycles,
     };
-    let primary_settings = RunSettings {
-        grid,
+    let on = |grid: Grid, refine: bool| Plan {
+        settings: RunSettings {
+            grid,
+            ..base.settings.clone()
+        },
+        refine,
         ..base.clone()
     };
-    let (primary, grid) =
-        guarded(constitutive, &primary_settings, refine.then_some(scenario)).map_err(fail)?;
+    let (primary, grid) = guarded(&on(grid, refine)).map_err(fail)?;
     let n = grid.resolution();
     let fail = |f| (n, f);
     if !all_finite(&primary) {
@@ -322,11 +327,7 @@ fn attempt(
         ))));
     }
     let agree = |grid: Grid| -> Result<f64, (usize, Failure)> {
-        let check_settings = RunSettings {
-            grid,
-            ..base.clone()
-        };
-        let (check, _) = guarded(constitutive, &check_settings, None).map_err(|f| match f {
+        let (check, _) = guarded(&on(grid, false)).map_err(|f| match f {
             Failure::Typed(m) => fail(Failure::Unverified(format!(
                 "the check run ({}) failed: {m}",
                 grid.resolution()
@@ -417,8 +418,8 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
         }
     };
     // `poro run`'s grid for these inputs (clustered finite volumes at short periods).
-    let default_grid = match settings(&scenario) {
-        Ok((s, _)) => s.grid,
+    let default_grid = match Plan::new(&scenario) {
+        Ok(plan) => plan.settings.grid,
         Err(e) => return outcome(Class::Error, None, scenario.n, String::new(), e.to_string()),
     };
     let n0 = default_grid.resolution();

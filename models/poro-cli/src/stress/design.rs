@@ -17,10 +17,14 @@
 //! pair `i mod 12`, discretisation `⌊i/2⌋ mod 2` and integrator `i mod 3`. Every value of every
 //! axis occurs (checked by a unit test).
 
-use crate::scenario::{
-    DISCRETISATION_NAMES, ELASTICITY_NAMES, INTEGRATOR_NAMES, PERMEABILITY_NAMES,
-};
+use crate::scenario::{Discretisation, Integrator};
+use poroelastic::{ElasticityKind, PermeabilityKind};
 use std::f64::consts::PI;
+
+const ELASTICITY: [ElasticityKind; 4] = ElasticityKind::ALL;
+const PERMEABILITY: [PermeabilityKind; 3] = PermeabilityKind::ALL;
+const DISCRETISATIONS: [Discretisation; 2] = Discretisation::ALL;
+const INTEGRATORS: [Integrator; 3] = Integrator::ALL;
 
 /// Relaxed porosities.
 pub const PHI0: [f64; 5] = [0.1, 0.25, 0.5, 0.75, 0.9];
@@ -36,14 +40,20 @@ pub const QUICK_CASES: usize = 42;
 pub struct Case {
     /// Index in its map.
     pub id: usize,
+    /// Relaxed porosity φ0.
     pub phi0: f64,
+    /// Peak compression A.
     pub amplitude: f64,
     /// T/π.
     pub period_over_pi: f64,
-    pub elasticity: &'static str,
-    pub permeability: &'static str,
-    pub discretisation: &'static str,
-    pub integrator: &'static str,
+    /// Elasticity law.
+    pub elasticity: ElasticityKind,
+    /// Permeability law.
+    pub permeability: PermeabilityKind,
+    /// Discretisation.
+    pub discretisation: Discretisation,
+    /// Integrator.
+    pub integrator: Integrator,
 }
 
 impl Case {
@@ -70,20 +80,20 @@ pub fn amplitude_pairs() -> Vec<(f64, f64)> {
 }
 
 /// Law pair `k` of the 12 (elasticity-major).
-fn law_pair(k: usize) -> (&'static str, &'static str) {
-    let k = k % (ELASTICITY_NAMES.len() * PERMEABILITY_NAMES.len());
+fn law_pair(k: usize) -> (ElasticityKind, PermeabilityKind) {
+    let k = k % (ELASTICITY.len() * PERMEABILITY.len());
     (
-        ELASTICITY_NAMES[k / PERMEABILITY_NAMES.len()],
-        PERMEABILITY_NAMES[k % PERMEABILITY_NAMES.len()],
+        ELASTICITY[k / PERMEABILITY.len()],
+        PERMEABILITY[k % PERMEABILITY.len()],
     )
 }
 
 /// Method `k` of the 6 (discretisation-major).
-fn method(k: usize) -> (&'static str, &'static str) {
-    let k = k % (DISCRETISATION_NAMES.len() * INTEGRATOR_NAMES.len());
+fn method(k: usize) -> (Discretisation, Integrator) {
+    let k = k % (DISCRETISATIONS.len() * INTEGRATORS.len());
     (
-        DISCRETISATION_NAMES[k / INTEGRATOR_NAMES.len()],
-        INTEGRATOR_NAMES[k % INTEGRATOR_NAMES.len()],
+        DISCRETISATIONS[k / INTEGRATORS.len()],
+        INTEGRATORS[k % INTEGRATORS.len()],
     )
 }
 
@@ -91,8 +101,8 @@ fn case(
     id: usize,
     (phi0, amplitude): (f64, f64),
     period_over_pi: f64,
-    laws: (&'static str, &'static str),
-    numerics: (&'static str, &'static str),
+    laws: (ElasticityKind, PermeabilityKind),
+    numerics: (Discretisation, Integrator),
 ) -> Case {
     Case {
         id,
@@ -124,7 +134,7 @@ pub fn quick() -> Vec<Case> {
     let pairs = amplitude_pairs();
     (0..QUICK_CASES)
         .map(|i| {
-            let numerics = (DISCRETISATION_NAMES[(i / 2) % 2], INTEGRATOR_NAMES[i % 3]);
+            let numerics = (DISCRETISATIONS[(i / 2) % 2], INTEGRATORS[i % 3]);
             case(
                 i,
                 pairs[(5 * i) % pairs.len()],
@@ -162,10 +172,10 @@ mod tests {
                 "{e} {p}"
             );
         }
-        for d in DISCRETISATION_NAMES {
+        for d in DISCRETISATIONS {
             assert!(cases.iter().any(|c| c.discretisation == d), "{d}");
         }
-        for m in INTEGRATOR_NAMES {
+        for m in INTEGRATORS {
             assert!(cases.iter().any(|c| c.integrator == m), "{m}");
         }
         assert!(cases.iter().all(|c| c.amplitude < c.phi0));

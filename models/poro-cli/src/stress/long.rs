@@ -1,4 +1,4 @@
-//! `poro stress --long`: the long-run check of issue 7. The figure-2 laws (Hencky,
+//! `poro stress --long`: the long-run check of `docs/stability.md`. The figure-2 laws (Hencky,
 //! Kozeny–Carman, φ0 = 0.75) at T = π, A = 0.2 on the default numerics, integrated from rest
 //! for a fixed number of cycles (default 10,000), after a run of a tenth as many in the same
 //! process. Measured:
@@ -13,12 +13,13 @@
 //!
 //! Writes `DIR/long.csv` (one row, the numbers above) atomically and prints them.
 
-use crate::run::settings;
+use crate::console::Console;
+use crate::error::CliError;
+use crate::output::csv_document;
+use crate::plan::Plan;
 use crate::scenario::{PiNumber, ScenarioFile};
-use crate::CliError;
 use mol_time::cycles::CycleStop;
 use poroelastic::simulation::{run, Outputs, RunResult};
-use std::fmt::Write;
 use std::path::Path;
 
 /// Default cycles of the long run.
@@ -41,9 +42,11 @@ fn long_run(cycles: usize) -> Result<(RunResult, f64), CliError> {
         period: Some(PiNumber::Number(std::f64::consts::PI)),
         ..ScenarioFile::default()
     }
-    .resolve()
-    .map_err(|e| CliError::Input(e.to_string()))?;
-    let (mut s, constitutive) = settings(&scenario)?;
+    .resolve()?;
+    let plan = Plan::new(&scenario)?;
+    let constitutive = plan.constitutive;
+    let mut s = plan.settings;
+    s.max_seconds = None;
     s.stop = CycleStop::Fixed(cycles);
     s.options.max_steps = usize::MAX;
     s.outputs = Outputs {
@@ -51,16 +54,17 @@ fn long_run(cycles: usize) -> Result<(RunResult, f64), CliError> {
         ..Outputs::default()
     };
     let loading = s.parameters.loading();
-    let result = run(constitutive, loading, &s).map_err(|e| CliError::Numerical(e.to_string()))?;
+    let result = run(constitutive, loading, &s).map_err(|error| CliError::Run {
+        explanation: error.to_string(),
+        error,
+    })?;
     Ok((result, scenario.periodic_tol))
 }
 
 /// Runs the long check; `cycles` ≥ 10.
-pub fn execute(out: &Path, cycles: usize) -> Result<(), CliError> {
+pub fn execute(out: &Path, cycles: usize, console: &dyn Console) -> Result<(), CliError> {
     if cycles < 10 {
-        return Err(CliError::Input(format!(
-            "parameter `long-cycles` = {cycles} is out of range: allowed [10, inf)"
-        )));
+        return Err(CliError::out_of_range("long-cycles", cycles, "[10, inf)"));
     }
     let start = std::time::Instant::now();
     let (short, _) = long_run(cycles / 10)?;
@@ -83,23 +87,32 @@ pub fn execute(out: &Path, cycles: usize) -> Result<(), CliError> {
         / a.len() as f64)
         .sqrt();
     let wall = start.elapsed().as_secs_f64();
-    let mut text = String::from(HEADER);
-    let _ = writeln!(
-        text,
-        "\n{},{},{mass_rel:e},{tol:e},{},{max_after:e},{drift:e},{rss_short},{rss_long},{wall:.1}",
-        short.cycles,
-        long.cycles,
-        first.map(|k| k + 2).unwrap_or(0),
-    );
+    let first_cycle = first.map(|k| k + 2).unwrap_or(0);
+    let text = csv_document(
+        HEADER,
+        [vec![
+            short.cycles.to_string(),
+            long.cycles.to_string(),
+            format!("{mass_rel:e}"),
+            format!("{tol:e}"),
+            first_cycle.to_string(),
+            format!("{max_after:e}"),
+            format!("{drift:e}"),
+            rss_short.to_string(),
+            rss_long.to_string(),
+            format!("{wall:.1}"),
+        ]],
+    )?;
     std::fs::create_dir_all(out)?;
     mol_io::write_atomic(&out.join("long.csv"), text.as_bytes())?;
     say!(
+        console,
         "long run: {} cycles at T = π, A = 0.2: mass identity {mass_rel:.2e} relative; periodic \
          (RMS < {tol:e}) from cycle {}; largest RMS after that {max_after:.2e}; drift of φ(a, t) \
          between cycle {} and {} {drift:.2e}; peak RSS {rss_short} kB after {} cycles, \
          {rss_long} kB after {}; {wall:.1} s",
         long.cycles,
-        first.map(|k| k + 2).unwrap_or(0),
+        first_cycle,
         short.cycles,
         long.cycles,
         short.cycles,

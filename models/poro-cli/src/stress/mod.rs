@@ -1,4 +1,4 @@
-//! `poro stress`: the stability map over the parameter space (issue 7, `docs/stability.md`).
+//! `poro stress`: the stability map over the parameter space (`docs/stability.md`).
 //!
 //! Runs every case of the sampled product ([`design`]) in parallel (rayon), classifies each
 //! as pass / corrected / error (/ unverified / defect, which the suite exists to rule out;
@@ -7,11 +7,13 @@
 
 pub mod case;
 pub mod design;
-mod figure;
+pub mod figure;
 pub mod long;
-mod report;
+pub mod report;
 
-use crate::CliError;
+use crate::console::Console;
+use crate::error::CliError;
+use crate::plan::max_seconds;
 use case::{run_case, Budget, Class};
 use clap::Args;
 use rayon::prelude::*;
@@ -64,26 +66,27 @@ pub const QUICK_BUDGET: Budget = Budget {
 pub const CASE_SECONDS: f64 = 120.0;
 
 /// Runs `poro stress`.
-pub fn execute(args: &StressArgs) -> Result<(), CliError> {
+pub fn execute(args: &StressArgs, console: &dyn Console) -> Result<(), CliError> {
     if args.long {
-        return long::execute(&args.out, args.long_cycles);
+        return long::execute(&args.out, args.long_cycles, console);
     }
     let (cases, mut budget) = if args.quick {
         (design::quick(), QUICK_BUDGET)
     } else {
         (design::full(), FULL_BUDGET)
     };
-    if let Some(s) = crate::args::max_seconds(args.max_seconds)? {
+    if let Some(s) = max_seconds(args.max_seconds)? {
         budget.max_seconds = Some(s);
     }
     let cases = match &args.cases {
         None => cases,
         Some(ids) => {
             if let Some(bad) = ids.iter().find(|&&i| i >= cases.len()) {
-                return Err(CliError::Input(format!(
-                    "parameter `cases` = {bad} is out of range: allowed [0, {}]",
-                    cases.len() - 1
-                )));
+                return Err(CliError::out_of_range(
+                    "cases",
+                    bad,
+                    format!("[0, {}]", cases.len() - 1),
+                ));
             }
             cases.into_iter().filter(|c| ids.contains(&c.id)).collect()
         }
@@ -91,28 +94,33 @@ pub fn execute(args: &StressArgs) -> Result<(), CliError> {
     let outcomes: Vec<_> = cases.par_iter().map(|c| run_case(c, &budget)).collect();
     std::fs::create_dir_all(&args.out)?;
     let path = args.out.join("stress.csv");
-    mol_io::write_atomic(&path, report::csv(&outcomes).as_bytes())?;
-    say!("{}", report::summary(&outcomes).trim_end_matches('\n'));
-    say!("wrote {}", path.display());
+    mol_io::write_atomic(&path, report::csv(&outcomes)?.as_bytes())?;
+    say!(
+        console,
+        "{}",
+        report::summary(&outcomes).trim_end_matches('\n')
+    );
+    say!(console, "wrote {}", path.display());
     // The picture needs a font; without one the map (stress.csv) still stands.
     match poro_figures::render::font::ensure_font() {
         Ok(_) => {
             poro_figures::write_figure(&figure::figure(&outcomes), &args.out)
-                .map_err(|e| CliError::Io(std::io::Error::other(e.to_string())))?;
+                .map_err(|e| CliError::Figures(vec![(figure::NAME, e)]))?;
             say!(
+                console,
                 "wrote {}",
                 args.out.join(format!("{}.png", figure::NAME)).display()
             );
         }
-        Err(e) => say!("{}.png not made: {e}", figure::NAME),
+        Err(e) => say!(console, "{}.png not made: {e}", figure::NAME),
     }
-    if outcomes
-        .iter()
-        .any(|o| matches!(o.class, Class::Defect | Class::Unverified))
-    {
-        return Err(CliError::Numerical(
-            "some cases ended unverified or with a defect (see stress.csv)".into(),
-        ));
+    let count = |class| outcomes.iter().filter(|o| o.class == class).count();
+    let (unverified, defects) = (count(Class::Unverified), count(Class::Defect));
+    if unverified + defects > 0 {
+        return Err(CliError::StressMap {
+            unverified,
+            defects,
+        });
     }
     Ok(())
 }

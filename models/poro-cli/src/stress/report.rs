@@ -2,50 +2,47 @@
 
 use super::case::{Class, Outcome};
 use super::design::{amplitude_pairs, PERIODS_OVER_PI};
+use crate::output::csv_document;
 use std::fmt::Write;
+use std::io;
 
 /// Header of `stress.csv`.
 pub const HEADER: &str = "id,phi0,amplitude,period_over_pi,elasticity,permeability,\
 discretisation,integrator,outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,\
 phi_max,agreement,wall_seconds,message,check_n";
 
-fn quoted(text: &str) -> String {
-    format!("\"{}\"", text.replace('"', "\"\""))
-}
-
-/// The CSV text, one row per case in design order.
-pub fn csv(outcomes: &[Outcome]) -> String {
-    let mut out = String::from(HEADER);
-    out.push('\n');
-    for o in outcomes {
-        let c = &o.case;
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:e},{:e},{},{},{:e},{:.3},{},{}",
-            c.id,
-            c.phi0,
-            c.amplitude,
-            c.period_over_pi,
-            c.elasticity,
-            c.permeability,
-            c.discretisation,
-            c.integrator,
-            o.class.name(),
-            o.n,
-            quoted(&o.correction),
-            o.cycles,
-            o.regime,
-            o.periodic_rms,
-            o.mass_rel,
-            o.phi_min,
-            o.phi_max,
-            o.agreement,
-            o.wall_seconds,
-            quoted(&o.message),
-            o.check_n
-        );
-    }
-    out
+/// The CSV text, one row per case in design order (written by the `csv` crate: text fields
+/// are quoted where they hold a comma or a quote).
+pub fn csv(outcomes: &[Outcome]) -> io::Result<String> {
+    csv_document(
+        HEADER,
+        outcomes.iter().map(|o| {
+            let c = &o.case;
+            vec![
+                c.id.to_string(),
+                c.phi0.to_string(),
+                c.amplitude.to_string(),
+                c.period_over_pi.to_string(),
+                c.elasticity.to_string(),
+                c.permeability.to_string(),
+                c.discretisation.to_string(),
+                c.integrator.to_string(),
+                o.class.name().to_string(),
+                o.n.to_string(),
+                o.correction.clone(),
+                o.cycles.to_string(),
+                o.regime.to_string(),
+                format!("{:e}", o.periodic_rms),
+                format!("{:e}", o.mass_rel),
+                o.phi_min.to_string(),
+                o.phi_max.to_string(),
+                format!("{:e}", o.agreement),
+                format!("{:.3}", o.wall_seconds),
+                o.message.clone(),
+                o.check_n.to_string(),
+            ]
+        }),
+    )
 }
 
 fn letter(class: Class) -> char {

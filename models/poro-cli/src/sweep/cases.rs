@@ -1,15 +1,17 @@
 //! The cases of a sweep: the Cartesian product of the grid axes, each merged over `[base]`,
 //! resolved and validated like a scenario file, numbered by their place in the product.
 //!
-//! With axes k = 0 … m−1 of lengths n_k (in `GRID_KEYS` order), case id
+//! With axes k = 0 … m−1 of lengths n_k (in the order of `crate::scenario::keys::grid_keys`), case id
 //! i = Σ_k j_k · Π_{l>k} n_l takes value j_k of axis k: the first axis varies slowest and the
 //! last fastest (row-major order), so the ids 0 … Π n_k − 1 do not depend on the layout of the
 //! file. A sweep without a grid has the single case 0.
 
 use super::csv::parameter_fields;
+use super::error::SweepError;
 use super::spec::SweepSpec;
+use crate::error::CliError;
+use crate::plan::Plan;
 use crate::scenario::{Scenario, ScenarioFile};
-use crate::CliError;
 
 /// Most cases a sweep may have (a larger grid is almost surely a typo).
 pub const MAX_CASES: usize = 1_000_000;
@@ -51,10 +53,9 @@ pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
         .iter()
         .try_fold(1usize, |p, (_, v)| p.checked_mul(v.len()))
         .filter(|&t| t <= MAX_CASES)
-        .ok_or_else(|| {
-            CliError::Input(format!(
-                "sweep file {path}: the grid has more than {MAX_CASES} cases"
-            ))
+        .ok_or_else(|| SweepError::TooManyCases {
+            path: path.to_string(),
+            max: MAX_CASES,
         })?;
     (0..total)
         .map(|id| {
@@ -63,11 +64,11 @@ pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
             for ((key, values), &j) in spec.axes.iter().zip(&digits) {
                 table.insert((*key).to_string(), values[j].clone());
             }
-            let invalid = |reason: String| {
-                CliError::Input(format!(
-                    "sweep file {path}: case {id} ({}): {reason}",
-                    label(spec, &digits)
-                ))
+            let invalid = |reason: String| SweepError::InvalidCase {
+                path: path.to_string(),
+                id,
+                label: label(spec, &digits),
+                reason,
             };
             let scenario = table
                 .try_into::<ScenarioFile>()
@@ -75,7 +76,7 @@ pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
                 .resolve()
                 .map_err(|e| invalid(e.to_string()))?;
             // The model's own checks (e.g. the constitutive laws at this φ0) before anything runs.
-            crate::run::settings(&scenario).map_err(|e| invalid(e.to_string()))?;
+            Plan::new(&scenario).map_err(|e| invalid(e.to_string()))?;
             Ok(Case { id, scenario })
         })
         .collect()

@@ -1,33 +1,16 @@
 //! The rows of `sweep.csv` (columns are a contract, `docs/sweep.md`): the case id, every
-//! scenario parameter, then the outcome of the run.
+//! scenario parameter ([`parameter_columns`]: the grid keys, `cycles` as `requested_cycles`),
+//! then the outcome of the run.
 //!
 //! Numbers are written with the shortest decimal that reads back to the same `f64` (Rust's
 //! `Display`/`LowerExp`, both round-trip exact), so a row written twice from the same result is
-//! the same text. Text fields are quoted only when they contain a comma or a quote
-//! (RFC 4180); line breaks in messages become spaces, so one row is one line.
+//! the same text. Rows are written and read by the `csv` crate (RFC 4180 quoting: a field is
+//! quoted only when it contains a comma or a quote); line breaks in messages become spaces, so
+//! one row is one line.
 
+use crate::run::RunResult;
+use crate::scenario::keys::{grid_keys, parameter_columns};
 use crate::scenario::Scenario;
-use poroelastic::simulation::RunResult;
-
-/// The parameter columns, in order, after `case`.
-pub const PARAMETER_COLUMNS: [&str; 16] = [
-    "phi0",
-    "amplitude",
-    "period",
-    "elasticity",
-    "permeability",
-    "formulation",
-    "discretisation",
-    "n",
-    "integrator",
-    "rtol",
-    "atol",
-    "requested_cycles",
-    "samples",
-    "periodic_tol",
-    "max_cycles",
-    "periodic",
-];
 
 /// The outcome columns, in order, after the parameters.
 pub const OUTCOME_COLUMNS: [&str; 20] = [
@@ -54,12 +37,14 @@ pub const OUTCOME_COLUMNS: [&str; 20] = [
 ];
 
 /// Number of columns of a row.
-pub const COLUMNS: usize = 1 + PARAMETER_COLUMNS.len() + OUTCOME_COLUMNS.len();
+pub fn columns() -> usize {
+    1 + parameter_columns().len() + OUTCOME_COLUMNS.len()
+}
 
 /// The header line of `sweep.csv` (without the line break).
 pub fn header() -> String {
     std::iter::once("case")
-        .chain(PARAMETER_COLUMNS)
+        .chain(parameter_columns())
         .chain(OUTCOME_COLUMNS)
         .collect::<Vec<_>>()
         .join(",")
@@ -75,36 +60,40 @@ pub fn number(x: f64) -> String {
     }
 }
 
-/// A text field, quoted if needed.
+/// A text field on one line.
 fn text(s: &str) -> String {
-    let s = s.replace(['\n', '\r'], " ");
-    if s.contains([',', '"']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s
-    }
+    s.replace(['\n', '\r'], " ")
 }
 
-/// The parameter fields of a scenario, in [`PARAMETER_COLUMNS`] order.
+/// The parameter fields of a scenario, in [`parameter_columns`] order: its serialised
+/// values (those of `summary.json`) at the grid keys, numbers by [`number`].
 pub fn parameter_fields(s: &Scenario) -> Vec<String> {
-    vec![
-        number(s.phi0),
-        number(s.amplitude),
-        number(s.period),
-        text(&s.elasticity),
-        text(&s.permeability),
-        text(&s.formulation),
-        text(&s.discretisation),
-        s.n.to_string(),
-        text(&s.integrator),
-        number(s.rtol),
-        number(s.atol),
-        s.cycles.to_string(),
-        s.samples.to_string(),
-        number(s.periodic_tol),
-        s.max_cycles.to_string(),
-        text(&s.periodic),
-    ]
+    let value = serde_json::to_value(s).unwrap_or_default();
+    grid_keys()
+        .into_iter()
+        .map(|key| match &value[key] {
+            serde_json::Value::Number(n) => match (n.as_u64(), n.as_f64()) {
+                (Some(k), _) => k.to_string(),
+                (None, Some(x)) => number(x),
+                _ => n.to_string(),
+            },
+            serde_json::Value::String(t) => text(t),
+            other => text(&other.to_string()),
+        })
+        .collect()
+}
+
+/// One CSV line of `fields` (no line break).
+pub fn line(fields: &[String]) -> String {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    // Writing to memory cannot fail; an empty line is never a valid row.
+    if writer.write_record(fields).is_err() {
+        return String::new();
+    }
+    let bytes = writer.into_inner().unwrap_or_default();
+    String::from_utf8_lossy(&bytes)
+        .trim_end_matches('\n')
+        .to_string()
 }
 
 /// The row of a finished case: `result` is the run or the message of its numerical failure.
@@ -117,7 +106,8 @@ pub fn row(
     let mut fields = vec![id.to_string()];
     fields.extend(parameter_fields(scenario));
     match result {
-        Ok(r) => {
+        Ok(run) => {
+            let r = &run.model;
             let e = &r.extremes;
             let s = &r.stats;
             fields.push("ok".into());
@@ -162,34 +152,29 @@ pub fn row(
             fields.push(text(message));
         }
     }
-    fields.join(",")
+    line(&fields)
 }
 
 /// Whether `row` records a numerical failure (its `status` is `error`).
 pub fn is_error(row: &str) -> bool {
     split(row)
-        .is_some_and(|f| f.get(1 + PARAMETER_COLUMNS.len()).map(String::as_str) == Some("error"))
+        .is_some_and(|f| f.get(1 + parameter_columns().len()).map(String::as_str) == Some("error"))
 }
 
-/// The fields of one CSV line (RFC 4180 quoting), or `None` if a quote is unbalanced.
-pub fn split(line: &str) -> Option<Vec<String>> {
-    let mut fields = Vec::new();
-    let mut field = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                chars.next();
-                field.push('"');
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => fields.push(std::mem::take(&mut field)),
-            _ => field.push(c),
-        }
+/// The fields of one CSV line, or `None` if it is not one record exactly as [`line()`] writes
+/// it (an unbalanced quote, a torn row).
+pub fn split(text: &str) -> Option<Vec<String>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut records = reader.records();
+    let record = records.next()?.ok()?;
+    if records.next().is_some() {
+        return None;
     }
-    fields.push(field);
-    (!quoted).then_some(fields)
+    let fields: Vec<String> = record.iter().map(str::to_string).collect();
+    (line(&fields) == text).then_some(fields)
 }
 
 /// `sweep.csv`: the header and the rows in the order given.
@@ -229,13 +214,13 @@ mod tests {
         let message = "step size 1e-19 below the floor, at t = 1\n\"refused\"".to_string();
         let line = row(7, &Scenario::default(), &Err(message), 0.5);
         let fields = split(&line).unwrap();
-        assert_eq!(fields.len(), COLUMNS);
+        assert_eq!(fields.len(), columns());
         assert_eq!(fields[0], "7");
         assert_eq!(
-            fields[COLUMNS - 1],
+            fields[columns() - 1],
             "step size 1e-19 below the floor, at t = 1 \"refused\""
         );
-        assert_eq!(split(&header()).unwrap().len(), COLUMNS);
+        assert_eq!(split(&header()).unwrap().len(), columns());
         assert_eq!(split("a,\"b"), None);
     }
 }

@@ -11,9 +11,10 @@
 //!
 //! One process at a time may use a journal (a second one would rerun the same cases).
 
-use super::csv::{split, COLUMNS};
+use super::csv::{columns, split};
+use super::error::SweepError;
 use super::shard::Shard;
-use crate::CliError;
+use crate::error::CliError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
@@ -71,7 +72,7 @@ fn entry(line: &str, header: &Header, belongs: &dyn Fn(usize) -> bool) -> Option
     let fields = split(&e.row)?;
     let ok = e.case < header.cases
         && belongs(e.case)
-        && fields.len() == COLUMNS
+        && fields.len() == columns()
         && fields[0] == e.case.to_string();
     ok.then_some(e)
 }
@@ -88,27 +89,24 @@ pub fn load(
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
         Err(e) => return Err(e.into()),
     };
-    let name = path.display();
     let mut lines = bytes.split_inclusive(|&b| b == b'\n');
     let first = lines.next().unwrap_or_default();
-    let not_a_journal = || {
-        CliError::Input(format!(
-            "{name} is not a poro sweep journal; remove it or choose another --out"
-        ))
+    let not_a_journal = || SweepError::NotAJournal {
+        path: path.to_path_buf(),
     };
     let whole = first.strip_suffix(b"\n").ok_or_else(not_a_journal)?;
     let found: Header = serde_json::from_slice(whole).map_err(|_| not_a_journal())?;
     if found != *header {
-        return Err(CliError::Input(format!(
-            "{name} belongs to a different sweep (hash {}, {} cases, shard {}) than this one \
-             (hash {}, {} cases, shard {}): choose another --out or remove the journal",
-            found.sweep_hash,
-            found.cases,
-            found.shard.as_deref().unwrap_or("none"),
-            header.sweep_hash,
-            header.cases,
-            header.shard.as_deref().unwrap_or("none"),
-        )));
+        return Err(SweepError::OtherJournal {
+            path: path.to_path_buf(),
+            found_hash: found.sweep_hash,
+            found_cases: found.cases,
+            found_shard: found.shard.unwrap_or_else(|| "none".into()),
+            hash: header.sweep_hash.clone(),
+            cases: header.cases,
+            shard: header.shard.clone().unwrap_or_else(|| "none".into()),
+        }
+        .into());
     }
     let mut loaded = Loaded {
         valid_len: first.len() as u64,
@@ -130,11 +128,11 @@ pub fn load(
             }
             None if last => loaded.torn = true,
             None => {
-                return Err(CliError::Input(format!(
-                    "{name}: line {} is damaged (only the last line may be torn); \
-                     remove the journal to start the sweep afresh",
-                    i + 2
-                )))
+                return Err(SweepError::DamagedJournal {
+                    path: path.to_path_buf(),
+                    line: i + 2,
+                }
+                .into())
             }
         }
     }
@@ -220,7 +218,7 @@ mod tests {
         assert_eq!(loaded.rows[&2], error_row(2));
         Journal::open(&path, &header, Some(&loaded)).unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), whole);
-        assert_eq!(csv_header().split(',').count(), COLUMNS);
+        assert_eq!(csv_header().split(',').count(), columns());
     }
 
     #[test]

@@ -6,8 +6,9 @@
 //! {"poro_sweep": 1, "sweep_hash": "9f3c…", "cases": 36, "shard": "2/3", "rows": 12}
 //! ```
 
+use super::error::SweepError;
 use super::shard::Shard;
-use crate::CliError;
+use crate::error::CliError;
 use serde::{Deserialize, Serialize};
 use std::io;
 use std::path::Path;
@@ -47,20 +48,24 @@ impl Manifest {
             Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(e.into()),
         };
-        serde_json::from_str(&text)
-            .map(Some)
-            .map_err(|e| CliError::Input(format!("{}: not a sweep manifest: {e}", path.display())))
+        serde_json::from_str(&text).map(Some).map_err(|source| {
+            SweepError::NotAManifest {
+                path: path.to_path_buf(),
+                source,
+            }
+            .into()
+        })
     }
 
     /// Refuses (bad input) to replace the results of a different sweep at `path`.
     pub fn check_replaceable(path: &Path, hash: &str) -> Result<(), CliError> {
         match Manifest::read(path)? {
-            Some(m) if m.sweep_hash != hash => Err(CliError::Input(format!(
-                "{} holds the results of a different sweep (hash {}, this one {hash}): \
-                 choose another --out",
-                path.display(),
-                m.sweep_hash
-            ))),
+            Some(m) if m.sweep_hash != hash => Err(SweepError::OtherResults {
+                path: path.to_path_buf(),
+                found: m.sweep_hash,
+                hash: hash.to_string(),
+            }
+            .into()),
             _ => Ok(()),
         }
     }

@@ -8,9 +8,11 @@
 //! as text, so the result equals the unsharded `sweep.csv` (wall times aside).
 
 use super::csv::{document, header};
+use super::error::SweepError;
 use super::manifest::Manifest;
 use super::shard::{csv_name, manifest_name, Shard};
-use crate::CliError;
+use crate::console::Console;
+use crate::error::CliError;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -21,17 +23,11 @@ struct Found {
     manifest: Manifest,
 }
 
-fn input(message: String) -> CliError {
-    CliError::Input(message)
-}
-
 /// The shard CSVs in `dir`, sorted by file name, with their manifests.
 fn shards_in(dir: &Path) -> Result<Vec<Found>, CliError> {
-    let entries = std::fs::read_dir(dir).map_err(|e| {
-        input(format!(
-            "cannot read shard directory {}: {e}",
-            dir.display()
-        ))
+    let entries = std::fs::read_dir(dir).map_err(|source| SweepError::UnreadableShards {
+        dir: dir.to_path_buf(),
+        source,
     })?;
     let mut shards: Vec<Shard> = entries
         .filter_map(|e| e.ok())
@@ -39,29 +35,27 @@ fn shards_in(dir: &Path) -> Result<Vec<Found>, CliError> {
         .collect();
     shards.sort();
     if shards.is_empty() {
-        return Err(input(format!(
-            "{} holds no sweep-shard-K-of-N.csv to merge",
-            dir.display()
-        )));
+        return Err(SweepError::NoShards {
+            dir: dir.to_path_buf(),
+        }
+        .into());
     }
     shards
         .into_iter()
         .map(|shard| {
             let csv = dir.join(csv_name(Some(shard)));
             let path = dir.join(manifest_name(Some(shard)));
-            let manifest = Manifest::read(&path)?.ok_or_else(|| {
-                input(format!(
-                    "{} has no manifest {}: the shard did not finish; rerun it (it resumes)",
-                    csv.display(),
-                    path.display()
-                ))
+            let manifest = Manifest::read(&path)?.ok_or_else(|| SweepError::UnfinishedShard {
+                csv: csv.clone(),
+                manifest: path.clone(),
             })?;
             if manifest.shard != Some(shard.to_string()) {
-                return Err(input(format!(
-                    "{} describes shard {:?}, not {shard}",
-                    path.display(),
-                    manifest.shard
-                )));
+                return Err(SweepError::MisnamedShard {
+                    path,
+                    found: manifest.shard,
+                    shard,
+                }
+                .into());
             }
             Ok(Found {
                 shard,
@@ -83,80 +77,83 @@ fn check_complete(found: &[Found]) -> Result<(String, usize), CliError> {
     let mut by_index: BTreeMap<usize, &Found> = BTreeMap::new();
     for f in found {
         if f.manifest.sweep_hash != *hash || f.manifest.cases != cases || f.shard.count != n {
-            return Err(input(format!(
-                "{} and {} come from different sweeps or shardings \
-                 (hash {} with {} cases in {} shards, hash {} with {} cases in {} shards)",
-                first.csv.display(),
-                f.csv.display(),
-                hash,
+            return Err(SweepError::MixedShards {
+                first: first.csv.clone(),
+                other: f.csv.clone(),
+                hash: hash.clone(),
                 cases,
-                n,
-                f.manifest.sweep_hash,
-                f.manifest.cases,
-                f.shard.count
-            )));
+                count: n,
+                other_hash: f.manifest.sweep_hash.clone(),
+                other_cases: f.manifest.cases,
+                other_count: f.shard.count,
+            }
+            .into());
         }
         if let Some(other) = by_index.insert(f.shard.index, f) {
-            return Err(input(format!(
-                "shard {} is given twice: {} and {}",
-                f.shard,
-                other.csv.display(),
-                f.csv.display()
-            )));
+            return Err(SweepError::ShardTwice {
+                shard: f.shard,
+                first: other.csv.clone(),
+                second: f.csv.clone(),
+            }
+            .into());
         }
     }
-    let missing: Vec<String> = (1..=n)
+    let missing: Vec<Shard> = (1..=n)
         .filter(|k| !by_index.contains_key(k))
-        .map(|k| format!("{k}/{n}"))
+        .map(|index| Shard { index, count: n })
         .collect();
     if !missing.is_empty() {
-        return Err(input(format!(
-            "shards missing: {} (of sweep {hash})",
-            missing.join(", ")
-        )));
+        return Err(SweepError::ShardsMissing {
+            missing,
+            hash: hash.clone(),
+        }
+        .into());
     }
     Ok((hash.clone(), cases))
 }
 
 /// Reads the rows of one shard CSV into `rows`, checking each case belongs to it, once.
 fn read_rows(f: &Found, cases: usize, rows: &mut BTreeMap<usize, String>) -> Result<(), CliError> {
-    let name = f.csv.display();
     let text = std::fs::read_to_string(&f.csv)?;
     let mut lines = text.lines();
     if lines.next() != Some(header().as_str()) {
-        return Err(input(format!(
-            "{name}: not a sweep CSV (its header differs)"
-        )));
+        return Err(SweepError::NotASweepCsv {
+            path: f.csv.clone(),
+        }
+        .into());
     }
     let mut count = 0;
     for line in lines {
-        let id = line
-            .split(',')
-            .next()
-            .and_then(|s| s.parse::<usize>().ok())
+        let id = super::csv::split(line)
+            .and_then(|fields| fields.first().and_then(|s| s.parse::<usize>().ok()))
             .filter(|&id| id < cases && f.shard.contains(id))
-            .ok_or_else(|| {
-                input(format!(
-                    "{name}: row `{line}` is not a case of shard {}",
-                    f.shard
-                ))
+            .ok_or_else(|| SweepError::ForeignRow {
+                path: f.csv.clone(),
+                row: line.to_string(),
+                shard: f.shard,
             })?;
         if rows.insert(id, line.to_string()).is_some() {
-            return Err(input(format!("{name}: case {id} appears twice")));
+            return Err(SweepError::CaseTwice {
+                path: f.csv.clone(),
+                id,
+            }
+            .into());
         }
         count += 1;
     }
     if count != f.manifest.rows {
-        return Err(input(format!(
-            "{name} has {count} rows, its manifest says {}",
-            f.manifest.rows
-        )));
+        return Err(SweepError::RowCount {
+            path: f.csv.clone(),
+            rows: count,
+            expected: f.manifest.rows,
+        }
+        .into());
     }
     Ok(())
 }
 
 /// Runs `poro sweep --merge DIRS --out OUT`.
-pub fn execute(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
+pub fn execute(dirs: &[PathBuf], out: &Path, console: &dyn Console) -> Result<(), CliError> {
     let mut found = Vec::new();
     for dir in dirs {
         found.extend(shards_in(dir)?);
@@ -167,10 +164,12 @@ pub fn execute(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         read_rows(f, cases, &mut rows)?;
     }
     if rows.len() != cases {
-        return Err(input(format!(
-            "the shards hold {} of the {cases} cases of sweep {hash}",
-            rows.len()
-        )));
+        return Err(SweepError::CasesMissing {
+            found: rows.len(),
+            cases,
+            hash,
+        }
+        .into());
     }
     let manifest_path = out.join(manifest_name(None));
     Manifest::check_replaceable(&manifest_path, &hash)?;
@@ -179,6 +178,7 @@ pub fn execute(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
     mol_io::write_atomic(&csv, document(rows.values()).as_bytes())?;
     Manifest::new(&hash, cases, None, cases).write(&manifest_path)?;
     say!(
+        console,
         "poro sweep: merged {} shards, {cases} cases; wrote {}",
         found.len(),
         csv.display()

@@ -10,21 +10,29 @@
 //!    each finished row to the journal ([`runner`]);
 //! 3. write the CSV (rows sorted by case id, [`csv`]) and its manifest, each atomically.
 
-mod cases;
-mod csv;
-mod journal;
-mod manifest;
-mod merge;
-mod runner;
-mod shard;
-mod spec;
+pub mod cases;
+pub mod csv;
+pub mod error;
+pub mod journal;
+pub mod manifest;
+pub mod merge;
+pub mod runner;
+pub mod shard;
+pub mod spec;
 
-use crate::CliError;
+pub use error::SweepError;
+
+use crate::console::Console;
+use crate::error::CliError;
+use crate::scenario::ScenarioError;
 use clap::Args;
 use journal::{Header, Journal};
 use manifest::Manifest;
 use shard::{csv_name, journal_name, manifest_name, Shard};
 use std::path::{Path, PathBuf};
+
+/// The output directory of `poro sweep` without `--out`.
+pub const DEFAULT_OUT: &str = "poro-sweep";
 
 /// `poro sweep` options.
 #[derive(Debug, Args)]
@@ -32,8 +40,9 @@ pub struct SweepArgs {
     /// Sweep file (TOML): a `[base]` scenario and a `[grid]` of lists (docs/sweep.md).
     #[arg(required_unless_present = "merge")]
     pub sweep: Option<PathBuf>,
-    /// Output directory: sweep.csv (or sweep-shard-K-of-N.csv), its manifest and the journal.
-    #[arg(long)]
+    /// Output directory: sweep.csv (or sweep-shard-K-of-N.csv), its manifest and the journal
+    /// (default: poro-sweep).
+    #[arg(long, default_value = DEFAULT_OUT)]
     pub out: PathBuf,
     /// Run only shard K of N: the cases whose id mod N = K − 1 (1 ≤ K ≤ N).
     #[arg(long, value_name = "K/N", conflicts_with = "merge")]
@@ -47,20 +56,23 @@ pub struct SweepArgs {
 }
 
 /// Runs `poro sweep`.
-pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
+pub fn execute(args: &SweepArgs, console: &dyn Console) -> Result<(), CliError> {
     match (&args.merge, &args.sweep) {
-        (Some(dirs), _) => merge::execute(dirs, &args.out),
-        (None, Some(path)) => run_sweep(path, args),
-        (None, None) => Err(CliError::Input(
-            "poro sweep needs a sweep file or --merge".into(),
-        )),
+        (Some(dirs), _) => merge::execute(dirs, &args.out, console),
+        (None, Some(path)) => run_sweep(path, args, console),
+        (None, None) => Err(SweepError::NothingToDo.into()),
     }
 }
 
-fn run_sweep(path: &Path, args: &SweepArgs) -> Result<(), CliError> {
+fn run_sweep(path: &Path, args: &SweepArgs, console: &dyn Console) -> Result<(), CliError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::Input(format!("cannot read sweep file {name}: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|source| {
+        SweepError::File(ScenarioError::Unreadable {
+            what: "sweep file",
+            path: name.clone(),
+            source,
+        })
+    })?;
     let spec = spec::parse(&name, &text)?;
     let all = cases::enumerate(&name, &spec)?;
     let hash = cases::sweep_hash(&all);
@@ -88,14 +100,15 @@ fn run_sweep(path: &Path, args: &SweepArgs) -> Result<(), CliError> {
         &pending,
         jobs,
         &journal,
-        resumed,
-        mine.len(),
+        (resumed, mine.len()),
+        console,
     )?);
     let csv_path = args.out.join(csv_name(shard));
     mol_io::write_atomic(&csv_path, csv::document(rows.values()).as_bytes())?;
     Manifest::new(&hash, all.len(), shard, rows.len()).write(&manifest_path)?;
     let errors = rows.values().filter(|r| csv::is_error(r)).count();
     say!(
+        console,
         "poro sweep: {} cases{} ({resumed} from the journal, {} run now, {errors} numerical \
          failures); wrote {}",
         mine.len(),

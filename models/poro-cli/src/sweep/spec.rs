@@ -15,109 +15,92 @@
 //! A key may be in `[base]` or in `[grid]`, not both; `probes` is refused (a sweep records
 //! piston values only); no other top-level key is allowed.
 
-use crate::CliError;
+use super::error::SweepError;
+use crate::error::CliError;
+use crate::scenario::keys::{grid_keys, NOT_SWEPT};
+use crate::scenario::{toml_text, ScenarioFile};
 use toml::{Table, Value};
 
-/// Keys a grid may sweep, in the order of the Cartesian product: the first is the slowest
-/// (outermost) index, the last the fastest. This is the order of the scenario keys.
-pub const GRID_KEYS: [&str; 16] = [
-    "phi0",
-    "amplitude",
-    "period",
-    "elasticity",
-    "permeability",
-    "formulation",
-    "discretisation",
-    "n",
-    "integrator",
-    "rtol",
-    "atol",
-    "cycles",
-    "samples",
-    "periodic_tol",
-    "max_cycles",
-    "periodic",
-];
-
-/// A sweep file checked for shape: the base table and the grid axes in [`GRID_KEYS`] order.
+/// A sweep file checked for shape: the base table and the grid axes in the order of
+/// [`grid_keys`] (the scenario keys without `probes`): the first is the slowest (outermost)
+/// index of the Cartesian product, the last the fastest.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepSpec {
     /// Scenario keys shared by every case.
     pub base: Table,
-    /// Swept keys with their values, in the order of [`GRID_KEYS`].
+    /// Swept keys with their values, in the order of [`grid_keys`].
     pub axes: Vec<(&'static str, Vec<Value>)>,
-}
-
-fn bad(path: &str, reason: impl std::fmt::Display) -> CliError {
-    CliError::Input(format!("sweep file {path}: {reason}"))
 }
 
 /// Parses and shape-checks the text of a sweep file named `path` (for messages).
 pub fn parse(path: &str, text: &str) -> Result<SweepSpec, CliError> {
-    let top: Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| bad(path, e.message()))?;
+    let top: Table = toml_text::parse("sweep file", path, text)?;
+    let path = path.to_string();
     if let Some(key) = top.keys().find(|k| *k != "base" && *k != "grid") {
-        return Err(bad(
+        return Err(SweepError::UnknownTopLevel {
             path,
-            format!("unknown top-level key `{key}`; allowed: [base], [grid]"),
-        ));
+            key: key.clone(),
+        }
+        .into());
     }
-    let table = |name: &str| -> Result<Table, CliError> {
+    let table = |name: &'static str| -> Result<Table, CliError> {
         match top.get(name) {
             None => Ok(Table::new()),
             Some(Value::Table(t)) => Ok(t.clone()),
-            Some(other) => Err(bad(
-                path,
-                format!("`{name}` must be a table, found {}", other.type_str()),
-            )),
+            Some(other) => Err(SweepError::NotATable {
+                path: path.clone(),
+                name,
+                found: other.type_str(),
+            }
+            .into()),
         }
     };
     let base = table("base")?;
     let grid = table("grid")?;
-    if base.contains_key("probes") || grid.contains_key("probes") {
-        return Err(bad(
-            path,
-            "`probes` is not a sweep key: a sweep records piston values only",
-        ));
+    if base.contains_key(NOT_SWEPT) || grid.contains_key(NOT_SWEPT) {
+        return Err(SweepError::Probes { path }.into());
     }
     // Unknown or mistyped base keys are reported by the scenario reader itself.
     base.clone()
-        .try_into::<crate::scenario::ScenarioFile>()
-        .map_err(|e| bad(path, format!("[base]: {}", e.message())))?;
-    if let Some(key) = grid.keys().find(|k| !GRID_KEYS.contains(&k.as_str())) {
-        return Err(bad(
+        .try_into::<ScenarioFile>()
+        .map_err(|e| SweepError::Base {
+            path: path.clone(),
+            message: e.message().to_string(),
+        })?;
+    let keys = grid_keys();
+    if let Some(key) = grid.keys().find(|k| !keys.contains(&k.as_str())) {
+        return Err(SweepError::UnknownGridKey {
             path,
-            format!(
-                "[grid] key `{key}` is not a scenario key; allowed: {}",
-                GRID_KEYS.join(", ")
-            ),
-        ));
+            key: key.clone(),
+            allowed: keys,
+        }
+        .into());
     }
     let mut axes = Vec::new();
-    for key in GRID_KEYS {
+    for &key in &keys {
         let Some(value) = grid.get(key) else { continue };
         if base.contains_key(key) {
-            return Err(bad(
-                path,
-                format!("`{key}` is in both [base] and [grid]; keep one"),
-            ));
+            return Err(SweepError::InBoth { path, key }.into());
         }
         let values = match value {
             Value::Array(values) if !values.is_empty() => values.clone(),
             other => {
-                return Err(bad(
+                return Err(SweepError::NotAList {
                     path,
-                    format!("[grid] `{key}` = {other} must be a non-empty list of values"),
-                ))
+                    key,
+                    value: other.to_string(),
+                }
+                .into())
             }
         };
         for (i, v) in values.iter().enumerate() {
             if values[..i].contains(v) {
-                return Err(bad(
+                return Err(SweepError::Repeated {
                     path,
-                    format!("[grid] `{key}` lists the value {v} twice"),
-                ));
+                    key,
+                    value: v.to_string(),
+                }
+                .into());
             }
         }
         axes.push((key, values));

@@ -1,13 +1,13 @@
 //! Each error message documented in `docs/cli.md` and `docs/stability.md` appears for its
 //! cause: bad input (exit 2, parameter, value and range, nothing written), a refused porosity
 //! (exit 3, the time and the refused value), unwritable outputs (exit 1), and the advice of
-//! `poroelastic::defaults::failure_advice` for pores closing at the piston, a layer stretched
+//! `poroelastic::diagnosis::failure_advice` for pores closing at the piston, a layer stretched
 //! beyond the law's positive diffusivity, an under-resolved boundary layer and an exhausted
 //! step budget, and the second integrator's confirmation of `poroelastic::diagnosis`.
 
 use mol_time::cycles::CycleStop;
 use mol_time::SolverError;
-use poroelastic::defaults::failure_advice;
+use poroelastic::diagnosis::failure_advice;
 use poroelastic::simulation::{run, Grid, PeriodicMethod, RunSettings};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 use std::f64::consts::PI;
@@ -103,7 +103,7 @@ fn refused_porosity_exits_3_with_the_time_and_the_value() {
 
 #[test]
 fn poro_run_appends_what_to_change() {
-    // The same failure as above: `poro run` appends `defaults::failure_advice`, which names the
+    // The same failure as above: `poro run` appends `diagnosis::failure_advice`, which names the
     // refused porosity (negative: the pores close), its cycle (t/T ≈ 0.10) and the change.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
@@ -402,7 +402,7 @@ fn a_failure_of_a_well_resolved_layer_is_not_blamed_on_resolution() {
 #[test]
 fn a_run_out_of_cycles_is_named() {
     // T = 0.01π decays by e^(−π³·0.01) = e^(−0.310) = 0.7334 per cycle: 3 cycles cannot reach 1e-12.
-    let advice = poroelastic::defaults::not_periodic_advice(3, 2.5e-4, 1e-12, 0.01 * PI);
+    let advice = poroelastic::diagnosis::not_periodic_advice(3, 2.5e-4, 1e-12, 0.01 * PI);
     assert_eq!(
         advice,
         "not periodic after 3 cycles (cycle-to-cycle RMS 2.50e-4 > 1.00e-12): the transient \

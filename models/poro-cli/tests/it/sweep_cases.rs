@@ -2,9 +2,8 @@
 //! nothing; a numerical failure is an `error` row, not a failed sweep; the example sweep (linear
 //! poroelasticity) gives piston responses proportional to the amplitude.
 
-
-use std::path::Path;
 use crate::sweep_common::*;
+use std::path::Path;
 
 #[test]
 fn a_bad_sweep_file_exits_2_names_key_and_value_and_writes_nothing() {

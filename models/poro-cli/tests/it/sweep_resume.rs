@@ -2,11 +2,10 @@
 //! same `sweep.csv` as an uninterrupted one (wall times aside): with a journal cut off by hand
 //! (a torn last line included) and with a `poro sweep` process killed mid-way.
 
-
+use crate::sweep_common::*;
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-use crate::sweep_common::*;
 
 fn sweep(file: &str, out: &Path, extra: &[&str], cwd: &Path) {
     let out = out.to_string_lossy();

@@ -1,7 +1,6 @@
 //! `--shard K/N` runs the cases with id mod N = K − 1; `--merge` joins the shards into the
 //! unsharded `sweep.csv` (wall times aside), and refuses incomplete or foreign sets of shards.
 
-
 use crate::sweep_common::*;
 
 #[test]

@@ -61,6 +61,12 @@ impl Formulation {
     }
 }
 
+impl std::fmt::Display for Formulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The model as a conservation law: a formulation, the constitutive pair and the loading.
 #[derive(Debug, Clone)]
 pub struct PoroLaw<E, K, L> {

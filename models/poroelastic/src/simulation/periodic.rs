@@ -81,6 +81,12 @@ impl PeriodicMethod {
     }
 }
 
+impl std::fmt::Display for PeriodicMethod {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// Cycles from rest to a cycle-to-cycle difference `tolerance`: the transient, of relative size
 /// O(1) at the start, decays like `e^{−π²t}`, so `ln(1/tolerance)/(π²T)` (at least 1).
 pub fn estimated_transient_cycles(period: f64, tolerance: f64) -> f64 {

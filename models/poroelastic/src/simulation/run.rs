@@ -1,7 +1,7 @@
 //! One run of the model to the periodic regime (or for a fixed number of cycles), and what is
 //! measured on its last cycle.
 //!
-//! The system is the chosen formulation ([`Formulation`]) on the chosen discretisation, built by
+//! The system is the chosen formulation ([`Formulation`](super::Formulation)) on the chosen discretisation, built by
 //! the spatial layer (`mol_space::MethodOfLines`, conserved state `h φ` for the Eulerian form so
 //! that `∫ φ dx = φ0 − a` holds to round-off, and in the deviation from the exact total
 //! (`shifted`) so that it holds in time as well), integrated from the relaxed state by the chosen

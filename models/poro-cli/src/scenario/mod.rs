@@ -1,11 +1,17 @@
 //! A scenario: everything one `poro run` needs, read from TOML and/or command-line options
-//! (options override the file), validated before anything is written.
+//! (options override the file), validated before anything is written. It is the first step
+//! of the data flow parse → scenario → plan (`crate::plan`) → run (`crate::run`) → write
+//! (`crate::output`).
+//!
+//! [`ScenarioFile`] is the raw form (every key optional; its fields are the scenario keys,
+//! [`keys`]); [`ScenarioFile::resolve`] fills in the defaults and validates every value into a
+//! [`Scenario`]. Named choices are typed ([`choice`]) and read in any case.
 //!
 //! ```toml
 //! phi0 = 0.75              # relaxed porosity, in (0, 1)
-//! amplitude = 0.2          # A, in (0, phi0)
+//! amplitude = 0.2          # A: peak compression of a(t) = (A/2)(1 − cos 2πt/T), in (0, phi0)
 //! period = "0.3pi"         # T > 0; a number or a multiple of pi
-//! elasticity = "hencky"    # linear | hencky | neo-hookean | log-neo-hookean
+//! elasticity = "hencky"    # linear | hencky | neo-hookean | log-neo-hookean (any case)
 //! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant
 //! formulation = "eulerian" # eulerian | lagrangian | linearised
 //! discretisation = "chebyshev"    # chebyshev | finite-volume
@@ -20,72 +26,76 @@
 //! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
 //! ```
 
-use crate::period::parse_pi_number;
-use poroelastic::simulation::PERIODIC_METHOD_NAMES;
+pub mod choice;
+pub mod error;
+pub mod keys;
+pub mod options;
+pub mod pi_number;
+pub mod toml_text;
+
+pub use choice::{Choice, Discretisation, Integrator};
+pub use error::ScenarioError;
+pub use options::ScenarioArgs;
+pub use pi_number::{parse_pi_number, PiNumber};
+
+use choice::deserialize_optional;
+use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::{ElasticityKind, PermeabilityKind};
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
-
-/// A number that may be written as a multiple of π in TOML (`period = "0.3pi"`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum PiNumber {
-    /// A plain number.
-    Number(f64),
-    /// A string such as `"0.3pi"`.
-    Text(String),
-}
-
-/// Raw scenario as read from TOML; every field optional.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ScenarioFile {
-    pub phi0: Option<f64>,
-    pub amplitude: Option<f64>,
-    pub period: Option<PiNumber>,
-    pub elasticity: Option<String>,
-    pub permeability: Option<String>,
-    pub formulation: Option<String>,
-    pub discretisation: Option<String>,
-    pub n: Option<usize>,
-    pub integrator: Option<String>,
-    pub rtol: Option<f64>,
-    pub atol: Option<f64>,
-    pub cycles: Option<usize>,
-    pub samples: Option<usize>,
-    pub periodic_tol: Option<f64>,
-    pub max_cycles: Option<usize>,
-    pub probes: Option<Vec<f64>>,
-    pub periodic: Option<String>,
-}
-
-/// Bad input: names the parameter, its value and the allowed range.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ScenarioError {
-    #[error("parameter `{name}` = {value} is out of range: allowed {allowed}")]
-    OutOfRange {
-        name: &'static str,
-        value: String,
-        allowed: String,
-    },
-    #[error("scenario file {path}: {reason}")]
-    File { path: String, reason: String },
-}
-
-/// Allowed names of each choice, in kebab-case.
-pub const ELASTICITY_NAMES: [&str; 4] = ["linear", "hencky", "neo-hookean", "log-neo-hookean"];
-/// Allowed permeability laws.
-pub const PERMEABILITY_NAMES: [&str; 3] = ["kozeny-carman", "power-law", "constant"];
-/// Allowed formulations.
-pub const FORMULATION_NAMES: [&str; 3] = ["eulerian", "lagrangian", "linearised"];
-/// Allowed discretisations.
-pub const DISCRETISATION_NAMES: [&str; 2] = ["chebyshev", "finite-volume"];
-/// Allowed integrators.
-pub const INTEGRATOR_NAMES: [&str; 3] = ["bdf", "radau5", "sdirk"];
+use std::path::Path;
 
 pub use poroelastic::defaults::{
     default_chebyshev_degree, default_finite_volume_grid, default_periodic_tolerance,
     DEFAULT_CHEBYSHEV_DEGREE, MAX_N,
 };
+
+/// Raw scenario as read from TOML or the command line; every field optional. Its fields are
+/// the scenario keys ([`keys::scenario_keys`]).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Relaxed porosity φ0.
+    pub phi0: Option<f64>,
+    /// Peak compression A of the piston, a(t) = (A/2)(1 − cos 2πt/T).
+    pub amplitude: Option<f64>,
+    /// Loading period T (a number or a multiple of π).
+    pub period: Option<PiNumber>,
+    /// Elasticity law.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub elasticity: Option<ElasticityKind>,
+    /// Permeability law.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub permeability: Option<PermeabilityKind>,
+    /// Formulation.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub formulation: Option<Formulation>,
+    /// Spatial discretisation.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub discretisation: Option<Discretisation>,
+    /// Chebyshev degree or number of cells.
+    pub n: Option<usize>,
+    /// Time integrator.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub integrator: Option<Integrator>,
+    /// Relative tolerance.
+    pub rtol: Option<f64>,
+    /// Absolute tolerance.
+    pub atol: Option<f64>,
+    /// Cycles (0: until periodic).
+    pub cycles: Option<usize>,
+    /// Samples of the last cycle.
+    pub samples: Option<usize>,
+    /// Cycle-to-cycle RMS relative difference that counts as periodic.
+    pub periodic_tol: Option<f64>,
+    /// Cycle budget when integrating until periodic.
+    pub max_cycles: Option<usize>,
+    /// Lagrangian coordinates of the time series in `probes.csv`.
+    pub probes: Option<Vec<f64>>,
+    /// How the periodic regime is reached.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub periodic: Option<PeriodicMethod>,
+}
+
 /// Accepted periods: beyond this range the loading is static or faster than any material
 /// response resolvable in double precision.
 pub const MIN_PERIOD: f64 = 1e-8;
@@ -99,22 +109,39 @@ pub const MAX_SAMPLES: usize = 100_000;
 /// Bound on samples × unknowns (two cycles of samples are kept in memory: 8e7 values, 640 MB).
 pub const MAX_STORED_VALUES: usize = 40_000_000;
 
-/// A validated scenario.
+/// A validated scenario (serialised as the `parameters` of `summary.json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scenario {
+    /// Relaxed porosity φ0 ∈ (0, 1).
     pub phi0: f64,
+    /// Peak compression A ∈ (0, φ0) of a(t) = (A/2)(1 − cos 2πt/T) (mean A/2).
     pub amplitude: f64,
+    /// Loading period T ∈ [[`MIN_PERIOD`], [`MAX_PERIOD`]].
     pub period: f64,
-    pub elasticity: String,
-    pub permeability: String,
-    pub formulation: String,
-    pub discretisation: String,
+    /// Elasticity law.
+    #[serde(serialize_with = "choice::serialize")]
+    pub elasticity: ElasticityKind,
+    /// Permeability law.
+    #[serde(serialize_with = "choice::serialize")]
+    pub permeability: PermeabilityKind,
+    /// Formulation.
+    #[serde(serialize_with = "choice::serialize")]
+    pub formulation: Formulation,
+    /// Spatial discretisation.
+    #[serde(serialize_with = "choice::serialize")]
+    pub discretisation: Discretisation,
+    /// Chebyshev degree or number of cells.
     pub n: usize,
-    pub integrator: String,
+    /// Time integrator.
+    #[serde(serialize_with = "choice::serialize")]
+    pub integrator: Integrator,
+    /// Relative tolerance of the time integration.
     pub rtol: f64,
+    /// Absolute tolerance of the time integration.
     pub atol: f64,
     /// 0: integrate until periodic; otherwise exactly this many cycles.
     pub cycles: usize,
+    /// Samples of the last cycle (rows of `cycle.csv`).
     pub samples: usize,
     /// Cycle-to-cycle RMS relative difference of φ that counts as periodic.
     pub periodic_tol: f64,
@@ -125,7 +152,8 @@ pub struct Scenario {
     /// How the periodic regime is reached: `transient`, `shooting` or `auto` (the default:
     /// shooting when the transient is estimated to last more than 10 cycles, so the paper's
     /// cases with T ≳ 0.2π run exactly as before and fast loading is ~20–200× cheaper).
-    pub periodic: String,
+    #[serde(serialize_with = "choice::serialize")]
+    pub periodic: PeriodicMethod,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -139,12 +167,12 @@ impl Default for Scenario {
             phi0: 0.75,
             amplitude: 0.2,
             period: 0.3 * std::f64::consts::PI,
-            elasticity: "hencky".into(),
-            permeability: "kozeny-carman".into(),
-            formulation: "eulerian".into(),
-            discretisation: "chebyshev".into(),
+            elasticity: ElasticityKind::Hencky,
+            permeability: PermeabilityKind::KozenyCarman,
+            formulation: Formulation::Eulerian,
+            discretisation: Discretisation::Chebyshev,
             n: DEFAULT_CHEBYSHEV_DEGREE,
-            integrator: "bdf".into(),
+            integrator: Integrator::Bdf,
             rtol: 1e-8,
             atol: 1e-10,
             cycles: 0,
@@ -152,39 +180,34 @@ impl Default for Scenario {
             periodic_tol: 1e-8,
             max_cycles: 10_000,
             probes: Vec::new(),
-            periodic: "auto".into(),
+            periodic: PeriodicMethod::Auto,
             n_default: true,
         }
     }
 }
 
 fn out_of_range(name: &'static str, value: impl ToString, allowed: impl ToString) -> ScenarioError {
-    ScenarioError::OutOfRange {
-        name,
-        value: value.to_string(),
-        allowed: allowed.to_string(),
-    }
+    ScenarioError::out_of_range(name, value, allowed)
 }
 
-fn choose(name: &'static str, value: String, allowed: &[&str]) -> Result<String, ScenarioError> {
-    if allowed.contains(&value.as_str()) {
-        Ok(value)
-    } else {
-        Err(out_of_range(
-            name,
-            value,
-            format!("one of {}", allowed.join(", ")),
-        ))
-    }
-}
+/// What a scenario file is called in messages.
+const WHAT: &str = "scenario file";
 
 impl ScenarioFile {
-    /// Parses TOML text.
+    /// Parses TOML text of the file named `path` (for messages).
     pub fn from_toml(path: &str, text: &str) -> Result<Self, ScenarioError> {
-        toml::from_str(text).map_err(|e| ScenarioError::File {
-            path: path.to_string(),
-            reason: e.message().to_string(),
-        })
+        toml_text::parse(WHAT, path, text)
+    }
+
+    /// Reads and parses the scenario file at `path`.
+    pub fn read(path: &Path) -> Result<Self, ScenarioError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Unreadable {
+            what: WHAT,
+            path: name.clone(),
+            source,
+        })?;
+        Self::from_toml(&name, &text)
     }
 
     /// Fields of `other` that are set override those of `self`.
@@ -243,16 +266,11 @@ impl ScenarioFile {
                 format!("[{MIN_PERIOD:e}, {MAX_PERIOD:e}] (dimensionless, T_pe units)"),
             ));
         }
-        let discretisation = choose(
-            "discretisation",
-            self.discretisation.unwrap_or(d.discretisation),
-            &DISCRETISATION_NAMES,
-        )?;
-        let n_min = if discretisation == "chebyshev" { 4 } else { 8 };
-        let n = self.n.unwrap_or_else(|| {
-            if discretisation == "chebyshev" {
-                default_chebyshev_degree(period)
-            } else {
+        let discretisation = self.discretisation.unwrap_or(d.discretisation);
+        let n_min = discretisation.min_n();
+        let n = self.n.unwrap_or_else(|| match discretisation {
+            Discretisation::Chebyshev => default_chebyshev_degree(period),
+            Discretisation::FiniteVolume => {
                 default_finite_volume_grid(None, phi0, amplitude, period).resolution()
             }
         });
@@ -307,11 +325,18 @@ impl ScenarioFile {
                 "[0, 1] (Lagrangian coordinates X)",
             ));
         }
-        let periodic = choose(
-            "periodic",
-            self.periodic.unwrap_or(d.periodic),
-            &PERIODIC_METHOD_NAMES,
-        )?;
+        let cycles = self.cycles.unwrap_or(d.cycles);
+        let periodic = self.periodic.unwrap_or(d.periodic);
+        if periodic == PeriodicMethod::Shooting && cycles > 0 {
+            return Err(out_of_range(
+                "periodic",
+                periodic.name(),
+                format!(
+                    "transient or auto with cycles = {cycles} (shooting solves for the periodic \
+                     state: cycles = 0)"
+                ),
+            ));
+        }
         Ok(Scenario {
             n_default: self.n.is_none(),
             periodic,
@@ -319,31 +344,15 @@ impl ScenarioFile {
             phi0,
             amplitude,
             period,
-            elasticity: choose(
-                "elasticity",
-                self.elasticity.unwrap_or(d.elasticity),
-                &ELASTICITY_NAMES,
-            )?,
-            permeability: choose(
-                "permeability",
-                self.permeability.unwrap_or(d.permeability),
-                &PERMEABILITY_NAMES,
-            )?,
-            formulation: choose(
-                "formulation",
-                self.formulation.unwrap_or(d.formulation),
-                &FORMULATION_NAMES,
-            )?,
+            elasticity: self.elasticity.unwrap_or(d.elasticity),
+            permeability: self.permeability.unwrap_or(d.permeability),
+            formulation: self.formulation.unwrap_or(d.formulation),
             discretisation,
             n,
-            integrator: choose(
-                "integrator",
-                self.integrator.unwrap_or(d.integrator),
-                &INTEGRATOR_NAMES,
-            )?,
+            integrator: self.integrator.unwrap_or(d.integrator),
             rtol,
             atol,
-            cycles: self.cycles.unwrap_or(d.cycles),
+            cycles,
             samples,
             periodic_tol,
             max_cycles,
@@ -352,87 +361,4 @@ impl ScenarioFile {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn toml_with_pi_period_resolves() {
-        let f =
-            ScenarioFile::from_toml("s.toml", "phi0 = 0.5\namplitude = 0.1\nperiod = \"2pi\"\n")
-                .unwrap();
-        let s = f.resolve().unwrap();
-        assert_eq!(s.phi0, 0.5);
-        assert!((s.period - 2.0 * std::f64::consts::PI).abs() < 1e-15);
-        assert_eq!(s.elasticity, "hencky");
-    }
-
-    #[test]
-    fn each_bad_value_names_its_parameter() {
-        let cases: [(&str, &str); 8] = [
-            ("phi0 = 1.5", "phi0"),
-            ("amplitude = 0.8", "amplitude"),
-            ("period = -1.0", "period"),
-            ("period = \"xpi\"", "period"),
-            ("elasticity = \"rubber\"", "elasticity"),
-            ("n = 2", "n"),
-            ("rtol = 0.0", "rtol"),
-            ("integrator = \"euler\"", "integrator"),
-        ];
-        for (text, name) in cases {
-            let err = ScenarioFile::from_toml("s.toml", text)
-                .unwrap()
-                .resolve()
-                .unwrap_err();
-            let message = err.to_string();
-            assert!(message.contains(&format!("`{name}`")), "{text}: {message}");
-        }
-        assert!(ScenarioFile::from_toml("s.toml", "phi0 = ").is_err());
-        assert!(ScenarioFile::from_toml("s.toml", "colour = 3").is_err());
-    }
-
-    #[test]
-    fn defaults_follow_the_measured_rules() {
-        // T = 0.3π: degree 48, periodic tolerance rtol; T = 0.001π: ⌈3.5/√(0.00314)⌉ = 63 and
-        // 3e-6·T = 9.4e-9 < 1e-8.
-        let slow = ScenarioFile::default().resolve().unwrap();
-        assert_eq!((slow.n, slow.periodic_tol), (48, 1e-8));
-        let fast = ScenarioFile::from_toml("s.toml", "period = \"0.001pi\"\namplitude = 0.02")
-            .unwrap()
-            .resolve()
-            .unwrap();
-        assert_eq!(fast.n, 63);
-        assert!((fast.periodic_tol - 3e-6 * 0.001 * std::f64::consts::PI).abs() < 1e-20);
-        // Finite volumes at the figure-2 case: the estimate 1.5 (1/400)²/(0.3π) · (1/3) ·
-        // 0.2/√0.3 = 1.21e-6 misses 1e-6, so 500 cells (`defaults::default_finite_volume_grid`);
-        // at T = 100π, 400 (the smallest default).
-        let fv = ScenarioFile::from_toml("s.toml", "discretisation = \"finite-volume\"")
-            .unwrap()
-            .resolve()
-            .unwrap();
-        assert_eq!((fv.n, fv.n_default), (500, true));
-        let slow_fv = ScenarioFile::from_toml(
-            "s.toml",
-            "discretisation = \"finite-volume\"\nperiod = \"100pi\"",
-        )
-        .unwrap()
-        .resolve()
-        .unwrap();
-        assert_eq!(slow_fv.n, 400);
-        let given = ScenarioFile::from_toml("s.toml", "discretisation = \"finite-volume\"\nn = 64")
-            .unwrap()
-            .resolve()
-            .unwrap();
-        assert_eq!((given.n, given.n_default), (64, false));
-    }
-
-    #[test]
-    fn options_override_the_file() {
-        let file = ScenarioFile::from_toml("s.toml", "phi0 = 0.5\nn = 30").unwrap();
-        let cli = ScenarioFile {
-            n: Some(64),
-            ..ScenarioFile::default()
-        };
-        let s = file.overridden_by(cli).resolve().unwrap();
-        assert_eq!((s.phi0, s.n), (0.5, 64));
-    }
-}
+mod tests;

@@ -1,45 +1,19 @@
-//! Property tests of the scenario parser and of the command line (proptest); the fuzzing of
-//! issue 7. `poro-cli` is a binary crate, so `ScenarioFile::from_toml` + `resolve` are reached
-//! by compiling `src/scenario.rs` (and `src/period.rs`, which it uses) into this test; a
-//! cargo-fuzz target would need them in a library. Properties:
+//! Property tests of the scenario parser and of the command line (proptest), imported from the
+//! library `poro_cli`. Properties:
 //!
-//! - random TOML documents (known and unknown keys, numbers including 0, negatives, huge,
-//!   `nan`, `inf`, strings, arrays, booleans) and raw random strings: `from_toml` either
-//!   fails with a `scenario file` error, or `resolve` either fails naming one of the keys in
-//!   backquotes, or returns a scenario whose every value is inside its documented range;
+//! - random TOML documents (every scenario key, known from `poro_cli::scenario::keys`, and
+//!   unknown keys; numbers including 0, negatives, huge, `nan`, `inf`, strings, names in any
+//!   case, arrays, booleans) and raw random strings: `from_toml` either fails with a `scenario
+//!   file` error, or `resolve` either fails naming one of the keys in backquotes, or returns a
+//!   scenario whose every value is inside its documented range;
 //! - random argument vectors for `poro run`: exit 0 (a run), 2 (bad input: stderr names a
 //!   parameter, nothing is written) or 3 (numerical failure), never a panic (exit 101) or a
 //!   signal.
 
-#[allow(dead_code)]
-#[path = "../src/period.rs"]
-mod period;
-#[allow(dead_code)]
-#[path = "../src/scenario.rs"]
-mod scenario;
-
+use poro_cli::scenario::keys::scenario_keys;
+use poro_cli::scenario::{ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD};
 use proptest::prelude::*;
-use scenario::{ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD};
 use std::process::Command;
-
-const KEYS: [&str; 16] = [
-    "phi0",
-    "amplitude",
-    "period",
-    "elasticity",
-    "permeability",
-    "formulation",
-    "discretisation",
-    "n",
-    "integrator",
-    "rtol",
-    "atol",
-    "cycles",
-    "samples",
-    "periodic_tol",
-    "max_cycles",
-    "probes",
-];
 
 fn toml_value() -> impl Strategy<Value = String> {
     prop_oneof![
@@ -72,6 +46,10 @@ fn toml_value() -> impl Strategy<Value = String> {
             Just("\"finite-volume\""),
             Just("\"radau5\""),
             Just("\"lagrangian\""),
+            Just("\"Hencky\""),
+            Just("\"shooting\""),
+            Just("\"AUTO\""),
+            Just("\"chebychev\""),
             Just("\"\"")
         ]
         .prop_map(String::from),
@@ -82,7 +60,7 @@ fn toml_value() -> impl Strategy<Value = String> {
 
 fn toml_document() -> impl Strategy<Value = String> {
     let key = prop_oneof![
-        9 => (0usize..KEYS.len()).prop_map(|k| KEYS[k].to_string()),
+        9 => (0usize..scenario_keys().len()).prop_map(|k| scenario_keys()[k].to_string()),
         1 => "[a-z_]{1,8}",
     ];
     proptest::collection::vec((key, toml_value()), 0..8).prop_map(|pairs| {
@@ -100,7 +78,7 @@ fn check(text: &str) -> Result<(), TestCaseError> {
     let file = match ScenarioFile::from_toml("s.toml", text) {
         Ok(file) => file,
         Err(e) => {
-            let is_file = matches!(e, ScenarioError::File { .. });
+            let is_file = matches!(e, ScenarioError::File { .. } | ScenarioError::Syntax { .. });
             prop_assert!(is_file, "{e}");
             prop_assert!(e.to_string().starts_with("scenario file s.toml: "), "{e}");
             return Ok(());
@@ -120,7 +98,8 @@ fn check(text: &str) -> Result<(), TestCaseError> {
         Err(e) => {
             let message = e.to_string();
             prop_assert!(
-                KEYS.iter()
+                scenario_keys()
+                    .iter()
                     .any(|k| message.contains(&format!("parameter `{k}` = "))),
                 "{message}"
             );
@@ -167,6 +146,8 @@ fn option_value() -> impl Strategy<Value = String> {
         Just("hencky".into()),
         Just("radau5".into()),
         Just("chebyshev".into()),
+        Just("Hencky".into()),
+        Just("shooting".into()),
         Just("".into()),
         Just("x".into()),
         Just("0.25,0.5".into()),
@@ -175,7 +156,7 @@ fn option_value() -> impl Strategy<Value = String> {
     ]
 }
 
-const OPTIONS: [&str; 14] = [
+const OPTIONS: [&str; 15] = [
     "phi0",
     "amplitude",
     "period",
@@ -190,6 +171,7 @@ const OPTIONS: [&str; 14] = [
     "cycles",
     "samples",
     "probes",
+    "periodic",
 ];
 
 proptest! {

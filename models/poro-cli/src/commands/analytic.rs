@@ -11,16 +11,32 @@
 //! quasi-static one on a ≤ x ≤ 1 with x = a + (1 − a) X, its stress from the scenario's
 //! elasticity law and q_f = φ v_f.
 
-use crate::args::AnalyticArgs;
-use crate::output::{remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
-use crate::run::resolve_scenario_options;
-use crate::CliError;
+use crate::console::Console;
+use crate::error::CliError;
+use crate::output::{csv_document, remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
+use crate::scenario::ScenarioArgs;
+use clap::Args;
 use mol_io::write_atomic;
 use poroelastic::analytic::{
     AnalyticSolution, EarlyTime, LinearPoroelastic, QuasiStatic, Scales, VeryFast,
 };
 use poroelastic::{Elasticity, ElasticityLaw, Loading, Parameters, PoroError};
-use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// `poro analytic {lpe,et,vf,qs} [options] --out DIR`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct AnalyticArgs {
+    /// Which solution.
+    #[arg(value_enum)]
+    pub solution: Solution,
+    /// The scenario options (φ0, A, T, the elasticity law of `qs`, samples).
+    #[command(flatten)]
+    pub options: ScenarioArgs,
+    /// Output directory.
+    #[arg(long, default_value = "poro-out")]
+    pub out: PathBuf,
+}
 
 /// Which analytical solution.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -81,12 +97,12 @@ impl Evaluator<'_> {
 }
 
 /// Runs `poro analytic`.
-pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
-    let scenario = resolve_scenario_options(&args.options)?;
-    let input = |e: PoroError| CliError::Input(e.to_string());
-    let params =
-        Parameters::new(scenario.phi0, scenario.amplitude, scenario.period).map_err(input)?;
-    let elasticity = ElasticityLaw::parse(&scenario.elasticity, scenario.phi0).map_err(input)?;
+pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliError> {
+    let scenario = args.options.to_file().resolve()?;
+    let params = Parameters::new(scenario.phi0, scenario.amplitude, scenario.period)
+        .map_err(CliError::Model)?;
+    let elasticity =
+        ElasticityLaw::new(scenario.elasticity, scenario.phi0).map_err(CliError::Model)?;
     let period = params.period();
     let (solution, first_cycle): (Box<dyn AnalyticSolution>, f64) = match args.solution {
         Solution::Lpe => (
@@ -103,40 +119,33 @@ pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
         params,
         elasticity: &elasticity,
     };
-    let numerical = |e: PoroError| CliError::Numerical(e.to_string());
     let t0 = first_cycle * period;
     let loading = params.loading();
-    let mut cycle = String::from(CYCLE_HEADER);
-    cycle.push('\n');
     let m = scenario.samples;
+    let mut cycle_rows = Vec::with_capacity(m);
     for k in 0..m {
         let t = t0 + period * k as f64 / (m - 1) as f64;
-        let piston = evaluator.point(0.0, t).map_err(numerical)?;
-        let middle = evaluator.point(0.5, t).map_err(numerical)?;
-        let _ = writeln!(
-            cycle,
-            "{},{},{},{},{},{}",
+        let piston = evaluator.point(0.0, t).map_err(CliError::Analytic)?;
+        let middle = evaluator.point(0.5, t).map_err(CliError::Analytic)?;
+        cycle_rows.push(text([
             t,
             loading.position(t),
             piston.phi,
             piston.sigma,
             piston.q_f,
-            middle.q_f
-        );
+            middle.q_f,
+        ]));
     }
     let mean = Scales::new(&params).mean_porosity;
-    let mut profiles = String::from(PROFILES_HEADER);
-    profiles.push('\n');
+    let mut profile_rows = Vec::with_capacity(11 * 101);
     for j in 0..=10 {
         let frac = j as f64 / 10.0;
         let t = t0 + frac * period;
-        let sigma_piston = evaluator.point(0.0, t).map_err(numerical)?.sigma;
+        let sigma_piston = evaluator.point(0.0, t).map_err(CliError::Analytic)?.sigma;
         for i in 0..=100 {
             let big_x = i as f64 / 100.0;
-            let p = evaluator.point(big_x, t).map_err(numerical)?;
-            let _ = writeln!(
-                profiles,
-                "{},{},{},{},{},{},{},{},{},{},{}",
+            let p = evaluator.point(big_x, t).map_err(CliError::Analytic)?;
+            profile_rows.push(text([
                 frac,
                 big_x,
                 p.x,
@@ -147,10 +156,12 @@ pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
                 p.v_f,
                 p.q_f,
                 p.sigma,
-                p.sigma - sigma_piston
-            );
+                p.sigma - sigma_piston,
+            ]));
         }
     }
+    let cycle = csv_document(CYCLE_HEADER, cycle_rows)?;
+    let profiles = csv_document(PROFILES_HEADER, profile_rows)?;
     std::fs::create_dir_all(&args.out)?;
     // A run's summary.json and probes.csv in the same directory would not describe these files.
     remove_if_present(&args.out.join("summary.json"))?;
@@ -158,9 +169,15 @@ pub fn execute(args: &AnalyticArgs) -> Result<(), CliError> {
     write_atomic(&args.out.join("cycle.csv"), cycle.as_bytes())?;
     write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
     say!(
+        console,
         "poro analytic {:?}: cycle starting at t = {t0:.6}; wrote {}/cycle.csv, profiles.csv",
         args.solution,
         args.out.display()
     );
     Ok(())
+}
+
+/// The fields of a row, as text.
+fn text<const N: usize>(values: [f64; N]) -> Vec<String> {
+    values.iter().map(|x| x.to_string()).collect()
 }

@@ -1,5 +1,17 @@
 //! Parsing numbers that may carry a factor of π: `0.3pi`, `pi`, `2*pi`, `10π`, `0.94`.
 
+use serde::{Deserialize, Serialize};
+
+/// A number that may be written as a multiple of π in TOML (`period = "0.3pi"`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PiNumber {
+    /// A plain number.
+    Number(f64),
+    /// A string such as `"0.3pi"`.
+    Text(String),
+}
+
 /// Parses `s` as a number, optionally followed by `pi` or `π` (optionally joined by `*`).
 /// Returns `None` when `s` is not of that form.
 pub fn parse_pi_number(s: &str) -> Option<f64> {

@@ -8,7 +8,8 @@
 //! fails is reported and skipped, the others are still made, and the
 //! command exits non-zero at the end: 1 if any failure was an I/O or drawing error, else 3.
 
-use crate::CliError;
+use crate::console::Console;
+use crate::error::CliError;
 use clap::Args;
 use poro_figures::figures::{build, FIGURES};
 use poro_figures::render::font::ensure_font;
@@ -30,56 +31,57 @@ pub struct FigureArgs {
 }
 
 /// Runs `poro figure`.
-pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
-    let names: Vec<&str> = if args.name == "all" {
+pub fn execute(args: &FigureArgs, console: &dyn Console) -> Result<(), CliError> {
+    let names: Vec<&'static str> = if args.name == "all" {
         FIGURES.iter().map(|(n, _)| *n).collect()
     } else if let Some((n, _)) = FIGURES.iter().find(|(n, _)| *n == args.name) {
         vec![*n]
     } else {
-        let allowed: Vec<&str> = FIGURES.iter().map(|(n, _)| *n).collect();
-        return Err(CliError::Input(format!(
-            "unknown figure `{}`: allowed all, {}",
-            args.name,
-            allowed.join(", ")
-        )));
+        return Err(CliError::UnknownFigure {
+            name: args.name.clone(),
+            allowed: FIGURES.iter().map(|(n, _)| *n).collect(),
+        });
     };
-    let font = ensure_font().map_err(|e| CliError::Io(std::io::Error::other(e.to_string())))?;
-    say!("font: {}", font.display());
+    let font = ensure_font()?;
+    say!(console, "font: {}", font.display());
     let quality = if args.quick {
         Quality::Quick
     } else {
         Quality::Full
     };
     let start = Instant::now();
-    let mut failures: Vec<(String, FigureError)> = Vec::new();
-    for name in &names {
+    let mut failures: Vec<(&'static str, FigureError)> = Vec::new();
+    for &name in &names {
         let label = FIGURES
             .iter()
-            .find(|(n, _)| n == name)
+            .find(|(n, _)| *n == name)
             .map_or("", |(_, l)| *l);
         let t0 = Instant::now();
         match build(name, quality).and_then(|fig| write_figure(&fig, &args.out)) {
             Ok(files) => {
                 say!(
+                    console,
                     "{name} ({label}): {} files in {:.1} s",
                     files.len(),
                     t0.elapsed().as_secs_f64()
                 );
                 for f in files {
-                    say!("  {}", f.display());
+                    say!(console, "  {}", f.display());
                 }
             }
             Err(e) => {
                 say!(
+                    console,
                     "{name} ({label}): not made after {:.1} s: {e}",
                     t0.elapsed().as_secs_f64()
                 );
-                failures.push((name.to_string(), e));
+                failures.push((name, e));
             }
         }
     }
     if names.len() > 1 {
         say!(
+            console,
             "all: {} of {} figures made in {:.1} s",
             names.len() - failures.len(),
             names.len(),
@@ -87,16 +89,8 @@ pub fn execute(args: &FigureArgs) -> Result<(), CliError> {
         );
     }
     if failures.is_empty() {
-        return Ok(());
-    }
-    let list: Vec<String> = failures.iter().map(|(n, e)| format!("{n} ({e})")).collect();
-    let message = format!("figures not made: {}", list.join("; "));
-    let io = failures
-        .iter()
-        .any(|(_, e)| matches!(e, FigureError::Io { .. } | FigureError::Draw { .. }));
-    Err(if io {
-        CliError::Io(std::io::Error::other(message))
+        Ok(())
     } else {
-        CliError::Numerical(message)
-    })
+        Err(CliError::Figures(failures))
+    }
 }

@@ -1,0 +1,147 @@
+//! The failures of a `poro` command, each with its exit code (`docs/cli.md`, a contract):
+//! 2 bad input (nothing is written), 3 numerical failure (the typed error and what to change;
+//! files of earlier runs stay complete), 1 the outputs could not be written.
+
+use crate::scenario::ScenarioError;
+use crate::sweep::SweepError;
+use poro_figures::render::font::FontNotFound;
+use poro_figures::FigureError;
+use poroelastic::PoroError;
+use std::io;
+use thiserror::Error;
+
+/// A failure of a command.
+#[derive(Debug, Error)]
+pub enum CliError {
+    /// A scenario value, name or file is bad input (exit 2).
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A sweep file, journal, manifest or shard set is bad input (exit 2).
+    #[error(transparent)]
+    Sweep(Box<SweepError>),
+    /// The model refuses a scenario that passed the scenario checks, e.g. a law at this φ0
+    /// (exit 2).
+    #[error("{0}")]
+    Model(PoroError),
+    /// A command-line value out of its range (exit 2).
+    #[error("parameter `{name}` = {value} is out of range: allowed {allowed}")]
+    OutOfRange {
+        /// The option.
+        name: &'static str,
+        /// The value given.
+        value: String,
+        /// The allowed range.
+        allowed: String,
+    },
+    /// `--target-error` below every measured error of the nearest case (exit 2).
+    #[error(
+        "parameter `target-error` = {target:e} is out of range: the best measured RMS error of \
+         φ(a, t) on the nearest case `{case}` with the given options is {best:.2e} (allowed: ≥ \
+         {best:.2e})"
+    )]
+    TargetUnreachable {
+        /// The target asked for.
+        target: f64,
+        /// The nearest measured case.
+        case: String,
+        /// Its best measured error with the given options.
+        best: f64,
+    },
+    /// The measured front table of `--target-error` does not parse (exit 2).
+    #[error("front table: {0}")]
+    FrontTable(#[source] csv::Error),
+    /// The measured front table has no point (exit 2).
+    #[error("the measured front table is empty")]
+    EmptyFront,
+    /// No figure of this name (exit 2).
+    #[error("unknown figure `{name}`: allowed all, {}", .allowed.join(", "))]
+    UnknownFigure {
+        /// The name given.
+        name: String,
+        /// The figure names.
+        allowed: Vec<&'static str>,
+    },
+    /// A run of the model failed (exit 3): the typed error and what to change.
+    #[error("numerical failure: {explanation}")]
+    Run {
+        /// The model's error.
+        error: PoroError,
+        /// The error and the advice, as printed (`poroelastic::diagnosis::explain_failure`).
+        explanation: String,
+    },
+    /// An analytical solution could not be evaluated (exit 3).
+    #[error("numerical failure: {0}")]
+    Analytic(PoroError),
+    /// Cases of the stability map ended unverified or with a defect (exit 3).
+    #[error(
+        "numerical failure: some cases ended unverified or with a defect (see stress.csv): \
+         {unverified} unverified, {defects} defects"
+    )]
+    StressMap {
+        /// Cases that returned results failing a check.
+        unverified: usize,
+        /// Cases with a panic, a non-finite output or a porosity outside (0, 1).
+        defects: usize,
+    },
+    /// Figures of `poro figure` were not made (exit 1 if a failure was an I/O or drawing
+    /// error, else 3).
+    #[error("{}figures not made: {}", if self.exit_code() == 3 { "numerical failure: " } else { "cannot write outputs: " }, figure_list(.0))]
+    Figures(Vec<(&'static str, FigureError)>),
+    /// The font the drawings need is missing (exit 1).
+    #[error("cannot write outputs: {0}")]
+    Font(#[from] FontNotFound),
+    /// Writing the outputs failed (exit 1).
+    #[error("cannot write outputs: {0}")]
+    Io(#[from] io::Error),
+}
+
+impl From<SweepError> for CliError {
+    fn from(e: SweepError) -> Self {
+        CliError::Sweep(Box::new(e))
+    }
+}
+
+fn figure_list(failures: &[(&'static str, FigureError)]) -> String {
+    failures
+        .iter()
+        .map(|(n, e)| format!("{n} ({e})"))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+impl CliError {
+    /// The exit code of `poro`: 2 bad input, 3 numerical failure, 1 I/O.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Scenario(_)
+            | CliError::Sweep(_)
+            | CliError::Model(_)
+            | CliError::OutOfRange { .. }
+            | CliError::TargetUnreachable { .. }
+            | CliError::FrontTable(_)
+            | CliError::EmptyFront
+            | CliError::UnknownFigure { .. } => 2,
+            CliError::Run { .. } | CliError::Analytic(_) | CliError::StressMap { .. } => 3,
+            CliError::Figures(failures) => {
+                let io = failures
+                    .iter()
+                    .any(|(_, e)| matches!(e, FigureError::Io { .. } | FigureError::Draw { .. }));
+                if io {
+                    1
+                } else {
+                    3
+                }
+            }
+            CliError::Font(_) | CliError::Io(_) => 1,
+        }
+    }
+
+    /// [`CliError::OutOfRange`] of displayable values.
+    pub fn out_of_range(name: &'static str, value: impl ToString, allowed: impl ToString) -> Self {
+        CliError::OutOfRange {
+            name,
+            value: value.to_string(),
+            allowed: allowed.to_string(),
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! The scenario options of the command line (`poro run`, `poro analytic`): the same keys,
+//! values and names as a scenario file (option names are a contract with users' scripts: add,
+//! never rename). Named choices go through [`super::choice::parse`], so the command line and a
+//! file accept and refuse the same words.
+
+use super::choice::{parse, Discretisation, Integrator};
+use super::{PiNumber, ScenarioFile};
+use clap::Args;
+use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::{ElasticityKind, PermeabilityKind};
+
+/// Options shared by the commands that define a scenario.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ScenarioArgs {
+    /// Relaxed porosity φ0, in (0, 1).
+    #[arg(long, allow_hyphen_values = true)]
+    pub phi0: Option<f64>,
+    /// Loading amplitude A: the peak compression of the piston, a(t) = (A/2)(1 − cos 2πt/T)
+    /// (mean A/2), in (0, φ0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub amplitude: Option<f64>,
+    /// Loading period T > 0; accepts multiples of π such as `0.3pi`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub period: Option<String>,
+    /// Elasticity law: linear, hencky, neo-hookean, log-neo-hookean (any case).
+    #[arg(long, value_parser = parse::<ElasticityKind>)]
+    pub elasticity: Option<ElasticityKind>,
+    /// Permeability law: kozeny-carman, power-law, constant (any case).
+    #[arg(long, value_parser = parse::<PermeabilityKind>)]
+    pub permeability: Option<PermeabilityKind>,
+    /// Formulation: eulerian, lagrangian, linearised.
+    #[arg(long, value_parser = parse::<Formulation>)]
+    pub formulation: Option<Formulation>,
+    /// Discretisation: chebyshev, finite-volume.
+    #[arg(long, value_parser = parse::<Discretisation>)]
+    pub discretisation: Option<Discretisation>,
+    /// Resolution: Chebyshev degree, or number of finite-volume cells.
+    #[arg(long)]
+    pub n: Option<usize>,
+    /// Integrator: bdf, radau5, sdirk.
+    #[arg(long, value_parser = parse::<Integrator>)]
+    pub integrator: Option<Integrator>,
+    /// Relative tolerance of the time integration.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of the time integration.
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
+    /// Number of cycles; 0 (default) integrates until the periodic regime.
+    #[arg(long)]
+    pub cycles: Option<usize>,
+    /// Rows of cycle.csv, evenly over the last cycle (default 101).
+    #[arg(long)]
+    pub samples: Option<usize>,
+    /// Lagrangian coordinates X for time series in probes.csv, comma-separated (e.g. 0.25,0.5).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub probes: Option<Vec<f64>>,
+    /// Periodic regime: transient, shooting, auto (default: shooting when the transient is
+    /// estimated to exceed 10 cycles).
+    #[arg(long, value_parser = parse::<PeriodicMethod>)]
+    pub periodic: Option<PeriodicMethod>,
+}
+
+impl ScenarioArgs {
+    /// The options as a partial scenario (unset options stay unset).
+    pub fn to_file(&self) -> ScenarioFile {
+        ScenarioFile {
+            phi0: self.phi0,
+            amplitude: self.amplitude,
+            period: self.period.clone().map(PiNumber::Text),
+            elasticity: self.elasticity,
+            permeability: self.permeability,
+            formulation: self.formulation,
+            discretisation: self.discretisation,
+            n: self.n,
+            integrator: self.integrator,
+            rtol: self.rtol,
+            atol: self.atol,
+            cycles: self.cycles,
+            samples: self.samples,
+            periodic_tol: None,
+            max_cycles: None,
+            probes: self.probes.clone(),
+            periodic: self.periodic,
+        }
+    }
+}
