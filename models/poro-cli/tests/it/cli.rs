@@ -1,6 +1,7 @@
 //! The `poro` binary: bad input exits 2 with a message naming the parameter and writes nothing;
 //! a run writes the documented files with the documented header and row counts.
 
+use approx::{assert_abs_diff_eq, assert_relative_eq};
 use std::path::Path;
 use std::process::Command;
 
@@ -89,8 +90,10 @@ fn a_run_writes_the_documented_files() {
     assert_eq!(rows.len(), 21);
     // First and last rows at the ends of the second cycle: t = T and t = 2T, a = 0 there.
     let period = 0.3 * std::f64::consts::PI;
-    assert!((rows[0][0] - period).abs() < 1e-12 && (rows[20][0] - 2.0 * period).abs() < 1e-12);
-    assert!(rows[0][1].abs() < 1e-15 && rows[20][1].abs() < 1e-15);
+    assert_relative_eq!(rows[0][0], period, max_relative = 1e-12);
+    assert_relative_eq!(rows[20][0], 2.0 * period, max_relative = 1e-12);
+    assert_abs_diff_eq!(rows[0][1], 0.0, epsilon = 1e-15);
+    assert_abs_diff_eq!(rows[20][1], 0.0, epsilon = 1e-15);
     let profiles = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
     assert_eq!(
         profiles.lines().next(),
@@ -246,14 +249,9 @@ fn analytic_solutions_are_written_in_the_run_columns() {
     let (_, vf) = read_csv(&dir.path().join("vf/cycle.csv"));
     assert_eq!(lpe.len(), 21);
     for (l, v) in lpe.iter().zip(&vf) {
-        assert!((l[1] - v[1]).abs() < 1e-12, "a: {} vs {}", l[1], v[1]);
+        assert_abs_diff_eq!(l[1], v[1], epsilon = 1e-12);
         for c in [2, 3, 4] {
-            assert!(
-                (l[c] - v[c]).abs() < 1e-10,
-                "column {c}: {} vs {}",
-                l[c],
-                v[c]
-            );
+            assert_abs_diff_eq!(l[c], v[c], epsilon = 1e-10);
         }
     }
     let (header, profiles) = read_csv(&dir.path().join("vf/profiles.csv"));
@@ -363,7 +361,7 @@ fn a_default_finite_volume_grid_is_refined_when_the_run_shows_a_thinner_layer() 
         .unwrap();
     assert!(estimate > 1e-4 && estimate < 3e-4, "{estimate}");
     let phi_min = s["grid"]["refined_from"]["phi_min"].as_f64().unwrap();
-    assert!((phi_min - 0.0807).abs() < 5e-4, "{phi_min}");
+    assert_abs_diff_eq!(phi_min, 0.0807, epsilon = 5e-4);
 
     let out = dir.path().join("given");
     let mut args = base.to_vec();

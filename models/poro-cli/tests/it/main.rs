@@ -1,6 +1,7 @@
 //! Integration tests of this crate, one binary (one link) with a module per topic.
 
 mod cli;
+mod defects;
 mod error_messages;
 mod figure_cli;
 mod prop_scenario;

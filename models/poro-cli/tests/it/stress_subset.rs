@@ -225,7 +225,7 @@ fn sdirk_at_t_100pi_stops_at_its_noise_floor() {
     // Both are the same periodic state to well within the noise: piston porosity at the end of
     // the cycle agrees to 1e-6 relative (the tolerances are 1e-8; the grid is the same).
     let end = |r: &poroelastic::simulation::RunResult| r.samples.last().unwrap().piston.phi;
-    assert!((end(&sdirk) - end(&bdf)).abs() < 1e-6 * end(&bdf));
+    approx::assert_relative_eq!(end(&sdirk), end(&bdf), max_relative = 1e-6);
 }
 
 /// `poro stress --max-seconds`: a budget of 1 ns is over before the first step of quick

@@ -129,11 +129,8 @@ fn the_example_sweep_is_linear_in_the_amplitude() {
                 .iter()
                 .map(|r| number(&header, r, name) / number(&header, r, "amplitude").powi(power))
                 .collect();
-            for s in &scaled[1..] {
-                assert!(
-                    (s - scaled[0]).abs() <= 1e-6 * scaled[0].abs(),
-                    "{name} / A^{power} at T = {period}: {scaled:?}"
-                );
+            for &s in &scaled[1..] {
+                approx::assert_relative_eq!(s, scaled[0], max_relative = 1e-6);
             }
         }
     }
