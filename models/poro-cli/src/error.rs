@@ -4,6 +4,7 @@
 
 use crate::scenario::ScenarioError;
 use crate::sweep::SweepError;
+use mol_core::metrics::MetricsError;
 use poro_figures::render::font::FontNotFound;
 use poro_figures::FigureError;
 use poroelastic::PoroError;
@@ -72,6 +73,9 @@ pub enum CliError {
     /// An analytical solution could not be evaluated (exit 3).
     #[error("numerical failure: {0}")]
     Analytic(PoroError),
+    /// Two runs that should be compared cannot be (exit 3).
+    #[error("numerical failure: cannot compare the runs: {0}")]
+    Comparison(#[from] MetricsError),
     /// Cases of the stability map ended unverified or with a defect (exit 3).
     #[error(
         "numerical failure: some cases ended unverified or with a defect (see stress.csv): \
@@ -121,7 +125,10 @@ impl CliError {
             | CliError::FrontTable(_)
             | CliError::EmptyFront
             | CliError::UnknownFigure { .. } => 2,
-            CliError::Run { .. } | CliError::Analytic(_) | CliError::StressMap { .. } => 3,
+            CliError::Run { .. }
+            | CliError::Analytic(_)
+            | CliError::Comparison(_)
+            | CliError::StressMap { .. } => 3,
             CliError::Figures(failures) => {
                 let io = failures
                     .iter()

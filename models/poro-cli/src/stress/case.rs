@@ -32,6 +32,7 @@ use super::design::Case;
 use crate::plan::Plan;
 use crate::refine::run_checked;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use poroelastic::diagnosis::not_periodic_advice;
 use poroelastic::simulation::{Grid, RunResult, RunSettings};
@@ -264,15 +265,6 @@ fn piston_series(result: &RunResult) -> Vec<f64> {
     result.samples.iter().map(|s| s.piston.phi).collect()
 }
 
-fn rms_relative(a: &[f64], b: &[f64]) -> f64 {
-    let sum: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| ((x - y) / y).powi(2))
-        .sum::<f64>();
-    (sum / a.len().max(1) as f64).sqrt()
-}
-
 /// Runs `grid` and its coarse check; verifies.
 fn attempt(
     case: &Case,
@@ -334,10 +326,12 @@ fn attempt(
             ))),
             other => fail(other),
         })?;
-        Ok(rms_relative(
-            &piston_series(&primary),
-            &piston_series(&check),
-        ))
+        rms_relative(&piston_series(&primary), &piston_series(&check)).map_err(|e| {
+            fail(Failure::Unverified(format!(
+                "φ(a, t) of the check run ({}) cannot be compared: {e}",
+                grid.resolution()
+            )))
+        })
     };
     let coarse_grid = coarse(&grid);
     let mut check_n = coarse_grid.resolution();

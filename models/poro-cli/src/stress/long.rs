@@ -18,6 +18,7 @@ use crate::error::CliError;
 use crate::output::csv_document;
 use crate::plan::Plan;
 use crate::scenario::{PiNumber, ScenarioFile};
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use poroelastic::simulation::{run, Outputs, RunResult};
 use std::path::Path;
@@ -79,13 +80,7 @@ pub fn execute(out: &Path, cycles: usize, console: &dyn Console) -> Result<(), C
         .unwrap_or(f64::NAN);
     let phi = |r: &RunResult| -> Vec<f64> { r.samples.iter().map(|s| s.piston.phi).collect() };
     let (a, b) = (phi(&short), phi(&long));
-    let drift = (a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| ((x - y) / y).powi(2))
-        .sum::<f64>()
-        / a.len() as f64)
-        .sqrt();
+    let drift = rms_relative(&a, &b)?;
     let wall = start.elapsed().as_secs_f64();
     let first_cycle = first.map(|k| k + 2).unwrap_or(0);
     let text = csv_document(
