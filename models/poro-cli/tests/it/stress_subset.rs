@@ -4,6 +4,7 @@
 //! messages of `docs/stability.md`; never unverified, a defect (panic, NaN, porosity outside
 //! (0, 1) in a returned result) or without an end (each run has a cycle and a step budget).
 
+use crate::sweep_common::fields;
 use std::collections::HashMap;
 use std::process::Command;
 
@@ -18,26 +19,6 @@ const DOCUMENTED: [&str; 7] = [
     "the wall-clock budget",
 ];
 
-fn split_csv(line: &str) -> Vec<String> {
-    let mut fields = Vec::new();
-    let mut field = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                field.push('"');
-                chars.next();
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => fields.push(std::mem::take(&mut field)),
-            _ => field.push(c),
-        }
-    }
-    fields.push(field);
-    fields
-}
-
 #[test]
 fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
     let dir = tempfile::tempdir().unwrap();
@@ -51,7 +32,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
     assert_eq!(out.status.code(), Some(0), "{stdout}\n{stderr}");
     let text = std::fs::read_to_string(dir.path().join("stress.csv")).unwrap();
     let mut lines = text.lines();
-    let header: Vec<String> = split_csv(lines.next().unwrap());
+    let header: Vec<String> = fields(lines.next().unwrap());
     assert_eq!(
         header.join(","),
         "id,phi0,amplitude,period_over_pi,elasticity,permeability,discretisation,integrator,\
@@ -59,7 +40,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
          wall_seconds,message,check_n"
     );
     let rows: Vec<HashMap<String, String>> = lines
-        .map(|l| header.iter().cloned().zip(split_csv(l)).collect())
+        .map(|l| header.iter().cloned().zip(fields(l)).collect())
         .collect();
     assert_eq!(rows.len(), 42);
     let num = |r: &HashMap<String, String>, k: &str| -> f64 { r[k].parse().unwrap() };
@@ -163,11 +144,11 @@ fn the_long_run_neither_drifts_nor_grows() {
     );
     let text = std::fs::read_to_string(dir.path().join("long.csv")).unwrap();
     let mut lines = text.lines();
-    let header = split_csv(lines.next().unwrap());
+    let header = fields(lines.next().unwrap());
     let row: HashMap<String, f64> = header
         .into_iter()
         .zip(
-            split_csv(lines.next().unwrap())
+            fields(lines.next().unwrap())
                 .iter()
                 .map(|v| v.parse().unwrap()),
         )
@@ -256,10 +237,10 @@ fn a_tiny_wall_clock_budget_ends_a_case_as_a_typed_error() {
     );
     let text = std::fs::read_to_string(dir.path().join("stress.csv")).unwrap();
     let mut lines = text.lines();
-    let header = split_csv(lines.next().unwrap());
+    let header = fields(lines.next().unwrap());
     let row: HashMap<String, String> = header
         .into_iter()
-        .zip(split_csv(lines.next().unwrap()))
+        .zip(fields(lines.next().unwrap()))
         .collect();
     assert!(lines.next().is_none());
     assert_eq!(
