@@ -26,6 +26,8 @@
 //! - [`simulation`]: the formulations on the spatial layer, derived fields, and runs to the
 //!   periodic regime.
 
+#![warn(missing_docs)]
+
 pub mod analytic;
 pub mod constitutive;
 pub mod defaults;
