@@ -11,7 +11,9 @@
 //!   signal.
 
 use poro_cli::scenario::keys::scenario_keys;
-use poro_cli::scenario::{ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD};
+use poro_cli::scenario::{
+    ScenarioArgs, ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD,
+};
 use proptest::prelude::*;
 use std::process::Command;
 
@@ -156,23 +158,14 @@ fn option_value() -> impl Strategy<Value = String> {
     ]
 }
 
-const OPTIONS: [&str; 15] = [
-    "phi0",
-    "amplitude",
-    "period",
-    "elasticity",
-    "permeability",
-    "formulation",
-    "discretisation",
-    "n",
-    "integrator",
-    "rtol",
-    "atol",
-    "cycles",
-    "samples",
-    "probes",
-    "periodic",
-];
+/// The scenario options of `poro run`, from their clap definition (`ScenarioArgs`).
+fn options() -> Vec<String> {
+    use clap::Args as _;
+    ScenarioArgs::augment_args(clap::Command::new("run"))
+        .get_arguments()
+        .filter_map(|a| a.get_long().map(str::to_string))
+        .collect()
+}
 
 proptest! {
     // Each case starts a process; the runs that get through are one cycle on ≤ 12 nodes.
@@ -180,13 +173,14 @@ proptest! {
 
     #[test]
     fn random_arguments_exit_0_2_or_3_never_panic(
-        options in proptest::collection::vec((0usize..OPTIONS.len(), option_value()), 0..4),
+        picked in proptest::collection::vec((0usize..options().len(), option_value()), 0..4),
     ) {
+        let options = options();
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("out");
         let mut args: Vec<String> = vec!["run".into()];
-        for (k, v) in &options {
-            args.push(format!("--{}", OPTIONS[*k]));
+        for (k, v) in &picked {
+            args.push(format!("--{}", options[*k]));
             args.push(v.clone());
         }
         // Keep the runs that are valid short (later options override earlier ones).
@@ -200,9 +194,21 @@ proptest! {
         prop_assert!(matches!(code, Some(0 | 2 | 3)), "{args:?}: {code:?} {stderr}");
         if code == Some(2) {
             prop_assert!(!out.exists(), "{args:?} wrote outputs");
-            let named = OPTIONS.iter().any(|o| stderr.contains(&format!("`{o}`"))
+            let named = options.iter().any(|o| stderr.contains(&format!("`{o}`"))
                 || stderr.contains(&format!("--{o}")));
             prop_assert!(named, "{args:?}: {stderr}");
         }
     }
+}
+
+#[test]
+fn every_scenario_option_is_a_scenario_key() {
+    // Two keys are file-only: periodic_tol and max_cycles (docs/cli.md).
+    let keys = scenario_keys();
+    let options = options();
+    assert_eq!(options.len(), keys.len() - 2, "{options:?}");
+    assert!(
+        options.iter().all(|o| keys.contains(&o.as_str())),
+        "{options:?}"
+    );
 }
