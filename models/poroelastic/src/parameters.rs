@@ -1,5 +1,6 @@
 //! The three dimensionless control parameters (paper §2.9): relaxed porosity φ0, loading
-//! amplitude A (scaled by L) and loading period T (scaled by T_pe = μL²/(k0 M)).
+//! amplitude A (scaled by L: the peak compression of a(t) = (A/2)(1 − cos 2πt/T), whose mean
+//! is A/2) and loading period T (scaled by T_pe = μL²/(k0 M)).
 //!
 //! Admissible set: 0 < φ0 < 1, 0 < A < φ0 (so A < 1 and the quasi-static porosity
 //! (φ0 − a)/(1 − a) stays positive), 0 < T < ∞. Deserialisation validates too.
@@ -60,7 +61,7 @@ impl Parameters {
         self.phi0
     }
 
-    /// Loading amplitude A.
+    /// Loading amplitude A: the peak compression, max a(t) (the mean of a(t) is A/2).
     pub fn amplitude(&self) -> f64 {
         self.amplitude
     }
