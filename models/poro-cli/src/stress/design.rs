@@ -1,6 +1,6 @@
 //! The sampled product of the stability map.
 //!
-//! Axes (issue 7): φ0 ∈ {0.1, 0.25, 0.5, 0.75, 0.9}; A ∈ {1e-4, 1e-3, 0.01, 0.05, 0.1, 0.2} ∪
+//! Axes (`docs/stability.md`): φ0 ∈ {0.1, 0.25, 0.5, 0.75, 0.9}; A ∈ {1e-4, 1e-3, 0.01, 0.05, 0.1, 0.2} ∪
 //! {0.9 φ0 where that is below 0.5}, kept only where A < φ0 (A ≥ φ0 closes the pores at once and
 //! is refused as input); T/π ∈ {1e-4, 1e-3, 0.01, 0.1, 1, 10, 100}; the 12 elasticity ×
 //! permeability pairs; the discretisations (Chebyshev, finite volumes) × integrators (BDF,
