@@ -1,7 +1,7 @@
 //! Integration tests of this crate, one binary (one link) with a module per topic.
 
-mod common;
 mod chebyshev;
+mod common;
 mod conservation;
 mod exact_solutions;
 mod integrators;
