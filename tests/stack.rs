@@ -11,6 +11,7 @@
 //! N = 100…800 (ratios 4.5, 4.3, 4.2: constant ≈ 0.035 N⁻², the spec's note quotes 1.3e-2 N⁻²
 //! for another implementation): 2.2e-7 at N = 400, bound 4e-7.
 
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options, METHOD_NAMES};
 use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunResult, RunSettings};
@@ -37,14 +38,9 @@ fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> Run
     run(laws, parameters.loading(), &settings).unwrap()
 }
 
-fn rms_relative(a: &RunResult, b: &RunResult) -> f64 {
-    let s: f64 = a
-        .samples
-        .iter()
-        .zip(&b.samples)
-        .map(|(x, y)| ((x.piston.phi - y.piston.phi) / y.piston.phi).powi(2))
-        .sum();
-    (s / a.samples.len() as f64).sqrt()
+/// φ(a, t) at the samples.
+fn piston_porosity(result: &RunResult) -> Vec<f64> {
+    result.samples.iter().map(|s| s.piston.phi).collect()
 }
 
 #[test]
@@ -59,7 +55,7 @@ fn every_integrator_discretisation_and_formulation_agree() {
     for method in METHOD_NAMES {
         for (formulation, grid, bound) in cases {
             let result = figure2(formulation, grid, method, 1e-9);
-            let d = rms_relative(&result, &reference);
+            let d = rms_relative(&piston_porosity(&result), &piston_porosity(&reference)).unwrap();
             println!(
                 "{method} {formulation:?} {grid:?}: RMS rel. diff {d:.2e}, {}",
                 result.stats

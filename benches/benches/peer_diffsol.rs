@@ -347,7 +347,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                         continue;
                     }
                 };
-                let (error_rms, error_max) = relative_errors(&first.phi, &reference.phi);
+                let (error_rms, error_max) = relative_errors(&first.phi, &reference.phi)?;
                 let mut times = Vec::with_capacity(args.runs);
                 for _ in 0..args.runs {
                     let start = Instant::now();

@@ -28,6 +28,7 @@
 //! `--laws` replaces the default law pairs (Hencky/Kozeny–Carman, linear/constant,
 //! neo-Hookean/Kozeny–Carman), e.g. `--laws log-neo-hookean/power-law,linear/power-law`.
 
+use mol_core::metrics::rms_relative;
 use poroelastic::defaults::{
     a_priori_layer, default_chebyshev_degree, default_finite_volume_grid, finite_volume_error,
     observed_layer,
@@ -51,11 +52,6 @@ fn settings(phi0: f64, a: f64, t: f64, grid: Grid, rtol: f64) -> Result<RunSetti
 
 fn piston(r: &RunResult) -> Vec<f64> {
     r.samples.iter().map(|s| s.piston.phi).collect()
-}
-
-fn rms_relative(a: &[f64], b: &[f64]) -> f64 {
-    let sum: f64 = a.iter().zip(b).map(|(x, y)| ((x - y) / y).powi(2)).sum();
-    (sum / a.len().max(1) as f64).sqrt()
 }
 
 fn solve(
@@ -245,7 +241,7 @@ fn main() {
                     match solve(phi0, a, t, law, grid, 1e-8) {
                         Ok(r) => {
                             let p = piston(&r);
-                            let error = exact.as_ref().map(|e| rms_relative(&p, e));
+                            let error = exact.as_ref().and_then(|e| rms_relative(&p, e).ok());
                             let estimate = estimate(&r, law, phi0, t, grid);
                             let (prior, picks) = a_priori(grid, phi0, a, t);
                             println!(

@@ -97,7 +97,8 @@ pub fn compute(case: &Case) -> Result<Reference, ReferenceError> {
         Formulation::Lagrangian,
     )
     .map_err(fail("cross-check (Lagrangian, Chebyshev 96, BDF)"))?;
-    let (cross_rms, cross_max) = relative_errors(&cross.piston_phi, &main.piston_phi);
+    let (cross_rms, cross_max) = relative_errors(&cross.piston_phi, &main.piston_phi)
+        .map_err(|e| fail("cross-check (Lagrangian, Chebyshev 96, BDF)")(e.into()))?;
     Ok(Reference {
         integrator,
         phi: main.piston_phi,

@@ -10,6 +10,7 @@
 
 use super::cases::{Case, CYCLES, SAMPLES};
 use super::configurations::{Configuration, JacobianKind};
+use mol_core::metrics::{max_relative, rms_relative, MetricsError};
 use mol_core::{JacobianStructure, MassMatrix, Matrix, OdeSystem, StateRefused};
 use mol_time::cycles::{run_cycles, CycleStop};
 use mol_time::{Options, Stats, Stepper};
@@ -35,6 +36,10 @@ pub enum RunError {
     /// The integrator failed in the finite-difference path.
     #[error(transparent)]
     Solver(#[from] mol_time::SolverError),
+    /// The run's φ(a, t) cannot be compared with the reference (e.g. a different number of
+    /// samples).
+    #[error("comparison with the reference: {0}")]
+    Comparison(#[from] MetricsError),
 }
 
 /// A system with its Jacobian withheld and a dense structure declared.
@@ -143,13 +148,7 @@ fn run_fd_dense(case: &Case, settings: &RunSettings) -> Result<Outcome, RunError
     })
 }
 
-/// RMS and maximum relative difference of `phi` from `reference`.
-pub fn relative_errors(phi: &[f64], reference: &[f64]) -> (f64, f64) {
-    let rel: Vec<f64> = phi
-        .iter()
-        .zip(reference)
-        .map(|(p, r)| ((p - r) / r).abs())
-        .collect();
-    let rms = (rel.iter().map(|e| e * e).sum::<f64>() / rel.len() as f64).sqrt();
-    (rms, rel.iter().copied().fold(0.0, f64::max))
+/// RMS and maximum relative difference of `phi` from `reference` ([`mol_core::metrics`]).
+pub fn relative_errors(phi: &[f64], reference: &[f64]) -> Result<(f64, f64), MetricsError> {
+    Ok((rms_relative(phi, reference)?, max_relative(phi, reference)?))
 }

@@ -34,7 +34,7 @@ pub fn measure(
     let start = Instant::now();
     let Outcome { piston_phi, stats } = run_once(case, config)?;
     let first = start.elapsed().as_secs_f64();
-    let (error_rms, error_max) = relative_errors(&piston_phi, reference);
+    let (error_rms, error_max) = relative_errors(&piston_phi, reference)?;
     let mut times = Vec::with_capacity(runs);
     for _ in 0..runs {
         let start = Instant::now();

@@ -23,6 +23,16 @@ pub enum FigureError {
         /// The model's error.
         source: poroelastic::PoroError,
     },
+    /// A measure of agreement or a rate could not be computed from a figure's data.
+    #[error("figure `{figure}`: {what}: {source}")]
+    Measure {
+        /// The figure.
+        figure: &'static str,
+        /// The measure, e.g. `RMS relative difference to the reference`.
+        what: &'static str,
+        /// Why the data did not allow it.
+        source: mol_core::metrics::MetricsError,
+    },
     /// Writing an output failed.
     #[error("cannot write {path}: {source}")]
     Io {

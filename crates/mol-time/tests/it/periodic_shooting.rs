@@ -9,6 +9,7 @@
 //! * The same with Neumann (zero-flux) ends and `Σ g = 0`: the total `Σ u` is conserved, so
 //!   `I − DΦ_T` is singular; the invariant passed to `shoot` must stay at its starting value.
 
+use mol_core::metrics::{max_absolute, rms_absolute};
 use mol_core::{JacobianStructure, OdeSystem, StateRefused};
 use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
 use mol_time::periodic::{shoot, ShootingSettings};
@@ -206,24 +207,10 @@ fn heat_periodic(sys: &Heat) -> (Vec<f64>, Vec<f64>) {
     (x[..n].to_vec(), x[n..].to_vec())
 }
 
-fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
-/// Absolute cycle-to-cycle measure (the heat solution crosses zero).
-fn rms_absolute(current: &[Vec<f64>], previous: &[Vec<f64>]) -> f64 {
-    let mut sum = 0.0;
-    let mut count = 0;
-    for (a, b) in current.iter().zip(previous) {
-        for (x, y) in a.iter().zip(b) {
-            sum += (x - y) * (x - y);
-            count += 1;
-        }
-    }
-    (sum / count as f64).sqrt()
+/// Absolute cycle-to-cycle measure (the heat solution crosses zero): the RMS difference over
+/// every component of every phase.
+fn cycle_difference(current: &[Vec<f64>], previous: &[Vec<f64>]) -> f64 {
+    rms_absolute(&current.concat(), &previous.concat()).unwrap()
 }
 
 /// Stiff system (λ_max·h ≫ 1 for the variational steps), BDF: shooting gives the exact
@@ -249,7 +236,7 @@ fn stiff_heat_equation_matches_its_exact_periodic_solution() {
         period,
         &ph,
         &ShootingSettings::with_tolerance(tol),
-        rms_absolute,
+        cycle_difference,
     )
     .unwrap();
     assert!(report.converged);
@@ -258,7 +245,7 @@ fn stiff_heat_equation_matches_its_exact_periodic_solution() {
         p.iter().zip(&q).map(|(pi, qi)| pi * s + qi * c).collect()
     };
     for (t, y) in report.times.iter().zip(&report.states) {
-        let err = max_abs_diff(y, &exact(*t));
+        let err = max_absolute(y, &exact(*t)).unwrap();
         assert!(err < 1e-7, "shooting, t = {t}: error {err:e}");
     }
 
@@ -272,12 +259,12 @@ fn stiff_heat_equation_matches_its_exact_periodic_solution() {
             tolerance: tol,
             max_cycles: 2000,
         },
-        rms_absolute,
+        cycle_difference,
     )
     .unwrap();
     assert!(cycles.converged);
     for (y, z) in cycles.states.iter().zip(&report.states) {
-        assert!(max_abs_diff(y, z) < 1e-7);
+        assert!(max_absolute(y, z).unwrap() < 1e-7);
     }
     eprintln!(
         "shooting: {} Newton, {} Krylov, {} cycles; transient: {} cycles",
@@ -317,7 +304,7 @@ fn conserved_total_stays_fixed_through_the_newton_steps() {
         period,
         &ph,
         &settings,
-        rms_absolute,
+        cycle_difference,
     )
     .unwrap();
     assert!(
@@ -342,12 +329,12 @@ fn conserved_total_stays_fixed_through_the_newton_steps() {
             tolerance: 1e-10,
             max_cycles: 3000,
         },
-        rms_absolute,
+        cycle_difference,
     )
     .unwrap();
     assert!(cycles.converged);
     for (y, z) in cycles.states.iter().zip(&report.states) {
-        let d = max_abs_diff(y, z);
+        let d = max_absolute(y, z).unwrap();
         assert!(d < 1e-7, "{d:e}");
     }
     assert!(stepper.t() > 0.0);

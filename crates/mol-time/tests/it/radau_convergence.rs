@@ -1,5 +1,6 @@
 //! Convergence orders of Radau IIA (3 stages) in fixed-step mode, against exact solutions.
 
+use mol_core::metrics::{max_absolute, pairwise_log_log_slopes};
 use mol_problems::{LinearDecay, ProtheroRobinson, ReferenceProblem};
 use mol_time::radau::{Radau5, RadauOptions};
 use mol_time::{Options, Stepper};
@@ -33,18 +34,6 @@ fn fixed_run<P: ReferenceProblem>(problem: &P, h: f64) -> (Vec<f64>, f64) {
     (radau.y().to_vec(), dense_error)
 }
 
-fn max_error(y: &[f64], exact: &[f64]) -> f64 {
-    y.iter()
-        .zip(exact)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max)
-}
-
-/// log2 of successive error ratios for step sizes halving each time.
-fn slopes(errors: &[f64]) -> Vec<f64> {
-    errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
-}
-
 #[test]
 fn fixed_step_order_five_on_a_linear_system() {
     let problem = LinearDecay;
@@ -53,11 +42,12 @@ fn fixed_step_order_five_on_a_linear_system() {
     let mut dense_errors = Vec::new();
     for &h in &steps {
         let (y, dense) = fixed_run(&problem, h);
-        end_errors.push(max_error(&y, &problem.reference()));
+        end_errors.push(max_absolute(&y, &problem.reference()).unwrap());
         dense_errors.push(dense);
     }
-    let end = slopes(&end_errors);
-    let dense = slopes(&dense_errors);
+    // Observed orders log2(e_i/e_{i+1}) for step sizes halving each time.
+    let end = pairwise_log_log_slopes(&steps, &end_errors).unwrap();
+    let dense = pairwise_log_log_slopes(&steps, &dense_errors).unwrap();
     println!("end errors {end_errors:?} slopes {end:?}");
     println!("dense errors {dense_errors:?} slopes {dense:?}");
     // Radau IIA with s = 3 has classical order 2s − 1 = 5 (superconvergence at the step ends):
@@ -109,7 +99,8 @@ fn prothero_robinson_stiff_limit_matches_the_theory() {
         errors.push(error.abs());
     }
     // Order 3 (not 5) in h; the O(h⁵/z) term shifts the slope by < 0.05 for these h.
-    for s in slopes(&errors) {
-        assert!((s - 3.0).abs() < 0.3, "slopes {:?}", slopes(&errors));
+    let slopes = pairwise_log_log_slopes(&steps, &errors).unwrap();
+    for s in &slopes {
+        assert!((s - 3.0).abs() < 0.3, "slopes {slopes:?}");
     }
 }

@@ -1,5 +1,6 @@
 //! Fixed-step convergence orders and dense output of every registered SDIRK tableau.
 
+use mol_core::metrics::{log_log_slope, max_absolute};
 use mol_core::OdeSystem;
 use mol_problems::{LinearDecay, ProtheroRobinson, ReferenceProblem};
 use mol_time::sdirk::{all_tableaus, Sdirk, SdirkOptions, SdirkTableau};
@@ -13,33 +14,20 @@ fn fixed_step_error<P: ReferenceProblem>(problem: &P, tableau: &SdirkTableau, st
     let mut stepper = Sdirk::new(problem, t0, &problem.initial_state(), &options, sdirk).unwrap();
     solve(&mut stepper, problem, t1, &OutputSpec::default()).unwrap();
     assert_eq!(stepper.stats().accepted_steps, steps as usize);
-    let exact = problem.reference();
-    stepper
-        .y()
-        .iter()
-        .zip(&exact)
-        .map(|(y, e)| (y - e).abs())
-        .fold(0.0, f64::max)
+    max_absolute(stepper.y(), &problem.reference()).unwrap()
 }
 
 /// Least-squares slope of log(error) against log(h) over step counts `steps`.
 fn observed_order<P: ReferenceProblem>(problem: &P, tableau: &SdirkTableau, steps: &[u32]) -> f64 {
-    let points: Vec<(f64, f64)> = steps
+    let (h, errors): (Vec<f64>, Vec<f64>) = steps
         .iter()
         .map(|&m| {
             let e = fixed_step_error(problem, tableau, m);
             println!("{} m = {m}: error {e:e}", tableau.name());
-            ((1.0 / f64::from(m)).ln(), e.ln())
+            (1.0 / f64::from(m), e)
         })
-        .collect();
-    let k = points.len() as f64;
-    let (sx, sy) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
-    let (mx, my) = (sx / k, sy / k);
-    let num: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-    let den: f64 = points.iter().map(|(x, _)| (x - mx).powi(2)).sum();
-    num / den
+        .unzip();
+    log_log_slope(&h, &errors).unwrap()
 }
 
 #[test]

@@ -19,9 +19,10 @@
 //! field) is smooth and resolved at every N shown. Runs that fail on a coarse grid (the piston
 //! layer under-resolved) are left out of the curve and counted in the measurements.
 
-use super::numerics_support::{parameters, pi_multiple, rms_relative, run_paper, shade};
+use super::numerics_support::{parameters, pi_multiple, run_paper, shade};
 use crate::model::{Axis, Colour, Figure, LineStyle, Measurement, Panel, Quality, Series};
 use crate::FigureError;
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use poroelastic::simulation::{Grid, RunSettings};
 use rayon::prelude::*;
@@ -132,7 +133,15 @@ pub fn curve(amplitude: f64, period: f64, plan: &Plan) -> Result<Curve, FigureEr
     let mut failed = Vec::new();
     for (n, run) in runs {
         match run {
-            Some(phi) => points.push((n as f64, rms_relative(&phi, &reference))),
+            Some(phi) => {
+                let difference =
+                    rms_relative(&phi, &reference).map_err(|source| FigureError::Measure {
+                        figure: NAME,
+                        what: "RMS relative difference to the reference degree",
+                        source,
+                    })?;
+                points.push((n as f64, difference));
+            }
             None => failed.push(n),
         }
     }

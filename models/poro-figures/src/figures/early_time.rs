@@ -24,9 +24,10 @@
 //! Measurements: min φ(a, t) over the first cycle against the et prediction
 //! φ0 − (1 − φ0) A √(π/T) I_max (eq. 3.7), the δ slopes, and Δφ(1, t) at the end.
 
-use super::numerics_support::{paper_laws, parameters, run_error, slope};
+use super::numerics_support::{paper_laws, parameters, run_error};
 use crate::model::{Accent, Axis, Colour, Figure, LineStyle, Measurement, Panel, Quality, Series};
 use crate::FigureError;
+use mol_core::metrics::least_squares_slope;
 use mol_time::{Method, Options};
 use poroelastic::analytic::{
     piston_extrema, AnalyticSolution, EarlyTime, LinearPoroelastic, Scales, VeryFast,
@@ -204,23 +205,33 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     };
     let lpe_delta = analytic_delta(&|x, t| lpe.porosity(x, t)).map_err(&err)?;
     let et_delta = analytic_delta(&|x, t| et.porosity(x, t)).map_err(&err)?;
-    let slope =
-        |points: &[(f64, f64)]| slope(points.iter().take_while(|(_, d)| *d <= SLOPE_MAX_DELTA));
+    let slope = |points: &[(f64, f64)]| {
+        let (root_t, delta): (Vec<f64>, Vec<f64>) = points
+            .iter()
+            .take_while(|(_, d)| *d <= SLOPE_MAX_DELTA)
+            .copied()
+            .unzip();
+        least_squares_slope(&root_t, &delta).map_err(|source| FigureError::Measure {
+            figure: NAME,
+            what: "least-squares slope of the penetration distance against √t",
+            source,
+        })
+    };
     let root_max = early.last().map_or(0.5, |t| t.sqrt());
     let mut measurements = vec![
         Measurement {
             name: "penetration_slope_numerical".to_string(),
-            value: slope(&numerical_delta),
+            value: slope(&numerical_delta)?,
             description: "least-squares slope of δ against √t, numerical".to_string(),
         },
         Measurement {
             name: "penetration_slope_lpe".to_string(),
-            value: slope(&lpe_delta),
+            value: slope(&lpe_delta)?,
             description: "least-squares slope of δ against √t, lpe".to_string(),
         },
         Measurement {
             name: "penetration_slope_et".to_string(),
-            value: slope(&et_delta),
+            value: slope(&et_delta)?,
             description: "least-squares slope of δ against √t, et".to_string(),
         },
     ];

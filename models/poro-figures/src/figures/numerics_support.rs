@@ -2,16 +2,17 @@
 //! model (Hencky elasticity, Kozeny–Carman permeability), running it with typed errors that
 //! name the case, and the measurements taken on the runs.
 //!
-//! * RMS relative difference of two sample lists, `sqrt(mean(((u − v)/v)²))` (spec, "Derived
-//!   fields").
+//! * RMS relative difference of a sample list `u` to a reference `v`,
+//!   `sqrt(mean(((u − v)/v)²))` ([`mol_core::metrics::rms_relative`]).
 //! * Spatial cycle-to-cycle difference `δ(t) = RMS_X[(φ(X, t + T) − φ(X, t))/φ(X, t)]` on
 //!   evenly spaced Lagrangian probes, from one load-history run sampled on a grid of times whose
 //!   spacing divides T (appendix C, figures 14 and 16).
 //! * Exponential rate of a decaying positive series: the least-squares slope of `ln y` against
-//!   `t`, `r = −Σ(t − t̄)(ln y − m)/Σ(t − t̄)²`, and the plain least-squares slope.
+//!   `t`, `r = −Σ(t − t̄)(ln y − m)/Σ(t − t̄)²` ([`mol_core::metrics::least_squares_slope`]).
 
 use crate::model::Colour;
 use crate::FigureError;
+use mol_core::metrics::{least_squares_slope, rms_relative};
 use poroelastic::simulation::history::{run_history, HistorySettings};
 use poroelastic::simulation::{run, RunResult, RunSettings};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
@@ -110,57 +111,35 @@ pub(crate) fn cycle_difference_series(
         .map(|s| s.probes.iter().map(|f| f.phi).collect())
         .collect();
     let position = |j: usize| indices.binary_search(&j).ok();
-    Ok((1..=steps)
-        .filter_map(|j| {
-            let now = position(j)?;
-            let later = position(j + per_period)?;
-            Some((
-                j as f64 * dt,
-                rms_relative(&porosity[later], &porosity[now]),
-            ))
+    (1..=steps)
+        .filter_map(|j| Some((j, position(j)?, position(j + per_period)?)))
+        .map(|(j, now, later)| {
+            let delta = rms_relative(&porosity[later], &porosity[now]).map_err(|source| {
+                FigureError::Measure {
+                    figure,
+                    what: "cycle-to-cycle RMS relative difference",
+                    source,
+                }
+            })?;
+            Ok((j as f64 * dt, delta))
         })
-        .collect())
-}
-
-/// `sqrt(mean(((u − v)/v)²))`.
-pub(crate) fn rms_relative(u: &[f64], v: &[f64]) -> f64 {
-    let n = u.len().min(v.len());
-    if n == 0 {
-        return f64::NAN;
-    }
-    let sum: f64 = u.iter().zip(v).map(|(a, b)| ((a - b) / b).powi(2)).sum();
-    (sum / n as f64).sqrt()
-}
-
-/// Least-squares slope of the points (NaN with fewer than two distinct abscissae).
-pub(crate) fn slope<'a>(points: impl IntoIterator<Item = &'a (f64, f64)>) -> f64 {
-    let points: Vec<(f64, f64)> = points.into_iter().copied().collect();
-    let n = points.len() as f64;
-    let x_mean = points.iter().map(|p| p.0).sum::<f64>() / n;
-    let y_mean = points.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxy: f64 = points
-        .iter()
-        .map(|(x, y)| (x - x_mean) * (y - y_mean))
-        .sum();
-    let sxx: f64 = points.iter().map(|(x, _)| (x - x_mean).powi(2)).sum();
-    if sxx > 0.0 {
-        sxy / sxx
-    } else {
-        f64::NAN
-    }
+        .collect()
 }
 
 /// The decay rate `r` of `y ≈ C e^{−r t}` fitted by least squares to the points with
 /// `t ≥ t_min` up to (not including) the first point below `floor`; `None` with fewer than
 /// three points.
 pub(crate) fn decay_rate(points: &[(f64, f64)], t_min: f64, floor: f64) -> Option<f64> {
-    let window: Vec<(f64, f64)> = points
+    let (t, log_y): (Vec<f64>, Vec<f64>) = points
         .iter()
         .filter(|(t, _)| *t >= t_min)
         .take_while(|(_, y)| *y >= floor)
         .map(|&(t, y)| (t, y.ln()))
-        .collect();
-    (window.len() >= 3).then(|| -slope(&window))
+        .unzip();
+    if t.len() < 3 {
+        return None;
+    }
+    least_squares_slope(&t, &log_y).ok().map(|b| -b)
 }
 
 /// Shade `i` of `n` along a parameter, dark (first) to light (last).
@@ -191,11 +170,7 @@ mod tests {
     }
 
     #[test]
-    fn rms_relative_of_a_uniform_offset() {
-        // Every relative difference is 1e-3, so the RMS is 1e-3.
-        let v = [1.0, 2.0, 4.0];
-        let u: Vec<f64> = v.iter().map(|x| x * (1.0 + 1e-3)).collect();
-        assert!((rms_relative(&u, &v) - 1e-3).abs() < 1e-15);
+    fn periods_are_written_as_multiples_of_pi() {
         assert_eq!(pi_multiple(0.3 * std::f64::consts::PI), "0.3π");
     }
 }

@@ -1,7 +1,7 @@
 //! Integration tests of this crate, one binary (one link) with a module per topic.
 
-mod common;
 mod alloc_step_loop;
+mod common;
 mod constitutive;
 mod diagnosis;
 mod dimensional;

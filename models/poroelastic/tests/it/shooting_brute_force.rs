@@ -20,6 +20,7 @@
 //! T ≤ 0.01π the nonlinear model has no periodic state (the Kozeny–Carman layer closes its pores
 //! at the piston during the first compression): there both methods must fail alike.
 
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::defaults::default_periodic_tolerance;
@@ -65,11 +66,6 @@ fn run_case(case: Case, periodic: PeriodicMethod) -> Result<RunResult, PoroError
     run(constitutive, parameters.loading(), &settings)
 }
 
-fn rms_relative(x: &[f64], y: &[f64]) -> f64 {
-    let sum: f64 = x.iter().zip(y).map(|(a, b)| ((a - b) / b).powi(2)).sum();
-    (sum / x.len() as f64).sqrt()
-}
-
 /// Porosity at the piston and at the wall over the last cycle.
 fn porosity_series(r: &RunResult) -> Vec<f64> {
     r.samples
@@ -93,7 +89,7 @@ fn compare(case: Case) -> (usize, usize) {
         .fold(0.0, f64::max);
     let ratio = measured.max((-PI * PI * case.period).exp()).min(0.999);
     let bound = 2.0 * (transient.periodic_rms + shooting.periodic_rms) / (1.0 - ratio) + RTOL;
-    let d = rms_relative(&porosity_series(&shooting), &porosity_series(&transient));
+    let d = rms_relative(&porosity_series(&shooting), &porosity_series(&transient)).unwrap();
     let (ps, pt) = (&shooting.periodic, &transient.periodic);
     eprintln!(
         "{case:?}: difference {d:.2e} (bound {bound:.2e}); shooting {} Newton, {} Krylov, {} \

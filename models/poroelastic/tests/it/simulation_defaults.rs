@@ -3,8 +3,8 @@
 //! converged solution, on the figure-2 case and on a fast-loading case (the full table is in
 //! docs/model-defaults.md).
 
-
-use crate::common::{piston_porosity, rms_relative, run_case, Numerics, PI};
+use crate::common::{piston_porosity, run_case, Numerics, PI};
+use mol_core::metrics::rms_relative;
 
 /// The CLI defaults (models/poro-cli/src/scenario.rs).
 fn defaults() -> Numerics {
@@ -21,7 +21,7 @@ fn default_error(phi0: f64, amplitude: f64, period: f64) -> f64 {
     let d = run_case(phi0, amplitude, period, defaults());
     let r = run_case(phi0, amplitude, period, converged());
     assert!(d.converged && r.converged);
-    rms_relative(&piston_porosity(&d), &piston_porosity(&r))
+    rms_relative(&piston_porosity(&d), &piston_porosity(&r)).unwrap()
 }
 
 /// Figure 2 (φ0 = 0.75, A = 0.2, T = 0.3π): measured 1.6e-10 (release build, the table);
@@ -67,7 +67,7 @@ fn degree_rule_fixes_the_fastest_loading_case() {
             period,
             Numerics::chebyshev(n, 1e-8, 1e-10, 20),
         );
-        rms_relative(&piston_porosity(&r), &reference)
+        rms_relative(&piston_porosity(&r), &reference).unwrap()
     };
     let (e48, e64) = (error(48), error(64));
     let rule = (3.5 / period.sqrt()).ceil();

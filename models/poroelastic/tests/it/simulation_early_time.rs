@@ -2,8 +2,8 @@
 //! (issue 4, item 5): A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
 //! I_min) are checked in `fresnel.rs`; here the model's piston strain reproduces them.
 
-
-use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
+use crate::common::{piston_porosity, run_case, Numerics, PI};
+use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::{piston_extrema, EarlyTime};
 use poroelastic::simulation::{Formulation, RunResult};
 use poroelastic::Parameters;
@@ -32,7 +32,7 @@ fn against_early_time(amplitude: f64, r: &RunResult) -> f64 {
         .iter()
         .map(|s| et.piston_porosity(s.t).unwrap())
         .collect();
-    rms_relative(&piston_porosity(r), &exact)
+    rms_relative(&piston_porosity(r), &exact).unwrap()
 }
 
 /// The linearised model on [0, 1] differs from the semi-infinite one by the wall's image
@@ -65,7 +65,7 @@ fn nonlinear_model_departs_from_early_time_at_second_order_in_the_piston_strain(
         .iter()
         .map(|&a| against_early_time(a, &cycle(Formulation::Eulerian, 1, 101, a)))
         .collect();
-    let slope = log_log_slope(&amps, &small);
+    let slope = log_log_slope(&amps, &small).unwrap();
     eprintln!("nonlinear, cycle 1, A = {amps:?}: {small:?}, slope {slope}");
     assert!((slope - 2.0).abs() < 0.2, "{small:?}, slope {slope}");
     for cycles in [1, 5, 15] {

@@ -2,8 +2,8 @@
 //! Lagrangian formulations at matched material points X, and Chebyshev collocation against
 //! finite volumes, whose second-order error is estimated from two resolutions.
 
-
-use crate::common::{piston_porosity, rms_relative, run_case, Numerics};
+use crate::common::{piston_porosity, run_case, Numerics};
+use mol_core::metrics::rms_relative;
 use poroelastic::simulation::{Formulation, Grid, RunResult};
 use poroelastic::Parameters;
 
@@ -54,14 +54,14 @@ fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
         ))
     };
     let (fv400, fv800) = (fv(400), fv(800));
-    let e400 = rms_relative(&fv400, &cheb);
-    let e800 = rms_relative(&fv800, &cheb);
+    let e400 = rms_relative(&fv400, &cheb).unwrap();
+    let e800 = rms_relative(&fv800, &cheb).unwrap();
     let richardson: Vec<f64> = fv800
         .iter()
         .zip(&fv400)
         .map(|(f2, f1)| f2 + (f2 - f1) / 3.0)
         .collect();
-    let estimate = rms_relative(&fv800, &richardson);
+    let estimate = rms_relative(&fv800, &richardson).unwrap();
     eprintln!(
         "FV vs Chebyshev: e400 {e400:e}, e800 {e800:e}, ratio {}, Richardson estimate of e800 {estimate:e}",
         e400 / e800

@@ -2,8 +2,8 @@
 //! `∫ φ dx = φ0 − a(t)`, the cycle mean of the spatial mean porosity (paper eq. 3.2) and the
 //! energy balance `W = Φ` over a cycle of the periodic regime.
 
-
-use crate::common::{log_log_slope, run_case, Numerics};
+use crate::common::{run_case, Numerics};
+use mol_core::metrics::log_log_slope;
 use poroelastic::simulation::{Formulation, Grid};
 use poroelastic::Parameters;
 
@@ -106,7 +106,7 @@ fn piston_work_minus_dissipation_converges_at_second_order_for_finite_volumes() 
                 .abs()
         })
         .collect();
-    let order = -log_log_slope(&cells, &mismatch);
+    let order = -log_log_slope(&cells, &mismatch).unwrap();
     eprintln!("FV (W − Φ)/Φ {mismatch:?}, order {order}");
     assert!(
         (order - 2.0).abs() < 0.3,

@@ -2,8 +2,8 @@
 //! nonlinear model tends to it like A² for small A, and the linearised formulation matches it
 //! to the discretisation and tolerance level.
 
-
-use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
+use crate::common::{piston_porosity, run_case, Numerics, PI};
+use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::{AnalyticSolution, LinearPoroelastic};
 use poroelastic::simulation::{Formulation, RunResult};
 use poroelastic::Parameters;
@@ -19,7 +19,7 @@ fn against_periodic_lpe(amplitude: f64, period: f64, r: &RunResult) -> f64 {
         .iter()
         .map(|s| lpe.periodic_porosity(0.0, s.t).unwrap())
         .collect();
-    rms_relative(&piston_porosity(r), &exact)
+    rms_relative(&piston_porosity(r), &exact).unwrap()
 }
 
 /// Nonlinear model in the periodic regime (cycle-to-cycle 1e-9, far below the differences
@@ -59,7 +59,7 @@ fn difference_with_lpe_scales_like_amplitude_squared() {
             .iter()
             .map(|&a| against_periodic_lpe(a, period, &nonlinear(a, period)))
             .collect();
-        let slope = log_log_slope(&amps, &diffs);
+        let slope = log_log_slope(&amps, &diffs).unwrap();
         eprintln!("T = {period}: differences {diffs:?}, slope {slope}");
         assert!(
             (slope - 2.0).abs() < 0.2,
@@ -90,7 +90,7 @@ fn linearised_formulation_matches_lpe_transient_and_periodic() {
             .iter()
             .map(|s| lpe.porosity(0.0, s.t).unwrap())
             .collect();
-        let d = rms_relative(&piston_porosity(&r), &exact);
+        let d = rms_relative(&piston_porosity(&r), &exact).unwrap();
         eprintln!("linearised, T = {period}, cycle 2: {d:e}");
         assert!(d < 1e-8, "T = {period}: {d:e}");
         let periodic = run_case(

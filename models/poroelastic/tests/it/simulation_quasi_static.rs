@@ -1,8 +1,8 @@
 //! The computed model against the nonlinear quasi-static solution for slow loading (issue 4,
 //! item 3; paper's figure 4).
 
-
-use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
+use crate::common::{piston_porosity, run_case, Numerics, PI};
+use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::QuasiStatic;
 use poroelastic::Parameters;
 
@@ -20,7 +20,7 @@ fn difference(period: f64) -> f64 {
         .iter()
         .map(|s| qs.uniform_porosity(s.t).unwrap())
         .collect();
-    rms_relative(&piston_porosity(&r), &exact)
+    rms_relative(&piston_porosity(&r), &exact).unwrap()
 }
 
 /// The departure from uniformity is driven by ∂φ/∂t ~ A/T against diffusion: φ − φ_qs =
@@ -40,7 +40,7 @@ fn slow_loading_is_quasi_static() {
 fn difference_with_quasi_static_scales_like_one_over_period() {
     let periods = [25.0 * PI, 50.0 * PI, 100.0 * PI];
     let diffs: Vec<f64> = periods.iter().map(|&t| difference(t)).collect();
-    let slope = log_log_slope(&periods, &diffs);
+    let slope = log_log_slope(&periods, &diffs).unwrap();
     eprintln!("differences {diffs:?}, slope {slope}");
     assert!((slope + 1.0).abs() < 0.2, "{diffs:?}, slope {slope}");
 }

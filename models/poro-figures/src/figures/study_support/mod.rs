@@ -8,9 +8,9 @@
 //! the point out and say so, while any other failure is an error of the figure.
 //!
 //! Measures used by the figures:
-//! - RMS relative difference of two porosity series over the samples of one cycle (the spec's
-//!   definition for figures 3 and 4), `sqrt(mean(((φ − φ_ref)/φ)²))`, relative to the full
-//!   numerical solution φ (always in (0, 1), unlike the linear solution).
+//! - RMS relative difference of the computed porosity φ to an analytical one φ_ref over the
+//!   samples of one cycle, `sqrt(mean(((φ − φ_ref)/φ_ref)²))`, the paper's measure for
+//!   figures 3 and 4 ([`mol_core::metrics::rms_relative`]).
 //! - least-squares slope of log y against log x ([`loglog_slope`]).
 //! - the collapse index of a family of profiles ([`collapse_index`]).
 //!
@@ -28,6 +28,7 @@ pub(crate) use rms::{amplitude_slopes, period_slope, rms_panels, rms_study, RmsP
 
 use crate::model::{Accent, Colour, LineStyle, Measurement, Series};
 use crate::FigureError;
+use mol_core::metrics::log_log_slope;
 use poroelastic::simulation::{run, Outputs, RunResult, RunSettings};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 
@@ -175,34 +176,13 @@ pub(crate) fn measurement(
     }
 }
 
-/// RMS relative difference `sqrt(mean(((φ − φ_ref)/φ)²))` of two equally long series.
-pub(crate) fn rms_relative(phi: &[f64], reference: &[f64]) -> f64 {
-    let n = phi.len().min(reference.len());
-    let sum: f64 = phi
-        .iter()
-        .zip(reference)
-        .map(|(p, r)| ((p - r) / p).powi(2))
-        .sum();
-    (sum / n as f64).sqrt()
-}
-
-/// Least-squares slope of log y against log x over the points with x, y > 0; `None` with
-/// fewer than two such points.
+/// Least-squares slope of log y against log x of the points
+/// ([`mol_core::metrics::log_log_slope`]); `None` when they do not determine one (fewer than
+/// two points, equal abscissae, or a value that is not positive), and the figure then leaves
+/// the measurement out.
 pub(crate) fn loglog_slope(points: &[(f64, f64)]) -> Option<f64> {
-    let logs: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|(x, y)| *x > 0.0 && *y > 0.0)
-        .map(|(x, y)| (x.ln(), y.ln()))
-        .collect();
-    if logs.len() < 2 {
-        return None;
-    }
-    let n = logs.len() as f64;
-    let mx = logs.iter().map(|p| p.0).sum::<f64>() / n;
-    let my = logs.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxx: f64 = logs.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    Some(sxy / sxx)
+    let (x, y): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
+    log_log_slope(&x, &y).ok()
 }
 
 /// Collapse index of profiles sampled at the same abscissae, over the abscissae x ≥ `x_min`:
@@ -266,14 +246,6 @@ mod tests {
             .collect();
         assert!((loglog_slope(&points).unwrap() + 0.5).abs() < 1e-12);
         assert_eq!(loglog_slope(&points[..1]), None);
-    }
-
-    #[test]
-    fn rms_relative_of_a_uniform_offset() {
-        // (φ − r)/φ = 0.01 at every sample, so the RMS is 0.01.
-        let phi = [0.5, 1.0, 2.0];
-        let reference: Vec<f64> = phi.iter().map(|p| 0.99 * p).collect();
-        assert!((rms_relative(&phi, &reference) - 0.01).abs() < 1e-14);
     }
 
     #[test]

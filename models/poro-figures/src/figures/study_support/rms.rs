@@ -2,10 +2,11 @@
 //! periodic cycle to the linear-poroelastic and quasi-static solutions, their panels and the
 //! fitted log–log slopes.
 
-use super::{loglog_slope, measurement, no_solution, rms_relative, series_only, shade, solve};
+use super::{loglog_slope, measurement, no_solution, series_only, shade, solve};
 use super::{Case, Outcome, PHI0};
 use crate::model::{Axis, Measurement, Panel, Quality, Series};
 use crate::FigureError;
+use mol_core::metrics::rms_relative;
 use poroelastic::analytic::{LinearPoroelastic, QuasiStatic};
 use poroelastic::PoroError;
 use rayon::prelude::*;
@@ -89,7 +90,7 @@ fn rms_grid(quality: Quality) -> (Vec<f64>, Vec<f64>) {
 /// Runs the grid of figures 3 and 4 in parallel and measures, on the last cycle's samples
 /// (the last repeats the first and is left out), the RMS relative difference of φ(a, t) to
 /// the periodic linear-poroelastic porosity at x = 0 and to the quasi-static porosity
-/// (φ0 − a)/(1 − a).
+/// (φ0 − a)/(1 − a), each relative to the analytical value.
 pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStudy, FigureError> {
     let (amplitudes, periods_pi) = rms_grid(quality);
     let cases: Vec<Case> = amplitudes
@@ -126,10 +127,19 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
                     .map(|s| qs.uniform_porosity(s.t))
                     .collect::<Result<Vec<f64>, PoroError>>()
                     .map_err(fail)?;
+                let measure = |what| {
+                    move |source| FigureError::Measure {
+                        figure,
+                        what,
+                        source,
+                    }
+                };
                 points.push(RmsPoint {
                     case,
-                    lpe: rms_relative(&phi, &phi_lpe),
-                    qs: rms_relative(&phi, &phi_qs),
+                    lpe: rms_relative(&phi, &phi_lpe)
+                        .map_err(measure("RMS relative difference to lpe"))?,
+                    qs: rms_relative(&phi, &phi_qs)
+                        .map_err(measure("RMS relative difference to qs"))?,
                     cycles: result.cycles,
                 });
             }

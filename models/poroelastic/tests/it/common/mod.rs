@@ -85,25 +85,7 @@ pub fn run_case(phi0: f64, amplitude: f64, period: f64, numerics: Numerics) -> R
     run(constitutive, parameters.loading(), &settings).unwrap()
 }
 
-/// RMS of (x_k − y_k)/y_k.
-pub fn rms_relative(x: &[f64], y: &[f64]) -> f64 {
-    assert_eq!(x.len(), y.len());
-    let sum: f64 = x.iter().zip(y).map(|(a, b)| ((a - b) / b).powi(2)).sum();
-    (sum / x.len() as f64).sqrt()
-}
-
 /// φ(a, t) at the samples of the last cycle.
 pub fn piston_porosity(result: &RunResult) -> Vec<f64> {
     result.samples.iter().map(|s| s.piston.phi).collect()
-}
-
-/// Least-squares slope of log y against log x.
-pub fn log_log_slope(x: &[f64], y: &[f64]) -> f64 {
-    let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
-    let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
-    let n = lx.len() as f64;
-    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
-    let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = lx.iter().map(|a| (a - mx).powi(2)).sum();
-    sxy / sxx
 }
