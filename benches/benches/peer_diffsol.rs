@@ -39,7 +39,7 @@ use mol_benches::poro_wp::configurations::{
 use mol_benches::poro_wp::reference::load_or_compute;
 use mol_benches::poro_wp::runner::relative_errors;
 use mol_benches::poro_wp::timing::{measure as measure_ours, median};
-use mol_benches::wp_csv::{WpRecord, HEADER};
+use mol_benches::wp_csv::{to_csv, WpRecord};
 use mol_core::{Matrix, OdeSystem};
 use poroelastic::simulation::model::Model;
 use poroelastic::simulation::{Formulation, Grid};
@@ -312,7 +312,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let case = case("figure2").ok_or("no figure2 case")?;
     std::fs::create_dir_all(&args.out)?;
     let reference = load_or_compute(&case, &args.out)?;
-    let mut csv = format!("{HEADER}\n");
+    let mut records = Vec::new();
     // The model's own BDF on Chebyshev grids, the points the scipy peer is compared with.
     let ours = args.methods.iter().any(|m| m == "bdf");
     for &n in args.chebyshev.iter().filter(|_| ours) {
@@ -324,7 +324,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 args.runs,
             )?;
             eprintln!("{record}");
-            csv.push_str(&format!("{record}\n"));
+            records.push(record);
         }
     }
     for &n in &args.n {
@@ -333,7 +333,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             let config = own(Discretisation::FiniteVolume, n, rtol);
             let (record, _) = measure_ours(&case, &config, &reference.phi, args.runs)?;
             eprintln!("{record}");
-            csv.push_str(&format!("{record}\n"));
+            records.push(record);
         }
         for method in METHODS
             .iter()
@@ -371,12 +371,12 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     factorizations: first.factorizations,
                 };
                 eprintln!("{record}");
-                csv.push_str(&format!("{record}\n"));
+                records.push(record);
             }
         }
     }
     let path = args.out.join(&args.csv);
-    mol_io::write_atomic(&path, csv.as_bytes())?;
+    mol_io::write_atomic(&path, &to_csv(&records)?)?;
     eprintln!("wrote {}", path.display());
     Ok(())
 }

@@ -18,17 +18,17 @@
 //!   Jacobians included); `jacobian_evals`: Jacobian evaluations; `factorizations`: LU
 //!   factorisations of the iteration matrix (real and complex counted alike).
 //!
-//! Floats are written with `{:e}` (shortest round-trip form), so a CSV read back gives the same
-//! values.
+//! Written and read with the `csv` crate; floats are written with `{:e}` (shortest round-trip
+//! form), so a CSV read back gives the same values.
 
+use serde::Deserialize;
 use std::fmt;
-use std::str::FromStr;
 
 /// The header line, without the newline.
 pub const HEADER: &str = "case,method,discretisation,n,rtol,atol,error_rms,error_max,seconds_median,runs,steps,rhs_evals,jacobian_evals,factorizations";
 
-/// One row of the work-precision CSV.
-#[derive(Debug, Clone, PartialEq)]
+/// One row of the work-precision CSV (read by the column names of [`HEADER`]).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct WpRecord {
     /// Case name.
     pub case: String,
@@ -60,105 +60,84 @@ pub struct WpRecord {
     pub factorizations: usize,
 }
 
+impl WpRecord {
+    /// The cells of the record's row, in the order of [`HEADER`].
+    pub fn cells(&self) -> [String; 14] {
+        [
+            self.case.clone(),
+            self.method.clone(),
+            self.discretisation.clone(),
+            self.n.to_string(),
+            format!("{:e}", self.rtol),
+            format!("{:e}", self.atol),
+            format!("{:e}", self.error_rms),
+            format!("{:e}", self.error_max),
+            format!("{:e}", self.seconds_median),
+            self.runs.to_string(),
+            self.steps.to_string(),
+            self.rhs_evals.to_string(),
+            self.jacobian_evals.to_string(),
+            self.factorizations.to_string(),
+        ]
+    }
+}
+
 impl fmt::Display for WpRecord {
-    /// The CSV line (no newline). Text fields must not contain commas.
+    /// The cells separated by commas, for progress lines.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{},{},{},{},{:e},{:e},{:e},{:e},{:e},{},{},{},{},{}",
-            self.case,
-            self.method,
-            self.discretisation,
-            self.n,
-            self.rtol,
-            self.atol,
-            self.error_rms,
-            self.error_max,
-            self.seconds_median,
-            self.runs,
-            self.steps,
-            self.rhs_evals,
-            self.jacobian_evals,
-            self.factorizations
-        )
+        write!(f, "{}", self.cells().join(","))
     }
 }
 
-/// A CSV line that is not a [`WpRecord`].
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("work-precision CSV line {line:?}: {reason}")]
-pub struct ParseError {
-    /// The offending line.
-    pub line: String,
-    /// What is wrong with it.
-    pub reason: String,
-}
-
-impl FromStr for WpRecord {
-    type Err = ParseError;
-
-    fn from_str(line: &str) -> Result<Self, ParseError> {
-        let fail = |reason: String| ParseError {
-            line: line.to_string(),
-            reason,
-        };
-        let cells: Vec<&str> = line.trim().split(',').collect();
-        if cells.len() != 14 {
-            return Err(fail(format!("{} columns, expected 14", cells.len())));
-        }
-        let float = |i: usize| -> Result<f64, ParseError> {
-            cells[i]
-                .parse()
-                .map_err(|_| fail(format!("column {i} ({}) is not a number", cells[i])))
-        };
-        let count = |i: usize| -> Result<usize, ParseError> {
-            cells[i]
-                .parse()
-                .map_err(|_| fail(format!("column {i} ({}) is not a count", cells[i])))
-        };
-        Ok(Self {
-            case: cells[0].to_string(),
-            method: cells[1].to_string(),
-            discretisation: cells[2].to_string(),
-            n: count(3)?,
-            rtol: float(4)?,
-            atol: float(5)?,
-            error_rms: float(6)?,
-            error_max: float(7)?,
-            seconds_median: float(8)?,
-            runs: count(9)?,
-            steps: count(10)?,
-            rhs_evals: count(11)?,
-            jacobian_evals: count(12)?,
-            factorizations: count(13)?,
-        })
-    }
+/// A text that is not a work-precision CSV.
+#[derive(Debug, thiserror::Error)]
+pub enum ParseError {
+    /// The first line is not [`HEADER`].
+    #[error("work-precision CSV: the header is {found:?}, expected {HEADER}")]
+    Header {
+        /// The header found.
+        found: String,
+    },
+    /// A row is malformed (wrong number of columns, a cell that is not a number).
+    #[error("work-precision CSV: {source}")]
+    Row {
+        /// The CSV reader's error, with the line.
+        #[from]
+        source: csv::Error,
+    },
 }
 
 /// Parses a whole CSV file (header first; blank lines skipped).
 pub fn parse_csv(text: &str) -> Result<Vec<WpRecord>, ParseError> {
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    match lines.next() {
-        Some(h) if h.trim() == HEADER => {}
-        other => {
-            return Err(ParseError {
-                line: other.unwrap_or("").to_string(),
-                reason: format!("expected the header {HEADER}"),
-            })
-        }
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    let header = reader.headers()?;
+    if header.iter().ne(HEADER.split(',')) {
+        return Err(ParseError::Header {
+            found: header.iter().collect::<Vec<_>>().join(","),
+        });
     }
-    lines.map(str::parse).collect()
+    Ok(reader.deserialize().collect::<Result<_, _>>()?)
 }
 
-/// The CSV text of `records`, header first.
-pub fn to_csv(records: &[WpRecord]) -> String {
-    let mut out = String::from(HEADER);
-    out.push('\n');
-    for r in records {
-        out.push_str(&r.to_string());
-        out.push('\n');
+/// The CSV file of `records`, header first.
+pub fn to_csv(records: &[WpRecord]) -> Result<Vec<u8>, csv::Error> {
+    write_csv(HEADER, records.iter().map(WpRecord::cells))
+}
+
+/// A CSV file in memory: the comma-separated `header`, then one record per row (each as long
+/// as the header, or an error).
+pub fn write_csv<R, C>(header: &str, rows: R) -> Result<Vec<u8>, csv::Error>
+where
+    R: IntoIterator<Item = C>,
+    C: IntoIterator,
+    C::Item: AsRef<[u8]>,
+{
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(header.split(','))?;
+    for row in rows {
+        writer.write_record(row)?;
     }
-    out
+    writer.into_inner().map_err(|e| e.into_error().into())
 }
 
 #[cfg(test)]
@@ -183,9 +162,23 @@ mod tests {
             jacobian_evals: 12,
             factorizations: 34,
         };
-        let text = to_csv(std::slice::from_ref(&r));
+        let text = String::from_utf8(to_csv(std::slice::from_ref(&r)).unwrap()).unwrap();
         assert_eq!(text.lines().next(), Some(HEADER));
         assert_eq!(parse_csv(&text).unwrap(), vec![r]);
+    }
+
+    #[test]
+    fn the_committed_measurements_are_rewritten_byte_for_byte() {
+        let text = include_str!("../results/poro-wp/work_precision.csv");
+        let records = parse_csv(text).unwrap();
+        assert_eq!(records.len(), text.lines().count() - 1);
+        assert_eq!(String::from_utf8(to_csv(&records).unwrap()).unwrap(), text);
+    }
+
+    #[test]
+    fn a_wrong_header_is_refused() {
+        let text = "case,method\nfigure2,bdf\n";
+        assert!(matches!(parse_csv(text), Err(ParseError::Header { .. })));
     }
 
     #[test]

@@ -177,6 +177,28 @@ fn law_pairs(args: &[String]) -> Result<Option<Vec<(String, String)>>, String> {
         .map(Some)
 }
 
+/// The columns of the table written to standard output. Reference rows and failed runs stop
+/// after `outcome`.
+const COLUMNS: [&str; 17] = [
+    "t_over_pi",
+    "phi0",
+    "amplitude",
+    "strain",
+    "elasticity",
+    "permeability",
+    "grid",
+    "n",
+    "beta",
+    "error",
+    "phi_min",
+    "seconds",
+    "outcome",
+    "estimate",
+    "ratio",
+    "a_priori_estimate",
+    "rule_picks",
+];
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mode = args
@@ -203,14 +225,35 @@ fn main() {
             std::process::exit(2);
         }
     };
-    println!("t_over_pi,phi0,amplitude,strain,elasticity,permeability,grid,n,beta,error,phi_min,seconds,outcome,estimate,ratio,a_priori_estimate,rule_picks");
+    let mut out = csv::WriterBuilder::new()
+        .flexible(true)
+        .from_writer(std::io::stdout());
+    let mut emit = |cells: Vec<String>| {
+        if let Err(e) = out.write_record(&cells).and_then(|()| Ok(out.flush()?)) {
+            eprintln!("fv-resolution: cannot write the table: {e}");
+            std::process::exit(1);
+        }
+    };
+    emit(COLUMNS.iter().map(|c| c.to_string()).collect());
     for &tp in &periods {
         let t = tp * PI;
         for &(phi0, a) in &pairs {
             for (elasticity, permeability) in &laws {
                 let law = (elasticity.as_str(), permeability.as_str());
                 let strain = a * (PI / t).sqrt();
-                let head = format!("{tp:e},{phi0},{a},{strain:.3},{},{}", law.0, law.1);
+                let head = |rest: &[String]| -> Vec<String> {
+                    [
+                        format!("{tp:e}"),
+                        phi0.to_string(),
+                        a.to_string(),
+                        format!("{strain:.3}"),
+                        law.0.to_string(),
+                        law.1.to_string(),
+                    ]
+                    .into_iter()
+                    .chain(rest.iter().cloned())
+                    .collect()
+                };
                 let degree = (default_chebyshev_degree(t) * 3 / 2).max(128);
                 let reference = solve(phi0, a, t, law, Grid::Chebyshev(degree), 1e-10);
                 let exact = match &reference {
@@ -222,14 +265,27 @@ fn main() {
                         let contrast = StandardConstitutive::from_names(law.0, law.1, phi0)
                             .and_then(|c| Ok(c.diffusivity(phi0)? / c.diffusivity(phi_min)?))
                             .unwrap_or(f64::NAN);
-                        println!(
-                            "{head},chebyshev,{degree},0,0,{phi_min:.4},{:.2},reference D0/Dmin = {contrast:.4}",
-                            r.wall_seconds
-                        );
+                        emit(head(&[
+                            "chebyshev".into(),
+                            degree.to_string(),
+                            "0".into(),
+                            "0".into(),
+                            format!("{phi_min:.4}"),
+                            format!("{:.2}", r.wall_seconds),
+                            format!("reference D0/Dmin = {contrast:.4}"),
+                        ]));
                         Some(exact)
                     }
                     Err(e) => {
-                        println!("{head},chebyshev,{degree},0,,,,\"{e}\"");
+                        emit(head(&[
+                            "chebyshev".into(),
+                            degree.to_string(),
+                            "0".into(),
+                            String::new(),
+                            String::new(),
+                            String::new(),
+                            e.to_string(),
+                        ]));
                         None
                     }
                 };
@@ -244,20 +300,34 @@ fn main() {
                             let error = exact.as_ref().and_then(|e| rms_relative(&p, e).ok());
                             let estimate = estimate(&r, law, phi0, t, grid);
                             let (prior, picks) = a_priori(grid, phi0, a, t);
-                            println!(
-                                "{head},fv,{n},{beta},{},{:.4},{:.2},{},{estimate:.3e},{},{prior:.3e},{picks}",
+                            emit(head(&[
+                                "fv".into(),
+                                n.to_string(),
+                                beta.to_string(),
                                 error.map_or(String::new(), |e| format!("{e:.3e}")),
-                                p.iter().copied().fold(f64::INFINITY, f64::min),
-                                r.wall_seconds,
+                                format!("{:.4}", p.iter().copied().fold(f64::INFINITY, f64::min)),
+                                format!("{:.2}", r.wall_seconds),
                                 if error.is_some() {
                                     "ok"
                                 } else {
                                     "result without reference"
-                                },
+                                }
+                                .into(),
+                                format!("{estimate:.3e}"),
                                 error.map_or(String::new(), |e| format!("{:.3}", e / estimate)),
-                            );
+                                format!("{prior:.3e}"),
+                                picks.to_string(),
+                            ]));
                         }
-                        Err(e) => println!("{head},fv,{n},{beta},,,,\"{e}\""),
+                        Err(e) => emit(head(&[
+                            "fv".into(),
+                            n.to_string(),
+                            beta.to_string(),
+                            String::new(),
+                            String::new(),
+                            String::new(),
+                            e.to_string(),
+                        ])),
                     }
                 }
             }

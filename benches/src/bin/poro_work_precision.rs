@@ -128,13 +128,10 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             let front = pareto::front(&points);
             mol_io::write_atomic(
                 &args.out.join(format!("front_{}.csv", c.name)),
-                to_csv(&front).as_bytes(),
+                &to_csv(&front)?,
             )?;
             all.extend(points);
-            mol_io::write_atomic(
-                &args.out.join("work_precision.csv"),
-                to_csv(&all).as_bytes(),
-            )?;
+            mol_io::write_atomic(&args.out.join("work_precision.csv"), &to_csv(&all)?)?;
         }
         if args.paper && c.name == "figure2" {
             let points = paper::measure_points(c, &r.phi)?;
@@ -144,19 +141,18 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     p.method, p.n, p.rtol, p.error_rms, p.seconds_median
                 );
             }
-            mol_io::write_atomic(&args.out.join("paper.csv"), to_csv(&points).as_bytes())?;
+            mol_io::write_atomic(&args.out.join("paper.csv"), &to_csv(&points)?)?;
             paper_points.extend(points);
         }
         eprintln!("{}: done at {:.0} s", c.name, start.elapsed().as_secs_f64());
     }
     if let Some(path) = &args.write_front {
-        let text = front_file::render(&all);
-        mol_io::write_atomic(path, text.as_bytes())?;
+        mol_io::write_atomic(path, &front_file::render(&all)?)?;
     }
     let scaling_path = args.out.join("scaling.csv");
     let rows = if args.scaling {
         let rows = scaling::measure(args.quick, |line| eprintln!("  {line}"))?;
-        mol_io::write_atomic(&scaling_path, scaling::to_csv(&rows).as_bytes())?;
+        mol_io::write_atomic(&scaling_path, &scaling::to_csv(&rows)?)?;
         rows
     } else {
         std::fs::read_to_string(&scaling_path)

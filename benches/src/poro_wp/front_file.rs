@@ -10,7 +10,7 @@
 
 use super::cases::case;
 use super::pareto::front;
-use crate::wp_csv::WpRecord;
+use crate::wp_csv::{write_csv, WpRecord};
 use mol_time::sdirk::SdirkOptions;
 
 /// Header of the front file.
@@ -28,16 +28,15 @@ fn cli_integrator(label: &str) -> Option<&'static str> {
     }
 }
 
-/// The front file's text for the measured `points` (any cases, in the order of first
-/// appearance).
-pub fn render(points: &[WpRecord]) -> String {
-    let mut out = format!("{FRONT_HEADER}\n");
+/// The front file for the measured `points` (any cases, in the order of first appearance).
+pub fn render(points: &[WpRecord]) -> Result<Vec<u8>, csv::Error> {
     let mut names: Vec<&str> = Vec::new();
     for p in points {
         if !names.contains(&p.case.as_str()) {
             names.push(&p.case);
         }
     }
+    let mut rows = Vec::new();
     for name in names {
         let Some(c) = case(name) else { continue };
         let expressible: Vec<WpRecord> = points
@@ -52,22 +51,34 @@ pub fn render(points: &[WpRecord]) -> String {
             })
             .collect();
         for p in front(&expressible) {
-            out.push_str(&format!(
-                "{},{:e},{:e},{:e},{},{},{},{:e},{:e},{:e},{:e},{:e}\n",
-                p.case,
-                c.phi0,
-                c.amplitude,
-                c.period,
-                p.method,
-                p.discretisation,
-                p.n,
-                p.rtol,
-                p.atol,
-                p.error_rms,
-                p.error_max,
-                p.seconds_median
-            ));
+            rows.push([
+                p.case.clone(),
+                format!("{:e}", c.phi0),
+                format!("{:e}", c.amplitude),
+                format!("{:e}", c.period),
+                p.method.clone(),
+                p.discretisation.clone(),
+                p.n.to_string(),
+                format!("{:e}", p.rtol),
+                format!("{:e}", p.atol),
+                format!("{:e}", p.error_rms),
+                format!("{:e}", p.error_max),
+                format!("{:e}", p.seconds_median),
+            ]);
         }
     }
-    out
+    write_csv(FRONT_HEADER, rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wp_csv::parse_csv;
+
+    #[test]
+    fn the_committed_front_is_the_front_of_the_committed_measurements() {
+        let points = parse_csv(include_str!("../../results/poro-wp/work_precision.csv")).unwrap();
+        let front = String::from_utf8(render(&points).unwrap()).unwrap();
+        assert_eq!(front, include_str!("../../results/poro-wp/front_cli.csv"));
+    }
 }

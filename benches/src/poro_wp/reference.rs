@@ -14,6 +14,7 @@
 use super::cases::{Case, SAMPLES};
 use super::configurations::{Configuration, Discretisation, JacobianKind, ATOL_FACTOR};
 use super::runner::{relative_errors, run_with, RunError};
+use crate::wp_csv::write_csv;
 use mol_time::Method;
 use poroelastic::simulation::Formulation;
 use std::path::Path;
@@ -117,22 +118,27 @@ pub fn load_or_compute(case: &Case, dir: &Path) -> Result<Reference, Box<dyn std
         }
     }
     let r = compute(case)?;
-    let mut text = String::from("phase,phi_piston\n");
-    for (k, phi) in r.phi.iter().enumerate() {
-        text.push_str(&format!("{:e},{phi:e}\n", k as f64 / (SAMPLES - 1) as f64));
-    }
-    text.push_str(&format!(
-        "# cross-check rms {:e} max {:e} seconds {:e} integrator {}\n",
-        r.cross_rms, r.cross_max, r.seconds, r.integrator
-    ));
-    mol_io::write_atomic(&path, text.as_bytes())?;
+    let rows = r.phi.iter().enumerate().map(|(k, phi)| {
+        [
+            format!("{:e}", k as f64 / (SAMPLES - 1) as f64),
+            format!("{phi:e}"),
+        ]
+    });
+    let mut text = write_csv("phase,phi_piston", rows)?;
+    text.extend_from_slice(
+        format!(
+            "# cross-check rms {:e} max {:e} seconds {:e} integrator {}\n",
+            r.cross_rms, r.cross_max, r.seconds, r.integrator
+        )
+        .as_bytes(),
+    );
+    mol_io::write_atomic(&path, &text)?;
     Ok(r)
 }
 
 fn parse(text: &str) -> Option<Reference> {
-    let mut phi = Vec::new();
     let mut cross = None;
-    for line in text.lines().skip(1) {
+    for line in text.lines() {
         if let Some(rest) = line.strip_prefix("# cross-check ") {
             let w: Vec<&str> = rest.split_whitespace().collect();
             let integrator = match *w.get(7)? {
@@ -141,10 +147,15 @@ fn parse(text: &str) -> Option<Reference> {
                 _ => return None,
             };
             cross = Some((w.get(1)?.parse().ok()?, w.get(3)?.parse().ok()?, integrator));
-        } else {
-            phi.push(line.split(',').nth(1)?.parse().ok()?);
         }
     }
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes());
+    let phi = reader
+        .records()
+        .map(|record| record.ok()?.get(1)?.parse().ok())
+        .collect::<Option<Vec<f64>>>()?;
     let (cross_rms, cross_max, integrator) = cross?;
     (phi.len() == SAMPLES).then_some(Reference {
         integrator,
@@ -153,4 +164,20 @@ fn parse(text: &str) -> Option<Reference> {
         cross_max,
         seconds: 0.0,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cached_reference_is_read_with_its_cross_check() {
+        let r = parse(include_str!("../../results/poro-wp/reference_fast.csv")).unwrap();
+        assert_eq!(r.phi.len(), SAMPLES);
+        assert_eq!(r.phi[0], 8.042376119670939e-1);
+        assert_eq!(r.phi[SAMPLES - 1], 8.042396861969128e-1);
+        assert_eq!(r.cross_rms, 1.8272421500362405e-13);
+        assert_eq!(r.cross_max, 5.201172714991152e-13);
+        assert_eq!(r.integrator, "radau5");
+    }
 }

@@ -19,6 +19,7 @@ use super::cases::{Case, CASES, CYCLES};
 use super::configurations::{Configuration, Discretisation, JacobianKind, ATOL_FACTOR};
 use super::runner::{settings, RunError};
 use super::timing::median;
+use crate::wp_csv::write_csv;
 use mol_time::cycles::CycleStop;
 use mol_time::Method;
 use poroelastic::defaults::{default_periodic_tolerance, DEFAULT_MAX_CYCLES};
@@ -51,46 +52,46 @@ pub struct ScalingRow {
 /// CSV header of `scaling.csv`.
 pub const SCALING_HEADER: &str = "study,value,discretisation,n,cycles,steps,seconds_median,seconds_per_step,seconds_per_step_per_n,seconds_per_cycle";
 
-/// The CSV text of `rows`.
-pub fn to_csv(rows: &[ScalingRow]) -> String {
-    let mut out = format!("{SCALING_HEADER}\n");
-    for r in rows {
-        let per_step = r.seconds_median / r.steps as f64;
-        out.push_str(&format!(
-            "{},{:e},{},{},{},{},{:e},{:e},{:e},{:e}\n",
-            r.study,
-            r.value,
-            r.discretisation,
-            r.n,
-            r.cycles,
-            r.steps,
-            r.seconds_median,
-            per_step,
-            per_step / r.n as f64,
-            r.seconds_median / r.cycles as f64
-        ));
-    }
-    out
+/// The CSV file of `rows`.
+pub fn to_csv(rows: &[ScalingRow]) -> Result<Vec<u8>, csv::Error> {
+    write_csv(
+        SCALING_HEADER,
+        rows.iter().map(|r| {
+            let per_step = r.seconds_median / r.steps as f64;
+            [
+                r.study.to_string(),
+                format!("{:e}", r.value),
+                r.discretisation.to_string(),
+                r.n.to_string(),
+                r.cycles.to_string(),
+                r.steps.to_string(),
+                format!("{:e}", r.seconds_median),
+                format!("{per_step:e}"),
+                format!("{:e}", per_step / r.n as f64),
+                format!("{:e}", r.seconds_median / r.cycles as f64),
+            ]
+        }),
+    )
 }
 
 /// Parses `scaling.csv` text (as written by [`to_csv`]); `None` for malformed text.
 pub fn parse_csv(text: &str) -> Option<Vec<ScalingRow>> {
-    let mut lines = text.lines();
-    if lines.next()? != SCALING_HEADER {
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
+    if reader.headers().ok()?.iter().ne(SCALING_HEADER.split(',')) {
         return None;
     }
-    lines
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let c: Vec<&str> = l.split(',').collect();
-            let study = match *c.first()? {
+    reader
+        .records()
+        .map(|record| {
+            let c = record.ok()?;
+            let study = match c.get(0)? {
                 "n" => "n",
                 "cycles" => "cycles",
                 "period" => "period",
                 "outputs" => "outputs",
                 _ => return None,
             };
-            let discretisation = match *c.get(2)? {
+            let discretisation = match c.get(2)? {
                 "chebyshev" => "chebyshev",
                 "finite-volume" => "finite-volume",
                 "finite-volume-clustered" => "finite-volume-clustered",
@@ -237,4 +238,17 @@ pub fn measure(quick: bool, mut report: impl FnMut(String)) -> Result<Vec<Scalin
         }
     }
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_committed_study_is_rewritten_byte_for_byte() {
+        let text = include_str!("../../results/poro-wp/scaling.csv");
+        let rows = parse_csv(text).unwrap();
+        assert_eq!(rows.len(), text.lines().count() - 1);
+        assert_eq!(String::from_utf8(to_csv(&rows).unwrap()).unwrap(), text);
+    }
 }

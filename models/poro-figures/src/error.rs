@@ -41,6 +41,14 @@ pub enum FigureError {
         /// The cause.
         source: std::io::Error,
     },
+    /// A CSV file could not be composed (a table row of another length than its header).
+    #[error("cannot write {path}: {source}")]
+    Csv {
+        /// The file.
+        path: String,
+        /// The CSV writer's error.
+        source: csv::Error,
+    },
     /// Drawing failed.
     #[error("cannot draw {path}: {reason}")]
     Draw {

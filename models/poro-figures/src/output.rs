@@ -15,18 +15,15 @@ pub fn write_figure(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>, FigureErro
     let mut files: Vec<(String, Vec<u8>)> = vec![
         (format!("{}.png", fig.name), render::png(fig)?),
         (format!("{}.svg", fig.name), render::svg(fig)?.into_bytes()),
-        (format!("{}.csv", fig.name), csv::curves(fig).into_bytes()),
+        (format!("{}.csv", fig.name), csv::curves(fig)?),
     ];
     if let Some(t) = &fig.table {
-        files.push((
-            format!("{}-table.csv", fig.name),
-            csv::table(t).into_bytes(),
-        ));
+        files.push((format!("{}-table.csv", fig.name), csv::table(fig, t)?));
     }
     if !fig.measurements.is_empty() {
         files.push((
             format!("{}-measurements.csv", fig.name),
-            csv::measurements(fig).into_bytes(),
+            csv::measurements(fig)?,
         ));
     }
     std::fs::create_dir_all(dir).map_err(|source| FigureError::Io {
