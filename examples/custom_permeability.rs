@@ -14,6 +14,7 @@
 //!
 //! Run with `cargo run -p mol-examples --example custom_permeability`.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use mol_time::bdf::BdfOptions;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
@@ -61,8 +62,8 @@ fn main() -> Result<(), PoroError> {
     // The normalisation every law must satisfy (round-off level).
     let k0 = laws.permeability().permeability(phi0)?;
     let d0 = laws.diffusivity(phi0)?;
-    assert!((k0 - 1.0).abs() < 1e-15, "k(φ0) = {k0}");
-    assert!((d0 - 1.0).abs() < 1e-14, "D(φ0) = {d0}");
+    assert!(abs_diff_eq!(k0, 1.0, epsilon = 1e-15), "k(φ0) = {k0}");
+    assert!(abs_diff_eq!(d0, 1.0, epsilon = 1e-14), "D(φ0) = {d0}");
     println!("Holmes–Mow with Hencky, φ0 = {phi0}: k(φ0) = {k0}, D(φ0) = {d0}");
 
     // dk/dφ against a central difference (h = 1e-6: truncation and rounding ~1e-10).
@@ -71,7 +72,7 @@ fn main() -> Result<(), PoroError> {
     let k = |p: f64| laws.permeability().permeability(p);
     let fd = (k(phi + h)? - k(phi - h)?) / (2.0 * h);
     let exact = laws.permeability().permeability_derivative(phi)?;
-    assert!((fd - exact).abs() < 1e-7 * exact.abs());
+    assert_abs_diff_eq!(fd, exact, epsilon = 1e-7 * exact.abs());
 
     println!("{:>6} {:>14} {:>14} {:>14}", "φ", "σ'(φ)", "k(φ)", "D(φ)");
     for i in 1..=8 {
@@ -118,6 +119,10 @@ fn main() -> Result<(), PoroError> {
     // Mass is exact to round-off whatever the law; work and dissipation agree once the
     // transient (e^{−π² t}, t = 3T ≈ 2.8: 1e-12) has gone, to the time tolerance.
     assert!(result.mass_error < 1e-12);
-    assert!((e.work_per_cycle - e.dissipation_per_cycle).abs() < 1e-6 * e.work_per_cycle);
+    assert_abs_diff_eq!(
+        e.work_per_cycle,
+        e.dissipation_per_cycle,
+        epsilon = 1e-6 * e.work_per_cycle
+    );
     Ok(())
 }

@@ -61,6 +61,7 @@ pub fn time_to_reach(front: &[WpRecord], level: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     fn point(seconds: f64, error: f64) -> WpRecord {
         WpRecord {
@@ -97,6 +98,6 @@ mod tests {
         assert!(cheapest_at(&f, 1e-7).is_none());
         // 1e-5 is halfway between 1e-4 and 1e-6 in log error: time √(1·3).
         let t = time_to_reach(&f, 1e-5).unwrap();
-        assert!((t - 3f64.sqrt()).abs() < 1e-12);
+        assert_abs_diff_eq!(t, 3f64.sqrt(), epsilon = 1e-12);
     }
 }

@@ -393,6 +393,7 @@ pub fn asymmetry(values: impl Iterator<Item = f64>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn extreme_phase_of_a_shifted_cosine() {
@@ -401,10 +402,10 @@ mod tests {
         let v: Vec<f64> = (0..=100)
             .map(|k| (2.0 * std::f64::consts::PI * (k as f64 / 100.0 - 0.3456)).cos())
             .collect();
-        assert!((extreme_phase(&v, true) - 0.3456).abs() < 1e-4);
-        assert!((extreme_phase(&v, false) - 0.8456).abs() < 1e-4);
-        assert!((phase_difference(0.05, 0.95) - 0.1).abs() < 1e-12);
-        assert!((phase_difference(0.35, 0.5) + 0.15).abs() < 1e-12);
+        assert_abs_diff_eq!(extreme_phase(&v, true), 0.3456, epsilon = 1e-4);
+        assert_abs_diff_eq!(extreme_phase(&v, false), 0.8456, epsilon = 1e-4);
+        assert_abs_diff_eq!(phase_difference(0.05, 0.95), 0.1, epsilon = 1e-12);
+        assert_abs_diff_eq!(phase_difference(0.35, 0.5) + 0.15, 0.0, epsilon = 1e-12);
     }
 }
 

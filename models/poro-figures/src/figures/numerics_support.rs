@@ -154,6 +154,7 @@ pub(crate) fn shade(i: usize, n: usize) -> Colour {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::abs_diff_eq;
 
     #[test]
     fn decay_rate_of_an_exponential_is_exact() {
@@ -165,7 +166,7 @@ mod tests {
             })
             .collect();
         let r = decay_rate(&points, 0.1, 1e-3).unwrap();
-        assert!((r - 9.5).abs() < 1e-12, "{r}");
+        assert!(abs_diff_eq!(r, 9.5, epsilon = 1e-12), "{r}");
         assert!(decay_rate(&points, 2.0, 0.0).is_none());
     }
 

@@ -258,13 +258,15 @@ pub fn tick_label(v: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn fitted_ranges_pad_and_log_drops_non_positive() {
         let lin = axis_range(&Axis::linear("x"), [0.0, 1.0].into_iter());
         assert_eq!(lin, (-0.04, 1.04));
         let log = axis_range(&Axis::log("x"), [-1.0, 0.0, 1e-2, 1e2].into_iter());
-        assert!((log.0 + 2.16).abs() < 1e-12 && (log.1 - 2.16).abs() < 1e-12);
+        assert_abs_diff_eq!(log.0, -2.16, epsilon = 1e-12);
+        assert_abs_diff_eq!(log.1, 2.16, epsilon = 1e-12);
         let fixed = axis_range(&Axis::linear("x").with_range(2.0, 3.0), [0.0].into_iter());
         assert_eq!(fixed, (2.0, 3.0));
         assert_eq!(
@@ -292,7 +294,7 @@ mod tests {
     fn ticks_are_round_numbers_and_decades() {
         let (major, minor) = ticks(Scale::Linear, (-0.04, 1.04));
         assert_eq!(major.len(), 6);
-        assert!((major[1] - 0.2).abs() < 1e-12);
+        assert_abs_diff_eq!(major[1], 0.2, epsilon = 1e-12);
         assert!((26..=28).contains(&minor.len()), "{}", minor.len());
         let (major, minor) = ticks(Scale::Log, (-2.2, 1.5));
         assert_eq!(major, vec![-2.0, -1.0, 0.0, 1.0]);

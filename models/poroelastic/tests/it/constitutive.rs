@@ -2,6 +2,7 @@
 //! k(φ0) = 1, σ'_φ(φ0) = 1/(1 − φ0), D(φ0) = 1, positivity of D, the Lagrangian
 //! diffusivity, and the typed errors.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::constitutive::{
     porosity_of_volume_ratio, volume_ratio, ElasticityKind, Hencky, KozenyCarman, LinearElastic,
     PermeabilityKind, PowerLaw,
@@ -60,15 +61,23 @@ fn elasticity_derivatives_match_central_differences() {
                 // J form: the same check in the variable J about J(φ), step relative to J.
                 let j = volume_ratio(phi0, phi);
                 let rj = law.response_j(j).unwrap();
-                assert!((rj.value - r.value).abs() <= 1e-15 * (1.0 + r.value.abs()));
+                assert_abs_diff_eq!(rj.value, r.value, epsilon = 1e-15 * (1.0 + r.value.abs()));
                 let h = 1e-5 * (j - (1.0 - phi0)).min(j);
                 let s = |jj: f64| law.response_j(jj).unwrap();
                 let fd1 = (s(j + h).value - s(j - h).value) / (2.0 * h);
                 let fd2 = (s(j + h).first - s(j - h).first) / (2.0 * h);
                 let ell = h / 1e-5;
-                assert!((fd1 - rj.first).abs() < 1e-6 * (rj.first.abs() + rj.value.abs() / ell));
+                assert_abs_diff_eq!(
+                    fd1,
+                    rj.first,
+                    epsilon = 1e-6 * (rj.first.abs() + rj.value.abs() / ell)
+                );
                 assert!(
-                    (fd2 - rj.second).abs() < 1e-6 * (rj.second.abs() + rj.first.abs() / ell),
+                    abs_diff_eq!(
+                        fd2,
+                        rj.second,
+                        epsilon = 1e-6 * (rj.second.abs() + rj.first.abs() / ell)
+                    ),
                     "{} σ'_JJ at J = {j}",
                     law.name()
                 );
@@ -114,27 +123,31 @@ fn every_law_is_normalised_at_the_relaxed_state() {
             );
             let expected = 1.0 / (1.0 - phi0);
             assert!(
-                (r.first - expected).abs() < 1e-14 * expected,
+                abs_diff_eq!(r.first, expected, epsilon = 1e-14 * expected),
                 "{}",
                 law.name()
             );
         }
         for law in permeabilities(phi0) {
             let k = law.permeability(phi0).unwrap();
-            assert!((k - 1.0).abs() < 1e-15, "{}: k(φ0) = {k}", law.name());
+            assert!(
+                abs_diff_eq!(k, 1.0, epsilon = 1e-15),
+                "{}: k(φ0) = {k}",
+                law.name()
+            );
         }
         for e in elasticities(phi0) {
             for k in permeabilities(phi0) {
                 let c = Constitutive::new(e, k).unwrap();
                 let d = c.diffusivity(phi0).unwrap();
                 assert!(
-                    (d - 1.0).abs() < 1e-14,
+                    abs_diff_eq!(d, 1.0, epsilon = 1e-14),
                     "{}/{}: D(φ0) = {d}",
                     e.name(),
                     k.name()
                 );
                 let dl = c.lagrangian_diffusivity(1.0).unwrap().value;
-                assert!((dl - 1.0).abs() < 1e-14);
+                assert_abs_diff_eq!(dl, 1.0, epsilon = 1e-14);
             }
         }
     }
@@ -179,7 +192,8 @@ fn diffusivity_is_positive_on_a_fine_grid_except_hencky_beyond_j_e() {
         let delta = 1e-7;
         let d1 = c.diffusivity(hencky_limit(phi0) - delta).unwrap();
         let d2 = c.diffusivity(hencky_limit(phi0) - 2.0 * delta).unwrap();
-        assert!(d1 > 0.0 && (d2 / d1 - 2.0).abs() < 1e-4, "{d1} {d2}");
+        assert!(d1 > 0.0, "{d1} {d2}");
+        assert!(abs_diff_eq!(d2 / d1, 2.0, epsilon = 1e-4), "{d1} {d2}");
     }
 }
 
@@ -220,7 +234,7 @@ fn lagrangian_diffusivity_is_consistent() {
                     let expected =
                         k.permeability(phi).unwrap() * e.stress_derivative(phi).unwrap() * phi_j
                             / j;
-                    assert!((dl.value - expected).abs() < 1e-13 * expected);
+                    assert_abs_diff_eq!(dl.value, expected, epsilon = 1e-13 * expected);
                     // Central difference in J, step 1e-5 of the distance to J = 1 − φ0.
                     let ell = (j - (1.0 - phi0)).min(j);
                     let h = 1e-5 * ell;
@@ -228,7 +242,7 @@ fn lagrangian_diffusivity_is_consistent() {
                     let fd = (f(j + h) - f(j - h)) / (2.0 * h);
                     let size = dl.first.abs() + dl.value / ell;
                     assert!(
-                        (fd - dl.first).abs() < 1e-6 * size,
+                        abs_diff_eq!(fd, dl.first, epsilon = 1e-6 * size),
                         "{}/{}",
                         e.name(),
                         k.name()
@@ -237,7 +251,11 @@ fn lagrangian_diffusivity_is_consistent() {
             }
         }
     }
-    assert!((porosity_of_volume_ratio(0.3, volume_ratio(0.3, 0.7)) - 0.7).abs() < 1e-15);
+    assert_abs_diff_eq!(
+        porosity_of_volume_ratio(0.3, volume_ratio(0.3, 0.7)),
+        0.7,
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -327,26 +345,34 @@ fn laws_take_their_published_values() {
     let (phi0, phi) = (0.75, 0.6);
     let j: f64 = 0.625;
     let lin = LinearElastic::new(phi0).unwrap().stress(phi).unwrap();
-    assert!((lin - (phi - phi0) / (1.0 - phi0)).abs() < 1e-15);
+    assert_abs_diff_eq!(lin, (phi - phi0) / (1.0 - phi0), epsilon = 1e-15);
     let h = Hencky::new(phi0).unwrap().stress(phi).unwrap();
-    assert!((h - j.ln() / j).abs() < 1e-15);
+    assert_abs_diff_eq!(h, j.ln() / j, epsilon = 1e-15);
     let nh = ElasticityLaw::parse("neo-hookean", phi0)
         .unwrap()
         .stress(phi)
         .unwrap();
     let r = 0.515;
-    assert!((nh - ((j * j - 1.0) / j + r * (j - 1.0)) / (r + 2.0)).abs() < 1e-15);
+    assert_abs_diff_eq!(
+        nh,
+        ((j * j - 1.0) / j + r * (j - 1.0)) / (r + 2.0),
+        epsilon = 1e-15
+    );
     let lnh = ElasticityLaw::parse("log-neo-hookean", phi0)
         .unwrap()
         .stress(phi)
         .unwrap();
-    assert!((lnh - ((j * j - 1.0) / j + r * j.ln() / j) / (r + 2.0)).abs() < 1e-15);
+    assert_abs_diff_eq!(
+        lnh,
+        ((j * j - 1.0) / j + r * j.ln() / j) / (r + 2.0),
+        epsilon = 1e-15
+    );
     let kc = KozenyCarman::new(phi0).unwrap().permeability(phi).unwrap();
     let expected = 0.25f64.powi(2) / 0.75f64.powi(3) * phi.powi(3) / 0.4f64.powi(2);
-    assert!((kc - expected).abs() < 1e-15 * expected);
+    assert_abs_diff_eq!(kc, expected, epsilon = 1e-15 * expected);
     let pl = PowerLaw::new(phi0).unwrap().permeability(phi).unwrap();
-    assert!((pl - 0.8f64.powi(3)).abs() < 1e-15);
+    assert_abs_diff_eq!(pl, 0.8f64.powi(3), epsilon = 1e-15);
     // Linear elasticity with constant permeability: D = (1 − φ)/(1 − φ0) (spec note).
     let c = poroelastic::StandardConstitutive::from_names("linear", "constant", phi0).unwrap();
-    assert!((c.diffusivity(phi).unwrap() - 0.4 / 0.25).abs() < 1e-15);
+    assert_abs_diff_eq!(c.diffusivity(phi).unwrap(), 0.4 / 0.25, epsilon = 1e-15);
 }

@@ -1,5 +1,6 @@
 //! The paper's Table 1 converted to dimensionless parameters.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::dimensional::{DimensionalParameters, TABLE_1, WATER_VISCOSITY};
 
 /// Computed T_pe = μL²/(k0 M) with μ = 1e-3 Pa s against the printed "≈" values: brain and
@@ -18,7 +19,11 @@ fn table_1_poroelastic_times() {
         4000.0,
     ];
     for ((row, c), e) in TABLE_1.iter().zip(&computed).zip(expected) {
-        assert!((c - e).abs() < 1e-12 * e, "{}: {c}", row.name);
+        assert!(
+            abs_diff_eq!(*c, e, epsilon = 1e-12 * e),
+            "{}: {c}",
+            row.name
+        );
         let ratio = c / row.printed_poroelastic_time;
         assert!(
             (0.93..=1.07).contains(&ratio),
@@ -27,8 +32,8 @@ fn table_1_poroelastic_times() {
             row.printed_poroelastic_time
         );
     }
-    assert!((computed[1] - 106.666_666_666_666_67).abs() < 1e-9);
-    assert!((computed[2] - 53_333.333_333_333_33).abs() < 1e-6);
+    assert_abs_diff_eq!(computed[1], 106.666_666_666_666_67, epsilon = 1e-9);
+    assert_abs_diff_eq!(computed[2], 53_333.333_333_333_33, epsilon = 1e-6);
 }
 
 /// T̃ = 1/(f T_pe) against the printed T̃/π: every printed value is the computed one
@@ -47,7 +52,7 @@ fn table_1_dimensionless_periods() {
             for r in [ratios.0, ratios.1] {
                 if scaffold {
                     assert!(
-                        (r - 1.2566).abs() < 1e-3,
+                        abs_diff_eq!(r, 1.2566, epsilon = 1e-3),
                         "{} {}: ratio {r}",
                         row.name,
                         regime.label
@@ -66,7 +71,7 @@ fn table_1_dimensionless_periods() {
     // Cartilage, running at 1 Hz: T̃ = 1/106.67 = 0.009375 = 0.00298π.
     let cart = &TABLE_1[1];
     let (lo, _) = cart.period_range(&cart.regimes[1], WATER_VISCOSITY);
-    assert!((lo - 0.009375).abs() < 1e-15);
+    assert_abs_diff_eq!(lo, 0.009375, epsilon = 1e-15);
 }
 
 #[test]
@@ -77,8 +82,8 @@ fn table_rows_convert_to_validated_parameters() {
         .dimensional(0.15, 0.1, WATER_VISCOSITY)
         .to_parameters()
         .unwrap();
-    assert!((p.amplitude() - 0.15).abs() < 1e-15);
-    assert!((p.period() - 0.09375).abs() < 1e-15);
+    assert_abs_diff_eq!(p.amplitude(), 0.15, epsilon = 1e-15);
+    assert_abs_diff_eq!(p.period(), 0.09375, epsilon = 1e-15);
     assert_eq!(p.phi0(), 0.8);
     // Brain ECM at its printed upper amplitude Ã = 0.2 = φ0 is outside the model's range
     // A < φ0 (the pores would close), so it is refused; Ã = 0.1 is accepted.

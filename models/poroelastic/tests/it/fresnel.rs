@@ -1,5 +1,6 @@
 //! Fresnel integrals and the early-time piston function I(y) against published values.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::analytic::fresnel::{fresnel, fresnel_c, fresnel_s};
 use poroelastic::analytic::{piston_extrema, piston_integral, piston_integral_derivative};
 
@@ -21,8 +22,14 @@ fn fresnel_matches_reference_values_to_1e_15() {
     // 1e-15 absolute: a few ulps of values of size 0.5; both expansions converge to 1e-17.
     for (z, c, s) in REFERENCE {
         let (cc, ss) = fresnel(z);
-        assert!((cc - c).abs() < 1e-15, "C({z}) = {cc}, expected {c}");
-        assert!((ss - s).abs() < 1e-15, "S({z}) = {ss}, expected {s}");
+        assert!(
+            abs_diff_eq!(cc, c, epsilon = 1e-15),
+            "C({z}) = {cc}, expected {c}"
+        );
+        assert!(
+            abs_diff_eq!(ss, s, epsilon = 1e-15),
+            "S({z}) = {ss}, expected {s}"
+        );
         assert_eq!(fresnel(-z), (-cc, -ss));
     }
     assert_eq!(fresnel_c(1.0), fresnel(1.0).0);
@@ -36,7 +43,8 @@ fn fresnel_is_continuous_across_the_switch_and_has_the_right_derivative() {
     // Series (z ≤ 1.5) and continued fraction (z > 1.5) agree to rounding at the switch.
     let below = fresnel(1.5);
     let above = fresnel(1.5 + 1e-15);
-    assert!((below.0 - above.0).abs() < 5e-15 && (below.1 - above.1).abs() < 5e-15);
+    assert_abs_diff_eq!(below.0, above.0, epsilon = 5e-15);
+    assert_abs_diff_eq!(below.1, above.1, epsilon = 5e-15);
     // C' = cos(πz²/2), S' = sin(πz²/2): central differences with h = 1e-5 have truncation
     // error h² π² z²/6·|f'''| ~ 1e-9 at z ≤ 4 and rounding 1e-16/h = 1e-11.
     for i in 1..80 {
@@ -45,8 +53,8 @@ fn fresnel_is_continuous_across_the_switch_and_has_the_right_derivative() {
         let dc = (fresnel(z + h).0 - fresnel(z - h).0) / (2.0 * h);
         let ds = (fresnel(z + h).1 - fresnel(z - h).1) / (2.0 * h);
         let arg = std::f64::consts::FRAC_PI_2 * z * z;
-        assert!((dc - arg.cos()).abs() < 1e-8, "C'({z})");
-        assert!((ds - arg.sin()).abs() < 1e-8, "S'({z})");
+        assert!(abs_diff_eq!(dc, arg.cos(), epsilon = 1e-8), "C'({z})");
+        assert!(abs_diff_eq!(ds, arg.sin(), epsilon = 1e-8), "S'({z})");
     }
     // Large argument: C(z) − 1/2 ≈ sin(πz²/2)/(πz) (A&S 7.3.9); at z = 1e4 + 0.1 the next
     // term is O(1/(π²z³)) ≈ 1e-13. z² = 1e8 + 2000 + 0.01 ≡ 0.01 (mod 4), so the phase is
@@ -55,8 +63,14 @@ fn fresnel_is_continuous_across_the_switch_and_has_the_right_derivative() {
     let phase = std::f64::consts::FRAC_PI_2 * 0.01;
     let (c, s) = fresnel(z);
     let pz = std::f64::consts::PI * z;
-    assert!((c - 0.5 - phase.sin() / pz).abs() < 1e-12, "C({z}) = {c}");
-    assert!((s - 0.5 + phase.cos() / pz).abs() < 1e-12, "S({z}) = {s}");
+    assert!(
+        abs_diff_eq!(c - 0.5, phase.sin() / pz, epsilon = 1e-12),
+        "C({z}) = {c}"
+    );
+    assert!(
+        abs_diff_eq!(s - 0.5 + phase.cos() / pz, 0.0, epsilon = 1e-12),
+        "S({z}) = {s}"
+    );
 }
 
 #[test]
@@ -64,27 +78,33 @@ fn piston_function_reproduces_the_papers_extrema() {
     // Paper §3.2: I_max = I(698/1909) ≈ 0.9491, I_min = I(310/353) ≈ −0.5406.
     let i_max = piston_integral(698.0 / 1909.0).unwrap();
     let i_min = piston_integral(310.0 / 353.0).unwrap();
-    assert!((i_max - 0.9491).abs() < 5e-5, "I_max = {i_max}");
-    assert!((i_min + 0.5406).abs() < 5e-5, "I_min = {i_min}");
+    assert!(
+        abs_diff_eq!(i_max, 0.9491, epsilon = 5e-5),
+        "I_max = {i_max}"
+    );
+    assert!(
+        abs_diff_eq!(i_min + 0.5406, 0.0, epsilon = 5e-5),
+        "I_min = {i_min}"
+    );
     // mpmath (30 digits): I(698/1909) = 0.94905646458753186, I(310/353) = −0.54056142572501218.
-    assert!((i_max - 0.949_056_464_587_531_9).abs() < 2e-15);
-    assert!((i_min + 0.540_561_425_725_012_2).abs() < 2e-15);
+    assert_abs_diff_eq!(i_max, 0.949_056_464_587_531_9, epsilon = 2e-15);
+    assert_abs_diff_eq!(i_min + 0.540_561_425_725_012_2, 0.0, epsilon = 2e-15);
     // The true critical points (mpmath findroot on C cos + S sin = 0):
     // y = 0.36564886459467167 (I = 0.94905646667108637) and
     // y = 0.87815631900616264 (I = −0.54056143889810636); the paper's fractions are 2e-5
     // and 3e-5 away from them.
     let ext = piston_extrema().unwrap();
     assert!(
-        (ext.y_max - 0.365_648_864_594_671_7).abs() < 1e-12,
+        abs_diff_eq!(ext.y_max, 0.365_648_864_594_671_7, epsilon = 1e-12),
         "{ext:?}"
     );
-    assert!((ext.i_max - 0.949_056_466_671_086_4).abs() < 1e-14);
-    assert!((ext.y_min - 0.878_156_319_006_162_6).abs() < 1e-12);
-    assert!((ext.i_min + 0.540_561_438_898_106_4).abs() < 1e-14);
+    assert_abs_diff_eq!(ext.i_max, 0.949_056_466_671_086_4, epsilon = 1e-14);
+    assert_abs_diff_eq!(ext.y_min, 0.878_156_319_006_162_6, epsilon = 1e-12);
+    assert_abs_diff_eq!(ext.i_min + 0.540_561_438_898_106_4, 0.0, epsilon = 1e-14);
     // The first minimum is not the global one: the next is I(1.8760821853542152) =
     // −0.59148670047418202 and minima tend to −1/√2 (docs/theory.md).
     let next = piston_integral(1.876_082_185_354_215_2).unwrap();
-    assert!((next + 0.591_486_700_474_182).abs() < 1e-14);
+    assert_abs_diff_eq!(next + 0.591_486_700_474_182, 0.0, epsilon = 1e-14);
     assert!(
         piston_integral_derivative(1.876_082_185_354_215_2)
             .unwrap()

@@ -2,6 +2,7 @@
 //! mass balance; the paper's printed series against the closed form; vf against the
 //! periodic part of lpe for small T; et against lpe at early times.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::analytic::quadrature::{integrate, QuadratureOptions};
 use poroelastic::analytic::{AnalyticSolution, EarlyTime, LinearPoroelastic, VeryFast};
 use poroelastic::{Loading, Parameters};
@@ -33,7 +34,7 @@ fn lpe_satisfies_the_linearised_diffusion_equation() {
                 // Plus the rounding of the second difference, 4ε φ/h² ≈ 3e-10.
                 let rounding = 4.0 * f64::EPSILON * 0.75 / (h * h);
                 assert!(
-                    (phi_t - phi_xx).abs() < 1e-5 * size + rounding,
+                    abs_diff_eq!(phi_t, phi_xx, epsilon = 1e-5 * size + rounding),
                     "T = {period}, x = {x}, t = {t}: φ_t = {phi_t}, φ_xx = {phi_xx}"
                 );
             }
@@ -52,15 +53,23 @@ fn lpe_satisfies_its_boundary_conditions() {
     for t in [0.07_f64, 0.4, 1.13, 2.9] {
         let adot = load.velocity(t);
         let scale = std::f64::consts::PI * 0.04 / 0.5;
-        assert!((s.solid_velocity(0.0, t).unwrap() - adot).abs() < 1e-14 * scale);
-        assert!((s.displacement(0.0, t).unwrap() - load.position(t)).abs() < 1e-15);
+        assert_abs_diff_eq!(
+            s.solid_velocity(0.0, t).unwrap(),
+            adot,
+            epsilon = 1e-14 * scale
+        );
+        assert_abs_diff_eq!(
+            s.displacement(0.0, t).unwrap(),
+            load.position(t),
+            epsilon = 1e-15
+        );
         assert!(s.displacement(1.0, t).unwrap().abs() < 1e-15);
         assert!(s.solid_velocity(1.0, t).unwrap().abs() < 1e-14 * scale);
         let phi = |x: f64| s.porosity(x, t).unwrap();
         let left = (-3.0 * phi(0.0) + 4.0 * phi(h) - phi(2.0 * h)) / (2.0 * h);
         let right = (3.0 * phi(1.0) - 4.0 * phi(1.0 - h) + phi(1.0 - 2.0 * h)) / (2.0 * h);
         assert!(
-            (left - 0.4 * adot).abs() < 1e-6 * 0.4 * scale,
+            abs_diff_eq!(left, 0.4 * adot, epsilon = 1e-6 * 0.4 * scale),
             "t = {t}: {left} vs {}",
             0.4 * adot
         );
@@ -74,16 +83,20 @@ fn lpe_satisfies_its_boundary_conditions() {
         for x in [0.2, 0.5, 0.8] {
             let u = |x: f64, t: f64| s.displacement(x, t).unwrap();
             let ux = (u(x + h, t) - u(x - h, t)) / (2.0 * h);
-            assert!((ux - (phi(x) - 0.6) / 0.4).abs() < 1e-8);
+            assert_abs_diff_eq!(ux, (phi(x) - 0.6) / 0.4, epsilon = 1e-8);
             let ht = 1e-4 * t.min(0.5 / (2.0 * std::f64::consts::PI));
             let ut = (u(x, t + ht) - u(x, t - ht)) / (2.0 * ht);
             let vs = s.solid_velocity(x, t).unwrap();
             assert!(
-                (ut - vs).abs() < 1e-7 * scale,
+                abs_diff_eq!(ut, vs, epsilon = 1e-7 * scale),
                 "x = {x}, t = {t}: u_t = {ut}, v_s = {vs}"
             );
             let vf = s.fluid_velocity(x, t).unwrap();
-            assert!((vf + 0.4 / 0.6 * s.solid_velocity(x, t).unwrap()).abs() < 1e-16);
+            assert_abs_diff_eq!(
+                vf + 0.4 / 0.6 * s.solid_velocity(x, t).unwrap(),
+                0.0,
+                epsilon = 1e-16
+            );
         }
     }
 }
@@ -102,7 +115,7 @@ fn lpe_conserves_mass_and_starts_from_rest() {
         .unwrap();
         let expected = 0.75 - 0.25 * p.loading().position(t);
         assert!(
-            (mass - expected).abs() < 1e-13,
+            abs_diff_eq!(mass, expected, epsilon = 1e-13),
             "t = {t}: {mass} vs {expected}"
         );
     }
@@ -115,7 +128,10 @@ fn lpe_conserves_mass_and_starts_from_rest() {
     let d_lpe = s.porosity(0.0, t).unwrap() - 0.75;
     let d_et = et.porosity(0.0, t).unwrap() - 0.75;
     assert!(d_et.abs() > 1e-11 && d_et.abs() < 1e-9, "{d_et}");
-    assert!((d_lpe - d_et).abs() < 1e-15, "{d_lpe} vs {d_et}");
+    assert!(
+        abs_diff_eq!(d_lpe, d_et, epsilon = 1e-15),
+        "{d_lpe} vs {d_et}"
+    );
 }
 
 /// The paper's eq. 3.10 partial sums converge to the closed form like 1/N at the piston:
@@ -134,7 +150,7 @@ fn printed_series_converge_to_the_closed_form() {
     for n in [100, 400, 1600] {
         let err = (s.porosity_partial_sum(0.0, t, n) - exact).abs();
         assert!(
-            (err / predicted(n) - 1.0).abs() < 0.01,
+            abs_diff_eq!(err / predicted(n), 1.0, epsilon = 0.01),
             "N = {n}: {err} vs {}",
             predicted(n)
         );

@@ -1,5 +1,6 @@
 //! Loadings (a, ȧ, period) and the validation of the dimensionless parameters.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::{CosineLoading, Loading, Parameters, PoroError, RampHold};
 
 /// ȧ against central differences of a, h = 1e-6 (truncation h²ω²/6·|ȧ| with ω ≤ 2π/0.3 ≈ 21:
@@ -8,7 +9,7 @@ fn check_velocity(load: &impl Loading, t: f64, scale: f64) {
     let h = 1e-6;
     let fd = (load.position(t + h) - load.position(t - h)) / (2.0 * h);
     assert!(
-        (fd - load.velocity(t)).abs() < 1e-8 * scale,
+        abs_diff_eq!(fd, load.velocity(t), epsilon = 1e-8 * scale),
         "t = {t}: {fd} vs {}",
         load.velocity(t)
     );
@@ -20,10 +21,18 @@ fn cosine_loading_is_the_papers_eq_2_1() {
     let period = load.period().unwrap();
     assert_eq!(load.position(0.0), 0.0);
     assert_eq!(load.velocity(0.0), 0.0);
-    assert!((load.position(0.5 * period) - 0.2).abs() < 1e-16);
-    assert!((load.position(0.25 * period) - 0.1).abs() < 1e-16);
-    assert!((load.velocity(0.25 * period) - std::f64::consts::PI * 0.2 / period).abs() < 1e-15);
-    assert!((load.position(3.3 * period) - load.position(0.3 * period)).abs() < 1e-15);
+    assert_abs_diff_eq!(load.position(0.5 * period), 0.2, epsilon = 1e-16);
+    assert_abs_diff_eq!(load.position(0.25 * period), 0.1, epsilon = 1e-16);
+    assert_abs_diff_eq!(
+        load.velocity(0.25 * period),
+        std::f64::consts::PI * 0.2 / period,
+        epsilon = 1e-15
+    );
+    assert_abs_diff_eq!(
+        load.position(3.3 * period),
+        load.position(0.3 * period),
+        epsilon = 1e-15
+    );
     assert_eq!(load.max_position(), 0.2);
     for k in 0..50 {
         check_velocity(&load, 0.037 * k as f64, std::f64::consts::PI * 0.2 / period);
@@ -36,12 +45,12 @@ fn ramp_and_hold_is_smooth_and_holds() {
     assert_eq!(ramp.period(), None);
     assert_eq!(ramp.position(0.0), 0.0);
     assert_eq!(ramp.position(-1.0), 0.0);
-    assert!((ramp.position(1.0) - 0.05).abs() < 1e-16); // s(1/2) = 1/2
-    assert!((ramp.position(2.0) - 0.1).abs() < 1e-16);
+    assert_abs_diff_eq!(ramp.position(1.0), 0.05, epsilon = 1e-16); // s(1/2) = 1/2
+    assert_abs_diff_eq!(ramp.position(2.0), 0.1, epsilon = 1e-16);
     assert_eq!(ramp.position(7.0), 0.1);
     assert_eq!(ramp.velocity(7.0), 0.0);
     // Peak speed 30 (1/4)² A/τ = 1.875 A/τ at mid-ramp.
-    assert!((ramp.velocity(1.0) - 1.875 * 0.1 / 2.0).abs() < 1e-16);
+    assert_abs_diff_eq!(ramp.velocity(1.0), 1.875 * 0.1 / 2.0, epsilon = 1e-16);
     for k in 1..60 {
         check_velocity(&ramp, 0.041 * k as f64, 0.1);
     }

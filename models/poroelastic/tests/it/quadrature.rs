@@ -1,5 +1,6 @@
 //! The adaptive Gauss–Kronrod quadrature against exact integrals.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::analytic::fresnel::fresnel;
 use poroelastic::analytic::quadrature::{integrate, integrate_from, QuadratureOptions};
 use poroelastic::PoroError;
@@ -13,7 +14,7 @@ fn kronrod_rule_is_exact_to_degree_22() {
         initial_pieces: 1,
     };
     let v = integrate(|x| x.powi(22), 0.0, 1.0, opts).unwrap();
-    assert!((v - 1.0 / 23.0).abs() < 1e-16);
+    assert_abs_diff_eq!(v, 1.0 / 23.0, epsilon = 1e-16);
 }
 
 #[test]
@@ -31,7 +32,7 @@ fn oscillatory_and_peaked_integrals_reach_the_tolerance() {
         opts,
     )
     .unwrap();
-    assert!((c - fresnel(6.0).0).abs() < 1e-14, "{c}");
+    assert!(abs_diff_eq!(c, fresnel(6.0).0, epsilon = 1e-14), "{c}");
     // ∫₀¹ e^{−x²/(4·1e-8)} dx = √(π·1e-8) (to e^{−2.5e7}): a 1e-4-wide peak at 0, which a
     // uniform start never samples (its nearest node is at 4e-3), so graded break points are
     // given, as the early-time solution does for its boundary layers.
@@ -39,7 +40,7 @@ fn oscillatory_and_peaked_integrals_reach_the_tolerance() {
     let exact = (std::f64::consts::PI * 1e-8).sqrt();
     let breaks = [0.0, 1e-5, 1e-4, 1e-3, 1.0];
     let v = integrate_from(f, &breaks, QuadratureOptions::default()).unwrap();
-    assert!((v - exact).abs() < 1e-15);
+    assert_abs_diff_eq!(v, exact, epsilon = 1e-15);
     assert_eq!(
         integrate(f, 0.5, 0.5, QuadratureOptions::default()).unwrap(),
         0.0

@@ -3,6 +3,7 @@
 //! I_min) are checked in `fresnel.rs`; here the model's piston strain reproduces them.
 
 use crate::common::{piston_porosity, run_case, Numerics, PI};
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::{piston_extrema, EarlyTime};
 use poroelastic::simulation::{Formulation, RunResult};
@@ -67,7 +68,10 @@ fn nonlinear_model_departs_from_early_time_at_second_order_in_the_piston_strain(
         .collect();
     let slope = log_log_slope(&amps, &small).unwrap();
     eprintln!("nonlinear, cycle 1, A = {amps:?}: {small:?}, slope {slope}");
-    assert!((slope - 2.0).abs() < 0.2, "{small:?}, slope {slope}");
+    assert!(
+        abs_diff_eq!(slope, 2.0, epsilon = 0.2),
+        "{small:?}, slope {slope}"
+    );
     for cycles in [1, 5, 15] {
         let d = against_early_time(A, &cycle(Formulation::Eulerian, cycles, 101, A));
         eprintln!("nonlinear, A = {A}, cycle {cycles}: RMS relative difference {d:e}");
@@ -107,7 +111,8 @@ fn linearised_piston_strain_reaches_the_papers_extrema() {
         "I_max {i_max} (exact {}), I_min {i_min} (exact {})",
         exact.i_max, exact.i_min
     );
-    assert!((i_max - 0.9491).abs() < 5e-5 && (i_min + 0.5406).abs() < 5e-5);
-    assert!((i_max - exact.i_max).abs() < 1e-5, "{i_max}");
-    assert!((i_min - exact.i_min).abs() < 1e-5, "{i_min}");
+    assert_abs_diff_eq!(i_max, 0.9491, epsilon = 5e-5);
+    assert_abs_diff_eq!(i_min, -0.5406, epsilon = 5e-5);
+    assert!(abs_diff_eq!(i_max, exact.i_max, epsilon = 1e-5), "{i_max}");
+    assert!(abs_diff_eq!(i_min, exact.i_min, epsilon = 1e-5), "{i_min}");
 }

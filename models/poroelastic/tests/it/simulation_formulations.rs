@@ -3,6 +3,7 @@
 //! finite volumes, whose second-order error is estimated from two resolutions.
 
 use crate::common::{piston_porosity, run_case, Numerics};
+use approx::abs_diff_eq;
 use mol_core::metrics::rms_relative;
 use poroelastic::simulation::{Formulation, Grid, RunResult};
 use poroelastic::Parameters;
@@ -66,9 +67,12 @@ fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
         "FV vs Chebyshev: e400 {e400:e}, e800 {e800:e}, ratio {}, Richardson estimate of e800 {estimate:e}",
         e400 / e800
     );
-    assert!((e400 / e800 - 4.0).abs() < 0.5, "{e400:e} {e800:e}");
     assert!(
-        (estimate / e800 - 1.0).abs() < 0.1,
+        abs_diff_eq!(e400 / e800, 4.0, epsilon = 0.5),
+        "{e400:e} {e800:e}"
+    );
+    assert!(
+        abs_diff_eq!(estimate / e800, 1.0, epsilon = 0.1),
         "{estimate:e} vs {e800:e}"
     );
 }

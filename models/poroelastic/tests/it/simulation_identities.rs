@@ -3,6 +3,7 @@
 //! energy balance `W = Φ` over a cycle of the periodic regime.
 
 use crate::common::{run_case, Numerics};
+use approx::abs_diff_eq;
 use mol_core::metrics::log_log_slope;
 use poroelastic::simulation::{Formulation, Grid};
 use poroelastic::Parameters;
@@ -56,7 +57,10 @@ fn cycle_mean_of_mean_porosity_is_the_papers_eq_3_2() {
         / distinct.len() as f64;
     let exact = 1.0 - (1.0 - p.phi0()) / (1.0 - p.amplitude()).sqrt();
     eprintln!("cycle mean of ⟨φ⟩ − eq. 3.2: {:e}", mean - exact);
-    assert!((mean - exact).abs() < 1e-11, "⟨φ̄⟩ = {mean}, exact {exact}");
+    assert!(
+        abs_diff_eq!(mean, exact, epsilon = 1e-11),
+        "⟨φ̄⟩ = {mean}, exact {exact}"
+    );
 }
 
 fn energy_mismatch(grid: Grid, rtol: f64) -> (f64, f64) {
@@ -109,7 +113,7 @@ fn piston_work_minus_dissipation_converges_at_second_order_for_finite_volumes() 
     let order = -log_log_slope(&cells, &mismatch).unwrap();
     eprintln!("FV (W − Φ)/Φ {mismatch:?}, order {order}");
     assert!(
-        (order - 2.0).abs() < 0.3,
+        abs_diff_eq!(order, 2.0, epsilon = 0.3),
         "mismatch {mismatch:?}, order {order}"
     );
 }

@@ -3,6 +3,7 @@
 //! to the discretisation and tolerance level.
 
 use crate::common::{piston_porosity, run_case, Numerics, PI};
+use approx::abs_diff_eq;
 use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::{AnalyticSolution, LinearPoroelastic};
 use poroelastic::simulation::{Formulation, RunResult};
@@ -62,7 +63,7 @@ fn difference_with_lpe_scales_like_amplitude_squared() {
         let slope = log_log_slope(&amps, &diffs).unwrap();
         eprintln!("T = {period}: differences {diffs:?}, slope {slope}");
         assert!(
-            (slope - 2.0).abs() < 0.2,
+            abs_diff_eq!(slope, 2.0, epsilon = 0.2),
             "T = {period}: {diffs:?}, slope {slope}"
         );
     }

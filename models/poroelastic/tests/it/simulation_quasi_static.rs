@@ -2,6 +2,7 @@
 //! item 3; paper's figure 4).
 
 use crate::common::{piston_porosity, run_case, Numerics, PI};
+use approx::abs_diff_eq;
 use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::QuasiStatic;
 use poroelastic::Parameters;
@@ -42,5 +43,8 @@ fn difference_with_quasi_static_scales_like_one_over_period() {
     let diffs: Vec<f64> = periods.iter().map(|&t| difference(t)).collect();
     let slope = log_log_slope(&periods, &diffs).unwrap();
     eprintln!("differences {diffs:?}, slope {slope}");
-    assert!((slope + 1.0).abs() < 0.2, "{diffs:?}, slope {slope}");
+    assert!(
+        abs_diff_eq!(slope + 1.0, 0.0, epsilon = 0.2),
+        "{diffs:?}, slope {slope}"
+    );
 }
