@@ -13,6 +13,14 @@ pub enum FigureError {
         /// The allowed names, comma-separated.
         allowed: String,
     },
+    /// A figure has no measurement of this name.
+    #[error("figure `{figure}` has no measurement `{name}`")]
+    UnknownMeasurement {
+        /// The figure.
+        figure: &'static str,
+        /// The name asked for.
+        name: String,
+    },
     /// A run of the model failed.
     #[error("figure `{figure}`: the run {case} failed: {source}")]
     Run {

@@ -6,6 +6,7 @@
 //! dark to light along a parameter ([`Colour::Shade`]), loading half solid and unloading half
 //! dashed ([`LineStyle`]).
 
+use crate::FigureError;
 use serde::Serialize;
 
 /// One figure (or Table 1) of the paper.
@@ -23,6 +24,21 @@ pub struct Figure {
     pub table: Option<Table>,
     /// Numbers measured on the figure for `docs/figures.md` (e.g. a fitted slope), by name.
     pub measurements: Vec<Measurement>,
+}
+
+impl Figure {
+    /// The value of the measurement `name`; [`FigureError::UnknownMeasurement`] if the figure
+    /// has none of that name.
+    pub fn measurement(&self, name: &str) -> Result<f64, FigureError> {
+        self.measurements
+            .iter()
+            .find(|m| m.name == name)
+            .map(|m| m.value)
+            .ok_or_else(|| FigureError::UnknownMeasurement {
+                figure: self.name,
+                name: name.to_string(),
+            })
+    }
 }
 
 /// A named number measured on a figure.

@@ -83,6 +83,32 @@ fn probes(quality: Quality) -> Vec<f64> {
         .collect()
 }
 
+/// The three curves of every panel: the numerical solution (black), lpe (blue, dotted) and a
+/// third solution `name` (`accent`, dashed), with legend entries when `labelled` (the first
+/// of a family of curves).
+fn three_curves(
+    numerical: Vec<(f64, f64)>,
+    lpe: Vec<(f64, f64)>,
+    (name, other, accent): (&str, Vec<(f64, f64)>, Accent),
+    labelled: bool,
+) -> [Series; 3] {
+    let label = |text: &str| labelled.then(|| text.to_string());
+    [
+        Series {
+            label: label("numerical"),
+            ..Series::line(numerical, Colour::Black)
+        },
+        Series {
+            label: label("lpe"),
+            ..Series::line(lpe, Colour::Accent(Accent::Blue)).styled(LineStyle::Dotted)
+        },
+        Series {
+            label: label(name),
+            ..Series::line(other, Colour::Accent(accent)).styled(LineStyle::Dashed)
+        },
+    ]
+}
+
 /// Computes `early-time`.
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let period = PERIOD_OVER_PI * PI;
@@ -153,38 +179,32 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             .collect::<Result<Vec<_>, PoroError>>()
     };
 
+    // Profiles of Δφ(X) on X ≤ 0.25 at `times`, against lpe and `other` (panels a and c).
+    let profiles = |times: &[f64],
+                    (name, other, accent): (&str, &(dyn AnalyticSolution + Sync), Accent)|
+     -> Result<Vec<Series>, FigureError> {
+        let mut out = Vec::new();
+        for (k, &t) in times.iter().enumerate() {
+            let numerical = at(t)
+                .probes
+                .iter()
+                .filter(|p| p.lagrangian <= 0.25)
+                .map(|p| (p.lagrangian, p.phi - mean))
+                .collect();
+            let linear = profile(&|x| lpe.porosity(x, t)).map_err(&err)?;
+            let third = profile(&|x| other.porosity(x, t)).map_err(&err)?;
+            out.extend(three_curves(
+                numerical,
+                linear,
+                (name, third, accent),
+                k == 0,
+            ));
+        }
+        Ok(out)
+    };
+
     // (a) first cycle.
-    let mut panel_a = Vec::new();
-    for (k, &t) in first.iter().enumerate() {
-        let s = at(t);
-        let numerical: Vec<(f64, f64)> = s
-            .probes
-            .iter()
-            .filter(|p| p.lagrangian <= 0.25)
-            .map(|p| (p.lagrangian, p.phi - mean))
-            .collect();
-        let label = |name: &str| (k == 0).then(|| name.to_string());
-        panel_a.push(Series {
-            label: label("numerical"),
-            ..Series::line(numerical, Colour::Black)
-        });
-        panel_a.push(Series {
-            label: label("lpe"),
-            ..Series::line(
-                profile(&|x| lpe.porosity(x, t)).map_err(&err)?,
-                Colour::Accent(Accent::Blue),
-            )
-            .styled(LineStyle::Dotted)
-        });
-        panel_a.push(Series {
-            label: label("et"),
-            ..Series::line(
-                profile(&|x| et.porosity(x, t)).map_err(&err)?,
-                Colour::Accent(Accent::Red),
-            )
-            .styled(LineStyle::Dashed)
-        });
-    }
+    let panel_a = profiles(&first, ("et", &et, Accent::Red))?;
 
     // (b) penetration distance.
     let numerical_delta: Vec<(f64, f64)> = early
@@ -235,51 +255,21 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             description: "least-squares slope of δ against √t, et".to_string(),
         },
     ];
-    let panel_b = vec![
-        Series::line(numerical_delta, Colour::Black).labelled("numerical"),
-        Series::line(lpe_delta, Colour::Accent(Accent::Blue))
-            .styled(LineStyle::Dotted)
-            .labelled("lpe"),
-        Series::line(et_delta, Colour::Accent(Accent::Red))
-            .styled(LineStyle::Dashed)
-            .labelled("et"),
+    let mut panel_b = three_curves(
+        numerical_delta,
+        lpe_delta,
+        ("et", et_delta, Accent::Red),
+        true,
+    )
+    .to_vec();
+    panel_b.push(
         Series::line(vec![(0.0, 0.0), (root_max, 2.0 * root_max)], Colour::Black)
             .styled(LineStyle::Dashed)
             .labelled("2√t"),
-    ];
+    );
 
     // (c) periodic regime.
-    let mut panel_c = Vec::new();
-    for (k, &t) in last.iter().enumerate() {
-        let s = at(t);
-        let numerical: Vec<(f64, f64)> = s
-            .probes
-            .iter()
-            .filter(|p| p.lagrangian <= 0.25)
-            .map(|p| (p.lagrangian, p.phi - mean))
-            .collect();
-        let label = |name: &str| (k == 0).then(|| name.to_string());
-        panel_c.push(Series {
-            label: label("numerical"),
-            ..Series::line(numerical, Colour::Black)
-        });
-        panel_c.push(Series {
-            label: label("lpe"),
-            ..Series::line(
-                profile(&|x| lpe.porosity(x, t)).map_err(&err)?,
-                Colour::Accent(Accent::Blue),
-            )
-            .styled(LineStyle::Dotted)
-        });
-        panel_c.push(Series {
-            label: label("vf"),
-            ..Series::line(
-                profile(&|x| vf.porosity(x, t)).map_err(&err)?,
-                Colour::Accent(Accent::Magenta),
-            )
-            .styled(LineStyle::Dashed)
-        });
-    }
+    let panel_c = profiles(&last, ("vf", &vf, Accent::Magenta))?;
 
     // (d) the wall.
     let wall_numerical: Vec<(f64, f64)> = root_t
@@ -309,15 +299,13 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             });
         }
     }
-    let panel_d = vec![
-        Series::line(wall_numerical, Colour::Black).labelled("numerical"),
-        Series::line(wall_lpe, Colour::Accent(Accent::Blue))
-            .styled(LineStyle::Dotted)
-            .labelled("lpe"),
-        Series::line(wall_vf, Colour::Accent(Accent::Magenta))
-            .styled(LineStyle::Dashed)
-            .labelled("vf"),
-    ];
+    let panel_d = three_curves(
+        wall_numerical,
+        wall_lpe,
+        ("vf", wall_vf, Accent::Magenta),
+        true,
+    )
+    .to_vec();
 
     // Piston minimum of the first cycle against eq. 3.7.
     let min_numerical = piston_cycle
@@ -376,13 +364,14 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
 #[cfg(test)]
 mod tests {
     use super::penetration;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn penetration_interpolates_the_last_crossing() {
         // |φ − φ0| = 1 − X crosses θ = 0.25 at X = 0.75, between the probes 0.5 and 1.
         let xs = [0.0, 0.5, 1.0];
         let phi: Vec<f64> = xs.iter().map(|x| 0.5 - (1.0 - x)).collect();
-        assert!((penetration(&xs, &phi, 0.5, 0.25) - 0.75).abs() < 1e-15);
+        assert_abs_diff_eq!(penetration(&xs, &phi, 0.5, 0.25), 0.75, epsilon = 1e-15);
         assert_eq!(penetration(&xs, &[0.5; 3], 0.5, 0.25), 0.0);
     }
 }

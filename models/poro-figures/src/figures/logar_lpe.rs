@@ -10,13 +10,9 @@
 //! and against T at each A over the slow (T ≥ π) and fast (T ≤ 0.05π) ranges. Cases without
 //! a solution (large A at short T) are left out and listed as measurements.
 
-use super::study_support::{
-    amplitude_slopes, period_slope, rms_panels, rms_study, trend, RmsPoint,
-};
-use crate::model::{Figure, Quality};
+use super::study_support::{rms_figure, trend, RmsFigure, RmsPoint, RmsStudy};
+use crate::model::{Figure, Quality, Series};
 use crate::FigureError;
-
-const NAME: &str = "logar-lpe";
 
 /// The slow range of T/π for the slope against T ("T ≳ 1").
 pub const SLOW: (f64, f64) = (1.0, 10.0);
@@ -27,40 +23,28 @@ fn lpe(p: &RmsPoint) -> f64 {
     p.lpe
 }
 
+/// The 1/T line from the fastest case of the smallest A up to T = 1.
+fn period_trends(study: &RmsStudy) -> Vec<Series> {
+    let Some(first) = study.at_amplitude(study.amplitudes[0]).first().copied() else {
+        return Vec::new();
+    };
+    let t_max = study.periods_pi[study.periods_pi.len() - 1] * std::f64::consts::PI;
+    let x0 = first.case.period();
+    vec![trend((x0, first.lpe), -1.0, (x0, t_max.min(1.0)), "∝ 1/T")]
+}
+
 /// Computes `logar-lpe`.
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
-    let study = rms_study(NAME, quality)?;
-    let what = "the RMS relative difference to lpe";
-    let mut measurements = amplitude_slopes(&study, lpe, what);
-    for &a in &study.amplitudes {
-        measurements.extend(period_slope(&study, lpe, what, a, SLOW, "slow"));
-        measurements.extend(period_slope(&study, lpe, what, a, FAST, "fast"));
-    }
-    measurements.extend(study.max_cycles());
-    measurements.extend(study.missing.iter().cloned());
-    let (mut left, mut right) = rms_panels(&study, lpe, "RMS relative difference to lpe");
-    if let Some(first) = study.at_amplitude(study.amplitudes[0]).first() {
-        let t_max = study.periods_pi[study.periods_pi.len() - 1] * std::f64::consts::PI;
-        let x0 = first.case.period();
-        left.series
-            .push(trend((x0, first.lpe), -1.0, (x0, t_max.min(1.0)), "∝ 1/T"));
-    }
-    if let Some(first) = study
-        .at_period(study.periods_pi[study.periods_pi.len() - 1])
-        .first()
-    {
-        let a_max = study.amplitudes[study.amplitudes.len() - 1];
-        let x0 = first.case.amplitude;
-        right
-            .series
-            .push(trend((x0, first.lpe), 2.0, (x0, a_max), "∝ A²"));
-    }
-    Ok(Figure {
-        name: NAME,
-        title: "Figure 3: RMS relative difference of φ(a, t) to linear poroelasticity".into(),
-        columns: 2,
-        panels: vec![left, right],
-        table: None,
-        measurements,
-    })
+    rms_figure(
+        &RmsFigure {
+            name: "logar-lpe",
+            title: "Figure 3: RMS relative difference of φ(a, t) to linear poroelasticity",
+            against: "lpe",
+            value: lpe,
+            ranges: [SLOW, FAST],
+            period_trends,
+            amplitude_trend: (2.0, "∝ A²"),
+        },
+        quality,
+    )
 }

@@ -10,59 +10,43 @@
 //! at each A over the slow (T ≥ π) and fast (T ≤ 0.05π) ranges. The A × T runs are those of
 //! figure 3. Cases without a solution are left out and listed as measurements.
 
-use super::study_support::{
-    amplitude_slopes, period_slope, rms_panels, rms_study, trend, RmsPoint,
-};
-use crate::model::{Figure, Quality};
+use super::study_support::{rms_figure, trend, RmsFigure, RmsPoint, RmsStudy};
+use crate::model::{Figure, Quality, Series};
 use crate::FigureError;
 
-const NAME: &str = "logar-qs";
-
-/// The slow range of T/π for the slope against T ("T ≳ 1").
-pub const SLOW: (f64, f64) = (1.0, 10.0);
-/// The fast range of T/π for the slope against T.
-pub const FAST: (f64, f64) = (0.0, 0.05);
+/// The slow and fast ranges of T/π for the slopes against T: those of figure 3.
+pub use super::logar_lpe::{FAST, SLOW};
 
 fn qs(p: &RmsPoint) -> f64 {
     p.qs
 }
 
+/// The 1/T line above T = 1 and the 1/√T line below, through the slowest and the fastest case
+/// of the smallest A.
+fn period_trends(study: &RmsStudy) -> Vec<Series> {
+    let slow = study.at_amplitude(study.amplitudes[0]);
+    let (Some(first), Some(last)) = (slow.first(), slow.last()) else {
+        return Vec::new();
+    };
+    let (t_lo, t_hi) = (first.case.period(), last.case.period());
+    vec![
+        trend((t_hi, last.qs), -1.0, (1.0, t_hi), "∝ 1/T"),
+        trend((t_lo, first.qs), -0.5, (t_lo, 1.0), "∝ 1/√T"),
+    ]
+}
+
 /// Computes `logar-qs`.
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
-    let study = rms_study(NAME, quality)?;
-    let what = "the RMS relative difference to qs";
-    let mut measurements = amplitude_slopes(&study, qs, what);
-    for &a in &study.amplitudes {
-        measurements.extend(period_slope(&study, qs, what, a, SLOW, "slow"));
-        measurements.extend(period_slope(&study, qs, what, a, FAST, "fast"));
-    }
-    measurements.extend(study.max_cycles());
-    measurements.extend(study.missing.iter().cloned());
-    let (mut left, mut right) = rms_panels(&study, qs, "RMS relative difference to qs");
-    let slow = study.at_amplitude(study.amplitudes[0]);
-    if let (Some(first), Some(last)) = (slow.first(), slow.last()) {
-        let (t_lo, t_hi) = (first.case.period(), last.case.period());
-        left.series
-            .push(trend((t_hi, last.qs), -1.0, (1.0, t_hi), "∝ 1/T"));
-        left.series
-            .push(trend((t_lo, first.qs), -0.5, (t_lo, 1.0), "∝ 1/√T"));
-    }
-    if let Some(first) = study
-        .at_period(study.periods_pi[study.periods_pi.len() - 1])
-        .first()
-    {
-        let a_max = study.amplitudes[study.amplitudes.len() - 1];
-        let x0 = first.case.amplitude;
-        right
-            .series
-            .push(trend((x0, first.qs), 1.0, (x0, a_max), "∝ A"));
-    }
-    Ok(Figure {
-        name: NAME,
-        title: "Figure 4: RMS relative difference of φ(a, t) to the quasi-static solution".into(),
-        columns: 2,
-        panels: vec![left, right],
-        table: None,
-        measurements,
-    })
+    rms_figure(
+        &RmsFigure {
+            name: "logar-qs",
+            title: "Figure 4: RMS relative difference of φ(a, t) to the quasi-static solution",
+            against: "qs",
+            value: qs,
+            ranges: [SLOW, FAST],
+            period_trends,
+            amplitude_trend: (1.0, "∝ A"),
+        },
+        quality,
+    )
 }

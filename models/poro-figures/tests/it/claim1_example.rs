@@ -14,42 +14,38 @@
 //! figure ("about"), and docs/figures.md explains the difference. The fractions count samples
 //! of each half (49 interior samples), so they are pinned to ±1 sample (±0.021).
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poro_figures::figures::example;
 use poro_figures::Quality;
-
-fn value(fig: &poro_figures::Figure, name: &str) -> f64 {
-    fig.measurements
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("no measurement {name}"))
-        .value
-}
 
 #[test]
 fn stress_leads_at_the_piston_and_lags_at_the_wall_with_a_large_loop() {
     let fig = example::figure(Quality::Quick).unwrap();
-    let lead = value(&fig, "piston_stress_lead");
-    let lag = value(&fig, "wall_stress_lag");
-    assert!((lead - 0.1285).abs() < 0.005, "lead {lead}");
-    assert!((lag - 0.1429).abs() < 0.005, "lag {lag}");
+    let lead = fig.measurement("piston_stress_lead").unwrap();
+    let lag = fig.measurement("wall_stress_lag").unwrap();
+    assert!(abs_diff_eq!(lead, 0.1285, epsilon = 0.005), "lead {lead}");
+    assert!(abs_diff_eq!(lag, 0.1429, epsilon = 0.005), "lag {lag}");
     // "a similar amount": within 0.02T of each other, both of the paper's order 0.15T.
-    assert!((lead - lag).abs() < 0.02);
+    assert_abs_diff_eq!(lead, lag, epsilon = 0.02);
     assert!((0.1..0.2).contains(&lead) && (0.1..0.2).contains(&lag));
 
-    let compression = value(&fig, "loading_compression_fraction");
-    let tension = value(&fig, "unloading_tension_fraction");
-    assert!((compression - 0.898).abs() < 0.021, "{compression}");
-    assert!((tension - 0.63).abs() < 0.021, "{tension}");
+    let compression = fig.measurement("loading_compression_fraction").unwrap();
+    let tension = fig.measurement("unloading_tension_fraction").unwrap();
+    assert!(
+        abs_diff_eq!(compression, 0.898, epsilon = 0.021),
+        "{compression}"
+    );
+    assert!(abs_diff_eq!(tension, 0.63, epsilon = 0.021), "{tension}");
     // "most of loading", "much of unloading".
     assert!(compression > 0.5 && tension > 0.5);
 
     // A large loop: the piston work per cycle (loop area) is 1.93 A²; the loop fills about half
     // of its bounding box (0 would be a non-hysteretic single curve). The work equals the
     // Darcy dissipation in the periodic regime (checked in the poroelastic crate); here ±1 %.
-    let area = value(&fig, "loop_area");
-    assert!((area - 1.928).abs() < 0.02, "{area}");
-    assert!(value(&fig, "loop_fill") > 0.4);
+    let area = fig.measurement("loop_area").unwrap();
+    assert!(abs_diff_eq!(area, 1.928, epsilon = 0.02), "{area}");
+    assert!(fig.measurement("loop_fill").unwrap() > 0.4);
     // The minimum of Δφ(a, t) and v_f(a, t) exceed their maxima in magnitude (§4 ¶5).
-    assert!(value(&fig, "dphi_piston_asymmetry") > 1.2);
-    assert!(value(&fig, "vf_piston_asymmetry") > 1.2);
+    assert!(fig.measurement("dphi_piston_asymmetry").unwrap() > 1.2);
+    assert!(fig.measurement("vf_piston_asymmetry").unwrap() > 1.2);
 }

@@ -9,34 +9,33 @@
 //! A ≤ 0.05, ε ≤ 0.16, so the A-exponent between the two smallest amplitudes is 2 ± 0.2;
 //! the T-exponents are fitted at A = 0.02 (ε ≤ 0.2 at T = 0.01π).
 
+use approx::abs_diff_eq;
 use poro_figures::figures::build;
-use poro_figures::model::{Figure, Quality};
-
-fn value(figure: &Figure, name: &str) -> f64 {
-    figure
-        .measurements
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("measurement {name} missing"))
-        .value
-}
+use poro_figures::model::Quality;
 
 #[test]
 fn lpe_difference_scales_like_a_squared_flat_for_slow_and_one_over_t_for_fast_loading() {
     let figure = build("logar-lpe", Quality::Quick).unwrap();
     for t in ["0.1", "0.3", "1", "3", "10"] {
-        let slope = value(&figure, &format!("slope_A_small_T={t}pi"));
-        assert!((slope - 2.0).abs() < 0.2, "A-exponent at T = {t}π: {slope}");
+        let slope = figure
+            .measurement(&format!("slope_A_small_T={t}pi"))
+            .unwrap();
+        assert!(
+            abs_diff_eq!(slope, 2.0, epsilon = 0.2),
+            "A-exponent at T = {t}π: {slope}"
+        );
     }
     // T ≳ 1: insensitive to T (exponent 0; measured −0.04 at A = 0.02).
-    let slow = value(&figure, "slope_T_slow_A=0.02");
+    let slow = figure.measurement("slope_T_slow_A=0.02").unwrap();
     assert!(slow.abs() < 0.2, "T-exponent for T ≥ π: {slow}");
     // Fast loading, T ≤ 0.05π: 1/T (measured −0.96 at A = 0.02).
-    let fast = value(&figure, "slope_T_fast_A=0.02");
-    assert!((fast + 1.0).abs() < 0.2, "T-exponent for T ≤ 0.05π: {fast}");
+    let fast = figure.measurement("slope_T_fast_A=0.02").unwrap();
+    assert!(
+        abs_diff_eq!(fast + 1.0, 0.0, epsilon = 0.2),
+        "T-exponent for T ≤ 0.05π: {fast}"
+    );
     // The paper's cases A = 0.1 at T = 0.01π have no solution (pores close at the piston).
     assert!(figure
-        .measurements
-        .iter()
-        .any(|m| m.name == "no_solution_phi0=0.75_A=0.1_T=0.01pi"));
+        .measurement("no_solution_phi0=0.75_A=0.1_T=0.01pi")
+        .is_ok());
 }

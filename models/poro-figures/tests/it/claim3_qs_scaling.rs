@@ -10,27 +10,30 @@
 //! by O(ε) ≤ 0.2 at A = 0.02. The A-exponent between the two smallest amplitudes deviates from
 //! 1 by O(ε) as well.
 
+use approx::abs_diff_eq;
 use poro_figures::figures::build;
-use poro_figures::model::{Figure, Quality};
-
-fn value(figure: &Figure, name: &str) -> f64 {
-    figure
-        .measurements
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("measurement {name} missing"))
-        .value
-}
+use poro_figures::model::Quality;
 
 #[test]
 fn qs_difference_scales_like_one_over_t_then_one_over_root_t_and_like_a() {
     let figure = build("logar-qs", Quality::Quick).unwrap();
-    let slow = value(&figure, "slope_T_slow_A=0.02");
-    assert!((slow + 1.0).abs() < 0.2, "T-exponent for T ≥ π: {slow}");
-    let fast = value(&figure, "slope_T_fast_A=0.02");
-    assert!((fast + 0.5).abs() < 0.2, "T-exponent for T ≤ 0.05π: {fast}");
+    let slow = figure.measurement("slope_T_slow_A=0.02").unwrap();
+    assert!(
+        abs_diff_eq!(slow + 1.0, 0.0, epsilon = 0.2),
+        "T-exponent for T ≥ π: {slow}"
+    );
+    let fast = figure.measurement("slope_T_fast_A=0.02").unwrap();
+    assert!(
+        abs_diff_eq!(fast + 0.5, 0.0, epsilon = 0.2),
+        "T-exponent for T ≤ 0.05π: {fast}"
+    );
     for t in ["0.01", "0.03", "0.1", "0.3", "1", "3", "10"] {
-        let slope = value(&figure, &format!("slope_A_small_T={t}pi"));
-        assert!((slope - 1.0).abs() < 0.2, "A-exponent at T = {t}π: {slope}");
+        let slope = figure
+            .measurement(&format!("slope_A_small_T={t}pi"))
+            .unwrap();
+        assert!(
+            abs_diff_eq!(slope, 1.0, epsilon = 0.2),
+            "A-exponent at T = {t}π: {slope}"
+        );
     }
 }

@@ -6,31 +6,22 @@
 use poro_figures::figures::build;
 use poro_figures::model::{Figure, Quality};
 
-fn value(figure: &Figure, name: &str) -> f64 {
-    figure
-        .measurements
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("measurement {name} missing"))
-        .value
-}
-
 /// Slow loading (T = 10π): at mid-cycle ȧ = 0, so the departure from the quasi-static value
 /// Δφ/Δφ^M = −1 is second order in ω = 2π/T; linear theory gives |ω²(1/24 − 1/12 + 7/360)|
 /// = ω²/45 ≈ 8.9e-4 at the piston. Bound 2e-3 (nonlinear corrections of relative size O(A)).
 const SLOW_BOUND: f64 = 2e-3;
 
 fn assert_collapse(figure: &Figure, raw_min: f64, normalised_max: f64) {
-    let raw = value(figure, "collapse_raw_FL");
-    let normalised = value(figure, "collapse_normalised_FL");
+    let raw = figure.measurement("collapse_raw_FL").unwrap();
+    let normalised = figure.measurement("collapse_normalised_FL").unwrap();
     assert!(raw > raw_min, "raw profiles spread {raw}");
     assert!(
         normalised < normalised_max,
         "normalised profiles spread {normalised}"
     );
-    let slow = value(figure, "max_deviation_from_qs_SL");
+    let slow = figure.measurement("max_deviation_from_qs_SL").unwrap();
     assert!(slow < SLOW_BOUND, "slow loading |Δφ/Δφ^M + 1| = {slow}");
-    assert!(value(figure, "collapse_normalised_SL") < SLOW_BOUND);
+    assert!(figure.measurement("collapse_normalised_SL").unwrap() < SLOW_BOUND);
 }
 
 #[test]
@@ -52,6 +43,16 @@ fn normalisation_collapses_profiles_across_relaxed_porosity() {
     let figure = build("phi0-impact", Quality::Quick).unwrap();
     assert_collapse(&figure, 0.6, 0.15);
     // The caption's A = 0.1 has no solution at T = 0.1π for φ0 = 0.25 and 0.5.
-    assert_eq!(value(&figure, "caption_A=0.1_phi0=0.25_T=0.1pi"), 0.0);
-    assert_eq!(value(&figure, "caption_A=0.1_phi0=0.75_T=0.1pi"), 1.0);
+    assert_eq!(
+        figure
+            .measurement("caption_A=0.1_phi0=0.25_T=0.1pi")
+            .unwrap(),
+        0.0
+    );
+    assert_eq!(
+        figure
+            .measurement("caption_A=0.1_phi0=0.75_T=0.1pi")
+            .unwrap(),
+        1.0
+    );
 }

@@ -14,6 +14,7 @@
 //! (integration noise), so the rate is accurate to ~1e-3 relative; the degree-32 grid resolves
 //! the smooth slow mode far below that.
 
+use approx::abs_diff_eq;
 use poro_figures::figures::transition::{mean_compression_rate, transient};
 use poro_figures::Quality;
 use std::f64::consts::PI;
@@ -31,12 +32,16 @@ fn cycle_rate(amplitude: f64, period: f64) -> f64 {
 fn small_amplitude_decays_at_pi_squared() {
     // A = 0.01, T = 0.1π: the drift A/2 = 0.5 % plus the ~0.1 % measurement error is within 1 %.
     let rate = cycle_rate(0.01, 0.1 * PI);
-    assert!((rate / PI2 - 1.0).abs() < 0.01, "rate/π² = {}", rate / PI2);
+    assert!(
+        abs_diff_eq!(rate / PI2, 1.0, epsilon = 0.01),
+        "rate/π² = {}",
+        rate / PI2
+    );
     // And it is the uniform-state rate at the mean compression, π² D_L(1 − A/2), to the
     // O(A²) ≈ 1e-4 remainder plus the 1e-3 measurement error.
     let uniform = mean_compression_rate(PHI0, 0.01).unwrap();
     assert!(
-        (rate / uniform - 1.0).abs() < 2e-3,
+        abs_diff_eq!(rate / uniform, 1.0, epsilon = 2e-3),
         "rate/π² = {}, D_L(1 − A/2) = {}",
         rate / PI2,
         uniform / PI2
@@ -53,7 +58,10 @@ fn rate_drifts_linearly_with_amplitude() {
     let small = cycle_rate(0.01, period) / PI2 - 1.0;
     let larger = cycle_rate(0.05, period) / PI2 - 1.0;
     let ratio = larger / small;
-    assert!((ratio / 5.0 - 1.0).abs() < 0.25, "drift ratio {ratio}");
+    assert!(
+        abs_diff_eq!(ratio / 5.0, 1.0, epsilon = 0.25),
+        "drift ratio {ratio}"
+    );
     // At the paper's largest amplitude the decay is still e^{−π² t} within 10 % (the paper's
     // "confirms the exponential decay"), and the drift (first order A/2 = 10 %) is resolved:
     // more than 3 %, thirty times the measurement error.
@@ -67,7 +75,7 @@ fn slow_loading_transient_decays_before_the_layer_is_compressed() {
     // rate over the window is π² D_L(1 − a) within D_L(0.98) − 1 ≈ 2 % of π².
     let r = transient(PHI0, 0.2, 4.0 * PI, Quality::Quick).unwrap();
     assert!(
-        (r.rate / PI2 - 1.0).abs() < 0.02,
+        abs_diff_eq!(r.rate / PI2, 1.0, epsilon = 0.02),
         "rate/π² = {}",
         r.rate / PI2
     );

@@ -13,20 +13,14 @@
 //! flux varies by ≈ (πΔ)²/2 ≈ 5e-4 relative between samples near a peak). We pin each ratio
 //! to ±0.005 (10 sampling errors); the orderings asserted differ by ≥ 0.017, ≥ 3 tolerances.
 
+use approx::abs_diff_eq;
 use poro_figures::figures::mechanics_constitutive;
 use poro_figures::Quality;
 
 #[test]
 fn flux_asymmetry_is_kinematic_amplified_by_kozeny_carman_moderated_by_hencky() {
     let fig = mechanics_constitutive::figure(Quality::Quick).unwrap();
-    let q = |e: &str, k: &str| {
-        let name = format!("qf_asymmetry_{e}_{k}");
-        fig.measurements
-            .iter()
-            .find(|m| m.name == name)
-            .unwrap_or_else(|| panic!("no measurement {name}"))
-            .value
-    };
+    let q = |e: &str, k: &str| fig.measurement(&format!("qf_asymmetry_{e}_{k}")).unwrap();
     let lin_const = q("linear", "constant");
     let hencky_const = q("hencky", "constant");
     let lin_kc = q("linear", "kozeny-carman");
@@ -37,7 +31,7 @@ fn flux_asymmetry_is_kinematic_amplified_by_kozeny_carman_moderated_by_hencky() 
         (lin_kc, 1.830),
         (hencky_kc, 1.722),
     ] {
-        assert!((v - ours).abs() < 0.005, "{v} vs {ours}");
+        assert!(abs_diff_eq!(v, ours, epsilon = 0.005), "{v} vs {ours}");
     }
     // Exists without constitutive nonlinearity: well above the symmetric value 1.
     assert!(lin_const > 1.5);

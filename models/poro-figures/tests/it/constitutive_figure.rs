@@ -4,6 +4,7 @@
 //! φ → 0 (appendix A: "vanishing smoothly"). D itself need not be monotone: Hencky with the
 //! power law has D(0.5) = 1.003 > D(φ0), its stiffening outweighing the permeability loss.
 
+use approx::abs_diff_eq;
 use poro_figures::figures::build;
 use poro_figures::Quality;
 
@@ -18,10 +19,13 @@ fn laws_are_normalised_and_monotone() {
         for s in &panel.series {
             let label = s.label.as_deref().unwrap_or("");
             let &(phi, y) = s.points.last().unwrap();
-            assert!((phi - 0.75).abs() < 1e-15, "{label}: last φ = {phi}");
+            assert!(
+                abs_diff_eq!(phi, 0.75, epsilon = 1e-15),
+                "{label}: last φ = {phi}"
+            );
             // The laws are evaluated in closed form: the normalisation holds to round-off.
             assert!(
-                (y - at_phi0).abs() < 1e-12,
+                abs_diff_eq!(y, at_phi0, epsilon = 1e-12),
                 "{}: {label}({phi}) = {y}",
                 panel.title
             );

@@ -134,3 +134,15 @@ fn synthetic_figure_writes_png_svg_and_csvs() {
     // No temporaries are left behind.
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 5);
 }
+
+#[test]
+fn a_measurement_is_found_by_name_and_an_unknown_name_is_a_typed_error() {
+    let fig = synthetic();
+    assert_eq!(fig.measurement("lead").unwrap(), 0.15);
+    match fig.measurement("leed") {
+        Err(poro_figures::FigureError::UnknownMeasurement { figure, name }) => {
+            assert_eq!((figure, name.as_str()), ("synthetic", "leed"));
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -2,17 +2,9 @@
 //! recomputed T_pe = μL²/(k0 M) (μ = 1e-3 Pa s) rounds to the printed "≈" values, and the
 //! recomputed T̃ = 1/(f T_pe) ranges agree with the printed ones to their rounding.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poro_figures::figures::build;
 use poro_figures::Quality;
-
-fn measurement(figure: &poro_figures::Figure, name: &str) -> f64 {
-    figure
-        .measurements
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("no measurement {name}"))
-        .value
-}
 
 #[test]
 fn printed_inputs_and_recomputed_times() {
@@ -43,10 +35,12 @@ fn printed_inputs_and_recomputed_times() {
         ("Intervertebral disc (annulus fibrosus)", 5e4),
         ("Cartilage scaffold (bioreactor)", 4e3),
     ] {
-        let computed = measurement(&figure, &format!("t_pe_seconds_{tissue}"));
+        let computed = figure
+            .measurement(&format!("t_pe_seconds_{tissue}"))
+            .unwrap();
         let half_unit = 0.5 * 10f64.powf(printed.log10().floor());
         assert!(
-            (computed - printed).abs() <= half_unit,
+            abs_diff_eq!(computed, printed, epsilon = half_unit),
             "{tissue}: T_pe = {computed} vs printed ≈ {printed}"
         );
     }
@@ -57,15 +51,20 @@ fn printed_inputs_and_recomputed_times() {
         "Cartilage",
         "Intervertebral disc (annulus fibrosus)",
     ] {
-        let d = measurement(&figure, &format!("period_max_relative_deviation_{tissue}"));
+        let d = figure
+            .measurement(&format!("period_max_relative_deviation_{tissue}"))
+            .unwrap();
         assert!(d < 0.07, "{tissue}: T̃ deviates by {d}");
     }
     // The scaffold row prints 1e-4π – 0.1π, but its own T_pe = 4e3 s gives
     // 1/(f T_pe)/π = 7.96e-5 – 0.0796: the paper rounded up by 25 % (recorded in the gallery).
-    let scaffold = measurement(
-        &figure,
-        "period_max_relative_deviation_Cartilage scaffold (bioreactor)",
-    );
+    let scaffold = figure
+        .measurement("period_max_relative_deviation_Cartilage scaffold (bioreactor)")
+        .unwrap();
     // Both ends: 1 − (1/(0.001 · 4000))/π / 0.1 = 1 − 0.25/(0.1π).
-    assert!((scaffold - (1.0 - 0.25 / (0.1 * std::f64::consts::PI))).abs() < 1e-12);
+    assert_abs_diff_eq!(
+        scaffold,
+        (1.0 - 0.25 / (0.1 * std::f64::consts::PI)),
+        epsilon = 1e-12
+    );
 }

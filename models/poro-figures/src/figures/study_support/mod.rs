@@ -24,7 +24,7 @@ pub(crate) mod rms;
 
 pub(crate) use extremes::{asymmetry, extremes_panels, normalised_extremes};
 pub(crate) use profiles::{collapse_measurements, profile_family, profile_panels};
-pub(crate) use rms::{amplitude_slopes, period_slope, rms_panels, rms_study, RmsPoint};
+pub(crate) use rms::{rms_figure, RmsFigure, RmsPoint, RmsStudy};
 
 use crate::model::{Accent, Colour, LineStyle, Measurement, Series};
 use crate::FigureError;
@@ -237,6 +237,7 @@ pub(crate) fn trend(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn slope_of_a_power_law_is_its_exponent() {
@@ -244,7 +245,7 @@ mod tests {
             .iter()
             .map(|&x: &f64| (x, 5.0 * x.powf(-0.5)))
             .collect();
-        assert!((loglog_slope(&points).unwrap() + 0.5).abs() < 1e-12);
+        assert_abs_diff_eq!(loglog_slope(&points).unwrap() + 0.5, 0.0, epsilon = 1e-12);
         assert_eq!(loglog_slope(&points[..1]), None);
     }
 
@@ -254,6 +255,6 @@ mod tests {
         let scaled: Vec<(f64, f64)> = base.iter().map(|&(x, y)| (x, 0.01 * y)).collect();
         // Equal curves: 0. A curve and its 1 % copy: spread 5·0.99 over size 5.
         assert_eq!(collapse_index(&[base.clone(), base.clone()], 0.0), 0.0);
-        assert!((collapse_index(&[base, scaled], 0.0) - 0.99).abs() < 1e-12);
+        assert_abs_diff_eq!(collapse_index(&[base, scaled], 0.0), 0.99, epsilon = 1e-12);
     }
 }

@@ -2,9 +2,9 @@
 //! periodic cycle to the linear-poroelastic and quasi-static solutions, their panels and the
 //! fitted log–log slopes.
 
-use super::{loglog_slope, measurement, no_solution, series_only, shade, solve};
+use super::{loglog_slope, measurement, no_solution, series_only, shade, solve, trend};
 use super::{Case, Outcome, PHI0};
-use crate::model::{Axis, Measurement, Panel, Quality, Series};
+use crate::model::{Axis, Figure, Measurement, Panel, Quality, Series};
 use crate::FigureError;
 use mol_core::metrics::rms_relative;
 use poroelastic::analytic::{LinearPoroelastic, QuasiStatic};
@@ -298,4 +298,62 @@ pub(crate) fn period_slope(
             points.len()
         ),
     ))
+}
+
+/// What distinguishes figure 3 from figure 4: the analytical solution compared with, and the
+/// trend lines drawn.
+pub(crate) struct RmsFigure {
+    /// The figure's name.
+    pub name: &'static str,
+    /// The figure's title.
+    pub title: &'static str,
+    /// The analytical solution's short name (`lpe`, `qs`).
+    pub against: &'static str,
+    /// The difference of a case to it.
+    pub value: fn(&RmsPoint) -> f64,
+    /// The slow and fast ranges of T/π for the slopes against T.
+    pub ranges: [(f64, f64); 2],
+    /// The trend lines of the left panel (against T).
+    pub period_trends: fn(&RmsStudy) -> Vec<Series>,
+    /// The exponent and label of the trend line against A (right panel).
+    pub amplitude_trend: (f64, &'static str),
+}
+
+/// Figure 3 or 4 (`spec`): the A × T study, its two panels with the trend lines, and the
+/// measurements: the slopes against A at each T, against T at each A over the slow and fast
+/// ranges, the most cycles to become periodic and the cases without a solution.
+pub(crate) fn rms_figure(spec: &RmsFigure, quality: Quality) -> Result<Figure, FigureError> {
+    let study = rms_study(spec.name, quality)?;
+    let value = spec.value;
+    let what = format!("the RMS relative difference to {}", spec.against);
+    let mut measurements = amplitude_slopes(&study, value, &what);
+    let [slow, fast] = spec.ranges;
+    for &a in &study.amplitudes {
+        measurements.extend(period_slope(&study, value, &what, a, slow, "slow"));
+        measurements.extend(period_slope(&study, value, &what, a, fast, "fast"));
+    }
+    measurements.extend(study.max_cycles());
+    measurements.extend(study.missing.iter().cloned());
+    let y_label = format!("RMS relative difference to {}", spec.against);
+    let (mut left, mut right) = rms_panels(&study, value, &y_label);
+    left.series.extend((spec.period_trends)(&study));
+    if let Some(first) = study
+        .at_period(study.periods_pi[study.periods_pi.len() - 1])
+        .first()
+    {
+        let a_max = study.amplitudes[study.amplitudes.len() - 1];
+        let x0 = first.case.amplitude;
+        let (exponent, label) = spec.amplitude_trend;
+        right
+            .series
+            .push(trend((x0, value(first)), exponent, (x0, a_max), label));
+    }
+    Ok(Figure {
+        name: spec.name,
+        title: spec.title.into(),
+        columns: 2,
+        panels: vec![left, right],
+        table: None,
+        measurements,
+    })
 }
