@@ -2,14 +2,14 @@
 //! the figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky, Kozeny–Carman) for two cycles and
 //! reproduces the piston porosity φ(a, t) of a tight reference run.
 //!
-//! Expected agreement: Chebyshev of degree 32 is converged far below the tolerance
-//! (`shared/spec` numerical notes: ~1e-14 by N ≈ 64, and the transient of two cycles is smooth),
+//! Expected agreement: Chebyshev of degree 32 is converged far below the tolerance (the error
+//! of collocation decays geometrically in N for a smooth solution, and the transient of two
+//! cycles is smooth),
 //! so Chebyshev runs at rtol 1e-9 agree with the reference to the time-integration error, a few
 //! 1e-9 relative (bound 5e-8, i.e. 50 rtol, since global errors accumulate over ~800 steps).
 //! Finite volumes carry their second-order error in the reconstructed piston value, measured
 //! against the same reference over these two cycles as 4.2e-6, 9.3e-7, 2.16e-7, 5.2e-8 at
-//! N = 100…800 (ratios 4.5, 4.3, 4.2: constant ≈ 0.035 N⁻², the spec's note quotes 1.3e-2 N⁻²
-//! for another implementation): 2.2e-7 at N = 400, bound 4e-7.
+//! N = 100…800 (ratios 4.5, 4.3, 4.2: constant ≈ 0.035 N⁻²): 2.2e-7 at N = 400, bound 4e-7.
 
 use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;

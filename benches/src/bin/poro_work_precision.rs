@@ -1,4 +1,4 @@
-//! `poro-work-precision`: the work-precision study of the poroelastic model (issue 6).
+//! `poro-work-precision`: the work-precision study of the poroelastic model.
 //!
 //! ```text
 //! cargo run --release -p mol-benches --bin poro-work-precision -- [--quick] --out DIR

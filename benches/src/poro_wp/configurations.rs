@@ -1,7 +1,7 @@
 //! The configurations of the study and how the grid of them is sampled.
 //!
 //! A configuration is a discretisation and resolution, an integrator and a tolerance pair.
-//! The full grid (issue 6): Chebyshev degree N ∈ {16, 24, 32, 48, 64, 96, 128, 200, 300};
+//! The full grid: Chebyshev degree N ∈ {16, 24, 32, 48, 64, 96, 128, 200, 300};
 //! finite volumes with N ∈ {50, 100, 200, 400, 800, 1600} cells, uniform and clustered towards
 //! the piston (tanh map, β = [`CLUSTER_BETA`]); every integrator of
 //! [`crate::methods`] (BDF, Radau IIA, each SDIRK tableau); `rtol = 1e-3 … 1e-11` with
@@ -113,7 +113,7 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The full grid of the issue (see the module documentation).
+    /// The full grid (see the module documentation).
     pub fn full() -> Self {
         Self {
             grids: vec![

@@ -6,7 +6,7 @@
 //! The paper (§4.2) reads off: slow-loading profiles are uniform and collapse onto
 //! Δφ/Δφ^M = −1 by construction (Δφ^M is the quasi-static mid-cycle change); fast-loading
 //! profiles nearly collapse onto a master curve, with the largest deviations near the piston.
-//! Measured (spec claim 5): the collapse index (largest spread across A over the largest
+//! Measured (claim 5 of docs/figures.md): the collapse index (largest spread across A over the largest
 //! magnitude) of raw and normalised profiles, over all X and away
 //! from the piston (X ≥ 0.1), and the largest |Δφ/Δφ^M + 1|.
 

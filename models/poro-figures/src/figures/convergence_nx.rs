@@ -11,9 +11,10 @@
 //! sequences differ between grids, so the latter does not cancel; it is ~rtol). The cycle
 //! count is ⌈2/T⌉ + 1 (the transient e^{−π² t} is then below 3e-9), capped by the quality's
 //! budget (2 cycles at Full): the dense Chebyshev Jacobian at N = 1000 costs O(N³) per
-//! factorisation (5–15 s per cycle in release on two shared cores), and fast loading needs
-//! ~2/T cycles (hundreds at T = 0.001π), so for T ≤ π the comparison is made after 2 cycles,
-//! i.e. on the approach to the periodic state rather than in it. That is not the periodic regime; it measures the same spatial discretisation error
+//! factorisation (the run times are in docs/figures.md), and fast loading needs ~2/T cycles
+//! (hundreds at T = 0.001π), so for T ≤ π the comparison is made after 2 cycles, i.e. on the
+//! approach to the periodic state rather than in it. That is not the periodic regime; it
+//! measures the same spatial discretisation error
 //! because the error is set by the piston layer (width ~√(T/π)), which takes its periodic form
 //! within a few cycles, while what changes afterwards (the mean compression entering the far
 //! field) is smooth and resolved at every N shown. Runs that fail on a coarse grid (the piston

@@ -6,7 +6,7 @@
 //! the phase portrait σ'(a, t)/A against a/A from rest to 20T, last cycle dotted black;
 //! loading solid, unloading dashed ([`crate::common`]).
 //!
-//! Measurements (spec claim 1, paper §4 ¶3):
+//! Measurements (claim 1 of docs/figures.md, paper §4 ¶3):
 //! - `piston_stress_lead`: phase of max a (½) minus the phase of max |σ'(a, t)|, in units of T
 //!   (the paper: "about 0.15T");
 //! - `wall_stress_lag`: phase of max |σ'(1, t)| minus ½ ("a similar amount");

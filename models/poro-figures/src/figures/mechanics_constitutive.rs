@@ -5,7 +5,7 @@
 //! Rows ("as in figure 5"): profiles of u_s/A and Δφ/Δφ^M against X at phases 0, 0.1, …, 1;
 //! q_f/q_f* against t at X = 0, 0.1, …, 1; the σ'(a, t) phase portrait from rest to 20T.
 //!
-//! Measurements (spec claim 8): `qf_asymmetry_<elasticity>_<permeability>` = |min q_f(a, t)| /
+//! Measurements (claim 8 of docs/figures.md): `qf_asymmetry_<elasticity>_<permeability>` = |min q_f(a, t)| /
 //! max q_f(a, t) over the periodic cycle. The paper: the asymmetry exists even for linear /
 //! constant (kinematic nonlinearity), is strongly amplified by Kozeny–Carman and slightly
 //! moderated by Hencky. Also `dphi_asymmetry_…` (the same for Δφ(a, t)).

@@ -11,7 +11,7 @@
 //!
 //! The paper reads off: the raw |Δφ| grows as φ0 decreases (the same volume change is a larger
 //! share of the pore volume), and normalising by Δφ^M captures the leading-order effect of φ0,
-//! with small deviations at the piston for fast loading. Measured (spec claim 5): the collapse
+//! with small deviations at the piston for fast loading. Measured (claim 5 of docs/figures.md): the collapse
 //! index of raw and normalised profiles, over all X and for X ≥ 0.1, and the largest
 //! |Δφ/Δφ^M + 1|.
 

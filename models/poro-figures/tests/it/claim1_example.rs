@@ -1,4 +1,4 @@
-//! Spec claim 1 on figure 2 (`example`, φ0 = 0.75, A = 0.2, T = 0.3π) at Quality::Quick.
+//! Claim 1 of docs/figures.md on figure 2 (`example`, φ0 = 0.75, A = 0.2, T = 0.3π) at Quality::Quick.
 //!
 //! The paper (§4 ¶3) says: the piston stress leads the piston motion by about 0.15T and the
 //! wall stress lags it by a similar amount; the material at the piston is compressed during

@@ -1,9 +1,9 @@
-//! Spec claim 2 (figure 3, `logar-lpe`): the RMS relative difference of φ(a, t) between the
+//! Claim 2 of docs/figures.md (figure 3, `logar-lpe`): the RMS relative difference of φ(a, t) between the
 //! full model and linear poroelasticity scales like A² at fixed T, is insensitive to T for
 //! T ≳ 1, and grows like 1/T for faster loading. Measured on the figure at Quality::Quick
 //! (A = 0.02, 0.05, 0.1; T = 0.01π … 10π; φ0 = 0.75).
 //!
-//! Tolerance ±0.2 on every exponent (the issue's): linear poroelasticity is the first order of
+//! Tolerance ±0.2 on every exponent: linear poroelasticity is the first order of
 //! an expansion in the piston strain ε ≈ A√(π/T) (≈ A for T ≳ 1), so its error is
 //! ε²(1 + O(ε)) and a fitted exponent differs from its limit by O(ε). For T ≥ 0.1π and
 //! A ≤ 0.05, ε ≤ 0.16, so the A-exponent between the two smallest amplitudes is 2 ± 0.2;

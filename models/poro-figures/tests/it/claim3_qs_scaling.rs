@@ -1,9 +1,9 @@
-//! Spec claim 3 (figure 4, `logar-qs`): the RMS relative difference of φ(a, t) between the
+//! Claim 3 of docs/figures.md (figure 4, `logar-qs`): the RMS relative difference of φ(a, t) between the
 //! full model and the quasi-static solution scales like 1/T for T ≳ 1, like 1/√T for shorter
 //! periods, and like A. Measured on the figure at Quality::Quick (A = 0.02, 0.05, 0.1;
 //! T = 0.01π … 10π; φ0 = 0.75).
 //!
-//! Tolerance ±0.2 on every exponent (the issue's). Slow loading: the departure from the
+//! Tolerance ±0.2 on every exponent. Slow loading: the departure from the
 //! quasi-static state is the first term of an expansion in 1/T, the next is smaller by
 //! O(1/T) ≤ 0.1 over T ≥ π. Fast loading: the departure is the piston layer of width √(T/π)
 //! holding strain ε ≈ A√(π/T), and the finite depth and the nonlinearity change the exponent

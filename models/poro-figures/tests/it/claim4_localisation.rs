@@ -1,4 +1,4 @@
-//! Spec claim 4 (figures 6 and 9, `localisation-t`, `localisation-a`): fast loading
+//! Claim 4 of docs/figures.md (figures 6 and 9, `localisation-t`, `localisation-a`): fast loading
 //! (T ≲ 0.1π) localises the deformation within ~√T of the piston, the far field is in static
 //! compression, and the loading/unloading asymmetry of Δφ(a, t) and q_f(a, t) (minima larger
 //! in magnitude than maxima) grows with A. Measured on the figures at Quality::Quick.

@@ -1,4 +1,4 @@
-//! Spec claim 5 (figures 7 and 10, `a-impact`, `phi0-impact`): normalising the mid-cycle Δφ
+//! Claim 5 of docs/figures.md (figures 7 and 10, `a-impact`, `phi0-impact`): normalising the mid-cycle Δφ
 //! profiles by Δφ^M collapses them across A and across φ0. Measured on the figures at
 //! Quality::Quick by the collapse index (largest spread across the family over the largest
 //! magnitude; 0 for identical curves).

@@ -1,4 +1,4 @@
-//! Spec claim 6 (appendix C, figure 14): the transient decays like e^{−π² t}, with a rate that
+//! Claim 6 of docs/figures.md (appendix C, figure 14): the transient decays like e^{−π² t}, with a rate that
 //! drifts with the amplitude A.
 //!
 //! The rate is measured on δ(t), the RMS relative difference of φ(X, t) and φ(X, t + T) on 11

@@ -1,4 +1,4 @@
-//! Spec claim 7 (appendix D, figure 15): with N = 300 Chebyshev points the RMS relative
+//! Claim 7 of docs/figures.md (appendix D, figure 15): with N = 300 Chebyshev points the RMS relative
 //! difference of φ(a, t) to the N = 1000 solution is at the level of the 1e-8 time tolerance.
 //!
 //! Case: the right panel's hardest, φ0 = 0.75, A = 0.2, T = 0.1π (largest amplitude, so the

@@ -1,4 +1,4 @@
-//! Spec claim 8 on figure 17 (`mechanics-constitutive`, φ0 = 0.75, A = 0.09, T = 0.03π) at
+//! Claim 8 of docs/figures.md on figure 17 (`mechanics-constitutive`, φ0 = 0.75, A = 0.09, T = 0.03π) at
 //! Quality::Quick: the flux asymmetry |min q_f(a, t)| / max q_f(a, t) over the periodic cycle.
 //!
 //! The paper (appendix E): the asymmetry exists even with linear elasticity and constant

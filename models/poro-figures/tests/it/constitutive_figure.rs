@@ -1,5 +1,5 @@
 //! Figure 12 (`constitutive`): every plotted law is normalised at φ0 (σ'(φ0) = 0, k(φ0) = 1,
-//! D(φ0) = 1 for all eight pairs; spec "constitutive laws"), stress and permeability increase
+//! D(φ0) = 1 for all eight pairs; docs/theory.md), stress and permeability increase
 //! with φ (σ'_φ > 0 and k_φ > 0 for every law in compression), and D is positive and vanishes as
 //! φ → 0 (appendix A: "vanishing smoothly"). D itself need not be monotone: Hencky with the
 //! power law has D(0.5) = 1.003 > D(φ0), its stiffening outweighing the permeability loss.

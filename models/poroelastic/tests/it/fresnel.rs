@@ -5,7 +5,7 @@ use poroelastic::analytic::fresnel::{fresnel, fresnel_c, fresnel_s};
 use poroelastic::analytic::{piston_extrema, piston_integral, piston_integral_derivative};
 
 /// (z, C(z), S(z)) from mpmath 1.3 `fresnelc`/`fresnels` at 30 digits (same normalisation
-/// ∫₀ᶻ cos(πt²/2) dt as Abramowitz & Stegun table 7.7; C(1), S(1) as in the brief).
+/// ∫₀ᶻ cos(πt²/2) dt as Abramowitz & Stegun table 7.7; C(1), S(1) from the same table).
 const REFERENCE: [(f64, f64, f64); 8] = [
     (0.5, 0.492_344_225_871_446_4, 0.064_732_432_859_999_28),
     (1.0, 0.779_893_400_376_822_8, 0.438_259_147_390_354_8),

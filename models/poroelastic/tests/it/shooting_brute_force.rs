@@ -1,4 +1,4 @@
-//! Shooting (`--periodic shooting`) against the brute-force transient on the model (issue 8):
+//! Shooting (`--periodic shooting`) against the brute-force transient on the model:
 //! the periodic cycle found by Newton–Krylov shooting equals the one reached by integrating
 //! cycle after cycle from rest, to the tolerance, for every formulation and discretisation;
 //! the mass identity holds at the start of the cycle; shooting spends ≥ 10× fewer period
@@ -126,7 +126,7 @@ fn case(amplitude: f64, period: f64, formulation: Formulation, grid: Grid) -> Ca
     }
 }
 
-/// The issue's target: ≥ 10× fewer period integrations at T = 0.001π (measured 8 against
+/// The target of docs/periodic.md: ≥ 10× fewer period integrations at T = 0.001π (measured 8 against
 /// 295 at A = 0.01, degree 63).
 #[test]
 fn fast_loading_needs_ten_times_fewer_period_integrations() {

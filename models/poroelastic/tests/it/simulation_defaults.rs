@@ -1,5 +1,5 @@
 //! The default numerics of `poro run` (Chebyshev degree 48, BDF, rtol 1e-8, atol 1e-10,
-//! periodic tolerance 1e-8) meet the requirement, φ(a, t) within 1e-6 relative of the
+//! periodic tolerance 1e-8) meet the requirement of docs/model-defaults.md, φ(a, t) within 1e-6 relative of the
 //! converged solution, on the figure-2 case and on a fast-loading case (the full table is in
 //! docs/model-defaults.md).
 
@@ -11,7 +11,7 @@ fn defaults() -> Numerics {
     Numerics::chebyshev(48, 1e-8, 1e-10, 1).until_periodic(1e-8)
 }
 
-/// The converged reference: degree 128, rtol 1e-11, atol 1e-13, periodic to 1e-11.
+/// The converged reference of docs/model-defaults.md: degree 128, rtol 1e-11, atol 1e-13, periodic to 1e-11.
 fn converged() -> Numerics {
     Numerics::chebyshev(128, 1e-11, 1e-13, 1).until_periodic(1e-11)
 }
@@ -26,7 +26,7 @@ fn default_error(phi0: f64, amplitude: f64, period: f64) -> f64 {
 
 /// Figure 2 (φ0 = 0.75, A = 0.2, T = 0.3π): measured 1.6e-10 (release build, the table);
 /// the difference is the BDF error at rtol 1e-8 on a spatially converged solution. Bound:
-/// the 1e-6.
+/// the 1e-6 of docs/model-defaults.md.
 #[test]
 fn defaults_meet_1e_6_on_figure_2() {
     let e = default_error(0.75, 0.2, 0.3 * PI);
@@ -50,7 +50,7 @@ fn defaults_meet_1e_6_on_fast_loading() {
 /// every run, so that only the spatial and time errors are compared (the periodic regime takes
 /// ~300 cycles here; the layer is already fully developed after a few cycles). Reference:
 /// degree 128, rtol 1e-11. Measured: degree 48 1.1e-5, degree 64 6.6e-7 (the rest is the
-/// rtol-1e-8 time error in this steep layer); bound the 1e-6.
+/// rtol-1e-8 time error in this steep layer); bound the 1e-6 of docs/model-defaults.md.
 #[test]
 fn degree_rule_fixes_the_fastest_loading_case() {
     let (phi0, amplitude, period) = (0.75, 0.02, 0.001 * PI);

@@ -1,5 +1,5 @@
 //! The computed model against the early-time (semi-infinite) solution for very fast loading
-//! (issue 4, item 5): A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
+//!: A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
 //! I_min) are checked in `fresnel.rs`; here the model's piston strain reproduces them.
 
 use crate::common::{piston_porosity, run_case, Numerics, PI};

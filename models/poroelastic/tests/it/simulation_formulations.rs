@@ -1,4 +1,4 @@
-//! Independent discretisations of the same model agree (issue 4, item 4): the Eulerian and
+//! Independent discretisations of the same model agree: the Eulerian and
 //! Lagrangian formulations at matched material points X, and Chebyshev collocation against
 //! finite volumes, whose second-order error is estimated from two resolutions.
 
@@ -18,7 +18,7 @@ fn figure2(numerics: Numerics) -> RunResult {
 /// in docs/model-defaults.md) at rtol 1e-9. The profiles sample φ at 101 evenly spaced X at
 /// 11 phases of the second cycle; the Eulerian X(ξ) map is a Simpson table with error
 /// ~1e-12. What remains is the two integrations' error, a few rtol: measured 5.4e-11 (max
-/// over the 1111 points); bound 1e-6 (the issue's).
+/// over the 1111 points); bound 1e-6.
 #[test]
 fn eulerian_and_lagrangian_agree_at_matched_material_points() {
     let base = Numerics {

@@ -1,4 +1,4 @@
-//! Exact identities of the computed model (issue 4, item 1): mass conservation
+//! Exact identities of the computed model: mass conservation
 //! `∫ φ dx = φ0 − a(t)`, the cycle mean of the spatial mean porosity (paper eq. 3.2) and the
 //! energy balance `W = Φ` over a cycle of the periodic regime.
 
@@ -12,7 +12,7 @@ use poroelastic::Parameters;
 /// simplified Newton iterates preserve up to rounding: each step adds a few ulp of the state
 /// (≈ N·ε ≈ 1e-14) and ~10³ steps accumulate, as a random walk, ≲ 1e-12. The quadrature of
 /// `Profile::porosity_integral` adds another N·ε. Measured 3e-16 (Chebyshev 32) and 6e-16
-/// (200 cells), and for the Lagrangian form (∫ J dX = 1 − a); bound 1e-10 (the issue's).
+/// (200 cells), and for the Lagrangian form (∫ J dX = 1 − a); bound 1e-10.
 #[test]
 fn porosity_integral_is_exact_for_chebyshev_and_finite_volumes() {
     let p = Parameters::figure2();
@@ -85,7 +85,7 @@ fn energy_mismatch(grid: Grid, rtol: f64) -> (f64, f64) {
 /// (spectral); the Chebyshev solution at degree 48 is resolved to round-off for figure 2, and
 /// the state is periodic to the tolerance, so W − Φ is the integration error of the samples,
 /// ~ rtol times the sensitivity of the integrands (the gradient in the dissipation amplifies
-/// a state error by at most ~10²): ≲ 1e-7 at rtol 1e-9. Measured 1.6e-11; the issue's bound
+/// a state error by at most ~10²): ≲ 1e-7 at rtol 1e-9. Measured 1.6e-11; the bound
 /// 1e-6.
 #[test]
 fn piston_work_equals_dissipation_chebyshev() {

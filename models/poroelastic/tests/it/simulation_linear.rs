@@ -1,4 +1,4 @@
-//! The computed model against the linear-poroelastic solution (issue 4, item 2): the
+//! The computed model against the linear-poroelastic solution: the
 //! nonlinear model tends to it like A² for small A, and the linearised formulation matches it
 //! to the discretisation and tolerance level.
 

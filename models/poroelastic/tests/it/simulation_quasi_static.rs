@@ -1,5 +1,5 @@
-//! The computed model against the nonlinear quasi-static solution for slow loading (issue 4,
-//! item 3; paper's figure 4).
+//! The computed model against the nonlinear quasi-static solution for slow loading (paper's
+//! figure 4).
 
 use crate::common::{piston_porosity, run_case, Numerics, PI};
 use approx::abs_diff_eq;
@@ -26,7 +26,7 @@ fn difference(period: f64) -> f64 {
 
 /// The departure from uniformity is driven by ∂φ/∂t ~ A/T against diffusion: φ − φ_qs =
 /// O(A/T) (the paper's figure 4: ≈ 1e-4 at T = 100π, A = 0.1). Measured 8.4e-5 at
-/// T = 100π; the issue's bound 1e-3.
+/// T = 100π; bound 1e-3.
 #[test]
 fn slow_loading_is_quasi_static() {
     let d = difference(100.0 * PI);
