@@ -536,6 +536,24 @@ pub fn localisation_width(result: &RunResult) -> f64 {
     1.0
 }
 
+/// The measurements `dphi_asymmetry_{tag}` and `qf_asymmetry_{tag}`: the [`asymmetry`]
+/// `|min| / max` of Δφ(a, t) and of q_f(a, t) over the samples of `result`.
+pub fn piston_asymmetries(tag: &str, result: &RunResult) -> [crate::model::Measurement; 2] {
+    let s = &result.samples;
+    [
+        measurement(
+            format!("dphi_asymmetry_{tag}"),
+            asymmetry(s.iter().map(|s| s.piston.dphi)),
+            "|min| / max of Δφ(a,t)",
+        ),
+        measurement(
+            format!("qf_asymmetry_{tag}"),
+            asymmetry(s.iter().map(|s| s.piston.q_f)),
+            "|min| / max of q_f(a,t)",
+        ),
+    ]
+}
+
 /// A measurement.
 pub fn measurement(
     name: impl Into<String>,

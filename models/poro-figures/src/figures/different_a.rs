@@ -13,7 +13,8 @@
 //! - `loop_area_A=…`: −∮ σ' da / A².
 
 use crate::common::{
-    asymmetry, column_figure, fluid_flux, loop_area, measurement, porosity_change, Case, Row,
+    column_figure, fluid_flux, loop_area, measurement, piston_asymmetries, porosity_change, Case,
+    Row,
 };
 use crate::model::{Figure, Quality};
 use crate::FigureError;
@@ -43,19 +44,9 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let mut measurements = Vec::new();
     for r in &runs {
         let a = r.case.amplitude;
-        let s = &r.periodic.samples;
         let scales = r.case.scales(NAME)?;
+        measurements.extend(piston_asymmetries(&format!("A={a}"), &r.periodic));
         measurements.extend([
-            measurement(
-                format!("dphi_asymmetry_A={a}"),
-                asymmetry(s.iter().map(|s| s.piston.dphi)),
-                "|min| / max of Δφ(a,t)",
-            ),
-            measurement(
-                format!("qf_asymmetry_A={a}"),
-                asymmetry(s.iter().map(|s| s.piston.q_f)),
-                "|min| / max of q_f(a,t)",
-            ),
             measurement(
                 format!("dphi_min_A={a}"),
                 r.periodic.extremes.dphi_piston.min / scales.porosity_change,

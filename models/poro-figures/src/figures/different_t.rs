@@ -17,8 +17,8 @@
 //! - `loop_area_T=…`: −∮ σ' da / A² (hysteresis decreasing with T).
 
 use crate::common::{
-    asymmetry, column_figure, displacement, fluid_flux, localisation_width, loop_area, measurement,
-    pi_multiple, porosity_change, Case, Row,
+    column_figure, displacement, fluid_flux, localisation_width, loop_area, measurement,
+    pi_multiple, piston_asymmetries, porosity_change, Case, Row,
 };
 use crate::model::{Figure, Quality};
 use crate::FigureError;
@@ -69,16 +69,9 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 width / r.case.period.sqrt(),
                 "localisation width / √T",
             ),
-            measurement(
-                format!("dphi_asymmetry_T={t}pi"),
-                asymmetry(s.iter().map(|s| s.piston.dphi)),
-                "|min| / max of Δφ(a,t)",
-            ),
-            measurement(
-                format!("qf_asymmetry_T={t}pi"),
-                asymmetry(s.iter().map(|s| s.piston.q_f)),
-                "|min| / max of q_f(a,t)",
-            ),
+        ]);
+        measurements.extend(piston_asymmetries(&format!("T={t}pi"), &r.periodic));
+        measurements.extend([
             measurement(
                 format!("wall_dphi_range_T={t}pi"),
                 wall_max - wall_min,

@@ -7,13 +7,13 @@
 //! The paper (§4.2) reads off: for small A the normalised extremes become independent of A and
 //! those of Δφ and q_f symmetric; for slow loading the left and right values of Δφ and σ' are
 //! equal; for fast loading the values at the piston grow increasingly asymmetric, biased
-//! downward, as A increases. Measured (spec claim 4): the asymmetry |min|/max of Δφ(a, t) and
+//! downward, as A increases. Measured (claim 4 of docs/figures.md): the asymmetry |min|/max of Δφ(a, t) and
 //! q_f(a, t) at each A for T = 0.1π, the change of the normalised piston extremes between the
 //! two smallest amplitudes, and the slow-loading left–right difference at the largest A.
 
 use super::study_support::{
-    asymmetry, extremes_panels, measurement, no_solution, normalised_extremes, series_only, solve,
-    Case, Outcome, PHI0,
+    asymmetry, extremes_panels, left_right_difference, measurement, no_solution,
+    normalised_extremes, series_only, solve, Case, Outcome, PHI0,
 };
 use crate::model::{Figure, LineStyle, Quality};
 use crate::FigureError;
@@ -87,7 +87,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
         if let Some((a, e)) = points.last() {
             measurements.push(measurement(
                 format!("left_right_dphi_T={t}pi"),
-                (e[0][1] - e[0][3]).abs().max((e[0][0] - e[0][2]).abs()),
+                left_right_difference(&e[0]),
                 format!(
                     "largest difference of the X = 0 and X = 1 extremes of Δφ/Δφ^M at A = {a}, T = {t}π"
                 ),

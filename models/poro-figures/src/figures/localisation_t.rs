@@ -4,7 +4,7 @@
 //! at X = 1/2, where it does not vanish), against T (log axis), for A = 0.1 (solid) and
 //! A = 0.001 (dotted), φ0 = 0.75. Maxima are drawn with markers, minima without.
 //!
-//! Measured (spec claim 4): the localisation width, the e-folding distance from the piston of
+//! Measured (claim 4 of docs/figures.md): the localisation width, the e-folding distance from the piston of
 //! the cycle range R(X) = max_t Δφ − min_t Δφ (read on 41 Lagrangian probes clustered at the
 //! piston, log-linear interpolation), which linear poroelasticity (Stokes' second problem,
 //! §3.4) puts at √(T/π) for T ≪ 1, and its log–log slope against T (1/2) over T ≤ 0.1π; the
@@ -14,8 +14,8 @@
 //! Cases without a solution (A = 0.1 at the shortest periods) are left out and listed.
 
 use super::study_support::{
-    asymmetry, extremes_panels, loglog_slope, measurement, no_solution, normalised_extremes, solve,
-    Case, Outcome, PHI0,
+    asymmetry, extremes_panels, left_right_difference, loglog_slope, measurement, no_solution,
+    normalised_extremes, solve, Case, Outcome, PHI0,
 };
 use crate::model::{Figure, LineStyle, Measurement, Quality};
 use crate::FigureError;
@@ -176,7 +176,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 ),
                 measurement(
                     format!("slow_left_right_dphi_A={a}"),
-                    (slow[0][1] - slow[0][3]).abs().max((slow[0][0] - slow[0][2]).abs()),
+                    left_right_difference(&slow[0]),
                     format!(
                         "largest difference of the X = 0 and X = 1 extremes of Δφ/Δφ^M at A = {a}, T = {ts}π"
                     ),

@@ -73,6 +73,13 @@ pub(crate) fn extremes_panels(x_label: &str, groups: &[ExtremesGroup]) -> Vec<Pa
         .collect()
 }
 
+/// Largest difference between the piston and the far-side extreme of a quadruple of
+/// [`normalised_extremes`] (`[piston min, piston max, far min, far max]`), minima and maxima
+/// compared apart.
+pub(crate) fn left_right_difference(quad: &[f64; 4]) -> f64 {
+    (quad[1] - quad[3]).abs().max((quad[0] - quad[2]).abs())
+}
+
 /// Loading/unloading asymmetry `|min|/max` of a normalised quantity at the piston from its
 /// quadruple of [`normalised_extremes`] (1 when symmetric; > 1 when the loading extreme,
 /// the minimum, is larger in magnitude).

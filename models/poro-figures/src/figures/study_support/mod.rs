@@ -22,7 +22,8 @@ pub(crate) mod extremes;
 pub(crate) mod profiles;
 pub(crate) mod rms;
 
-pub(crate) use extremes::{asymmetry, extremes_panels, normalised_extremes};
+pub(crate) use crate::common::measurement;
+pub(crate) use extremes::{asymmetry, extremes_panels, left_right_difference, normalised_extremes};
 pub(crate) use profiles::{collapse_measurements, profile_family, profile_panels};
 pub(crate) use rms::{rms_figure, RmsFigure, RmsPoint, RmsStudy};
 
@@ -160,19 +161,6 @@ pub(crate) fn no_solution(case: &Case, error: &PoroError) -> Measurement {
             "{} left out: the model has no solution (value = T); {error}",
             case.label()
         ),
-    }
-}
-
-/// A measurement.
-pub(crate) fn measurement(
-    name: impl Into<String>,
-    value: f64,
-    description: impl Into<String>,
-) -> Measurement {
-    Measurement {
-        name: name.into(),
-        value,
-        description: description.into(),
     }
 }
 
