@@ -4,6 +4,7 @@
 //! compared with a tight reference computed here; and a target below the best measured error
 //! is refused with exit code 2.
 
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
@@ -32,12 +33,6 @@ fn reference(n: usize, rtol: f64) -> Vec<f64> {
     let laws = StandardConstitutive::from_names("hencky", "kozeny-carman", 0.75).unwrap();
     let result = run(laws, parameters.loading(), &settings).unwrap();
     result.samples.iter().map(|s| s.piston.phi).collect()
-}
-
-fn rms_relative(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let sum: f64 = a.iter().zip(b).map(|(x, r)| ((x - r) / r).powi(2)).sum();
-    (sum / a.len() as f64).sqrt()
 }
 
 #[test]
@@ -73,10 +68,10 @@ fn the_picked_configuration_meets_the_target_error() {
     // below the target, so the comparison below measures the picked run's error alone.
     let tight = reference(32, 1e-11);
     let other = reference(48, 1e-10);
-    let self_check = rms_relative(&other, &tight);
+    let self_check = rms_relative(&other, &tight).unwrap();
     assert!(self_check < 1e-10, "reference self-check {self_check:e}");
 
-    let error = rms_relative(&phi, &tight);
+    let error = rms_relative(&phi, &tight).unwrap();
     println!("picked {picked}: RMS relative error of φ(a, t) {error:e}");
     assert!(error <= 1e-6, "picked {picked}: error {error:e} > 1e-6");
 }

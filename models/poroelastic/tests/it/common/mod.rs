@@ -1,7 +1,6 @@
 //! Helpers shared by the `simulation_*` tests: one run of the model with the paper's
 //! constitutive pair (Hencky elasticity, Kozeny–Carman permeability) and comparisons of
-//! sample series. Each test binary uses a subset of them.
-#![allow(dead_code)]
+//! sample series.
 
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
