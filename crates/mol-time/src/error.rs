@@ -63,6 +63,9 @@ pub enum SolverError {
     /// The wall-clock budget (`Options::wall_clock`, or the cycle runner's) ran out.
     #[error("wall-clock budget of {seconds} s exhausted at t = {t}")]
     WallClock { t: f64, seconds: f64 },
+    /// The run was cancelled (`Options::cancel`, raised by another thread).
+    #[error("cancelled at t = {t}")]
+    Cancelled { t: f64 },
     /// The problem's structure or mass matrix is inconsistent.
     #[error(transparent)]
     Structure(#[from] StructureError),

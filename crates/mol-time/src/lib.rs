@@ -14,6 +14,7 @@
 //! [`colouring`]), the output driver ([`output`]) and the statistics ([`Stats`]).
 
 pub mod bdf;
+pub mod cancel;
 pub mod colouring;
 pub mod controller;
 pub mod cycles;
@@ -32,6 +33,7 @@ mod stats;
 mod stepper;
 pub mod wall_clock;
 
+pub use cancel::Cancel;
 pub use error::SolverError;
 pub use method::{AnyStepper, Method, UnknownMethod, METHOD_NAMES};
 pub use options::{Options, Tolerance};

@@ -3,6 +3,7 @@
 //! Local errors are measured in the weighted RMS norm of [`crate::norm`] with weights
 //! `w_i = atol_i + rtol·|y_i|`; a step is accepted when that norm is ≤ 1.
 
+use crate::cancel::Cancel;
 use crate::wall_clock::WallClock;
 use crate::SolverError;
 
@@ -57,6 +58,9 @@ pub struct Options {
     /// Wall-clock budget, checked before every step attempt; past it the step ends with
     /// [`SolverError::WallClock`]. Default `None` (unlimited).
     pub wall_clock: Option<WallClock>,
+    /// Cancellation flag, checked with the wall-clock budget before every step attempt; once
+    /// another thread raises it the step ends with [`SolverError::Cancelled`]. Default `None`.
+    pub cancel: Option<Cancel>,
 }
 
 impl Default for Options {
@@ -72,6 +76,7 @@ impl Default for Options {
             max_newton_failures: 20,
             fixed_step: None,
             wall_clock: None,
+            cancel: None,
         }
     }
 }
@@ -153,9 +158,11 @@ impl Options {
     }
 
     /// The wall-clock check of a step attempt at time `t`: [`SolverError::WallClock`] once
-    /// [`Options::wall_clock`] has run out.
+    /// [`Options::wall_clock`] has run out, [`SolverError::Cancelled`] once
+    /// [`Options::cancel`] is raised.
     pub fn check_wall_clock(&self, t: f64) -> Result<(), SolverError> {
-        crate::wall_clock::check_budget(self.wall_clock.as_ref(), t)
+        crate::wall_clock::check_budget(self.wall_clock.as_ref(), t)?;
+        self.cancel.as_ref().map_or(Ok(()), |c| c.check(t))
     }
 }
 

@@ -1,5 +1,6 @@
 //! `Options::wall_clock` ends every integrator's run, the cycle runner's and the shooting
-//! method's, with `SolverError::WallClock` naming the time reached.
+//! method's, with `SolverError::WallClock` naming the time reached; a raised `Options::cancel`
+//! flag ends them the same way with `SolverError::Cancelled`.
 //!
 //! The problem is a stiff forced heat equation (40 points, eigenvalues down to −6724) with the
 //! step size capped at 1e-4 and the end time at 1e3: 1e7 steps, far more than the default step
@@ -9,7 +10,7 @@
 use mol_core::{JacobianStructure, OdeSystem, StateRefused};
 use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
 use mol_time::periodic::{shoot, ShootingSettings};
-use mol_time::{Method, Options, SolverError, Stepper, WallClock, METHOD_NAMES};
+use mol_time::{Cancel, Method, Options, SolverError, Stepper, WallClock, METHOD_NAMES};
 use std::time::{Duration, Instant};
 
 const N: usize = 40;
@@ -134,4 +135,63 @@ fn an_exhausted_budget_stops_before_the_first_step_and_a_bad_one_is_named() {
         Err(SolverError::InvalidOption { name, .. }) => assert_eq!(name, "wall_clock (seconds)"),
         other => panic!("expected InvalidOption, got {other:?}"),
     }
+}
+
+/// Options whose flag another thread raises after `after`.
+fn cancelled_after(after: Duration) -> (Options, std::thread::JoinHandle<()>) {
+    let cancel = Cancel::new();
+    let options = Options {
+        max_step: 1e-4,
+        cancel: Some(cancel.clone()),
+        ..Options::with_tolerances(1e-8, 1e-10)
+    };
+    let raiser = std::thread::spawn(move || {
+        std::thread::sleep(after);
+        cancel.cancel();
+    });
+    (options, raiser)
+}
+
+fn assert_cancelled(result: Result<(), SolverError>, what: &str) {
+    match result {
+        Err(SolverError::Cancelled { t }) => assert!(t > 0.0 && t < 1e3, "{what}: t = {t}"),
+        other => panic!("{what}: expected a cancellation, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_flag_raised_by_another_thread_stops_every_integrator_and_shooting() {
+    let after = Duration::from_millis(20);
+    for name in METHOD_NAMES {
+        let method = Method::from_name(name).unwrap();
+        let (options, raiser) = cancelled_after(after);
+        let mut stepper = method.build(&ForcedHeat, 0.0, &[0.0; N], &options).unwrap();
+        let result = (|| {
+            while stepper.t() < 1e3 {
+                stepper.step(&ForcedHeat, 1e3)?;
+            }
+            Ok(())
+        })();
+        raiser.join().unwrap();
+        assert_cancelled(result, name);
+    }
+    let method = Method::from_name("bdf").unwrap();
+    let phases: Vec<f64> = (0..=4).map(|k| k as f64 / 4.0).collect();
+    let (options, raiser) = cancelled_after(after);
+    let mut stepper = method.build(&ForcedHeat, 0.0, &[0.0; N], &options).unwrap();
+    let settings = ShootingSettings {
+        max_period_integrations: 100_000,
+        ..ShootingSettings::with_tolerance(1e-300)
+    };
+    let report = shoot(
+        &mut stepper,
+        &ForcedHeat,
+        &options,
+        PERIOD,
+        &phases,
+        &settings,
+        rms_relative_difference,
+    );
+    raiser.join().unwrap();
+    assert_cancelled(report.map(|_| ()), "shoot");
 }
