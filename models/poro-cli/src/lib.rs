@@ -41,6 +41,7 @@ pub mod error;
 pub mod output;
 pub mod plan;
 pub mod refine;
+pub mod request;
 pub mod run;
 pub mod scenario;
 pub mod stress;

@@ -10,6 +10,10 @@
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
 //!   every probe.
 //!
+//! The rows of each table ([`cycle_rows`], [`profile_rows`], [`probe_rows`]) are numbers, so a
+//! front end that returns arrays instead of files (the Python bindings) gets exactly the
+//! values the files hold.
+//!
 //! Every file is written atomically ([`mol_io::write_atomic`]); the CSV files by the `csv`
 //! crate, numbers as the shortest decimal that reads back to the same `f64` (Rust's `Display`).
 //!
@@ -67,23 +71,62 @@ fn point_fields(p: &poroelastic::simulation::PointFields) -> [f64; 10] {
     ]
 }
 
-/// `first` then `rest`, as text.
-fn numbers(first: f64, rest: impl IntoIterator<Item = f64>) -> Vec<String> {
-    std::iter::once(first)
-        .chain(rest)
-        .map(|x| x.to_string())
-        .collect()
+/// `first` followed by the ten fields of a point: a row of `profiles.csv` or `probes.csv`.
+fn point_row(first: f64, p: &poroelastic::simulation::PointFields) -> [f64; 11] {
+    let mut row = [first; 11];
+    row[1..].copy_from_slice(&point_fields(p));
+    row
+}
+
+/// A CSV document of `header` and rows of numbers, each written as the shortest decimal that
+/// reads back to the same `f64`.
+pub fn numbers_document<const N: usize>(
+    header: &str,
+    rows: impl IntoIterator<Item = [f64; N]>,
+) -> io::Result<String> {
+    csv_document(
+        header,
+        rows.into_iter().map(|row| row.map(|x| x.to_string())),
+    )
+}
+
+/// The rows of `cycle.csv` ([`CYCLE_HEADER`]): every sample of the last cycle.
+pub fn cycle_rows(result: &simulation::RunResult) -> impl Iterator<Item = [f64; 6]> + '_ {
+    result.samples.iter().map(|s| {
+        [
+            s.t,
+            s.a,
+            s.piston.phi,
+            s.piston.sigma,
+            s.piston.q_f,
+            s.middle.q_f,
+        ]
+    })
+}
+
+/// The rows of `profiles.csv` ([`PROFILES_HEADER`]): snapshot after snapshot, each point in
+/// order of X.
+pub fn profile_rows(result: &simulation::RunResult) -> impl Iterator<Item = [f64; 11]> + '_ {
+    result.profiles.iter().flat_map(|snapshot| {
+        snapshot
+            .points
+            .iter()
+            .map(|p| point_row(snapshot.t_frac, p))
+    })
+}
+
+/// The rows of `probes.csv` ([`PROBES_HEADER`]): sample after sample, each probe in the order
+/// given.
+pub fn probe_rows(result: &simulation::RunResult) -> impl Iterator<Item = [f64; 11]> + '_ {
+    result
+        .samples
+        .iter()
+        .flat_map(|s| s.probes.iter().map(|p| point_row(s.t, p)))
 }
 
 /// `probes.csv` of a run: every sample of the last cycle at every probe.
 pub fn probes_csv(result: &simulation::RunResult) -> io::Result<String> {
-    csv_document(
-        PROBES_HEADER,
-        result
-            .samples
-            .iter()
-            .flat_map(|s| s.probes.iter().map(|p| numbers(s.t, point_fields(p)))),
-    )
+    numbers_document(PROBES_HEADER, probe_rows(result))
 }
 
 /// `summary.json` of a run.
@@ -160,34 +203,12 @@ fn finite_or_null(x: f64) -> serde_json::Value {
 
 /// `cycle.csv` of a run.
 pub fn cycle_csv(result: &simulation::RunResult) -> io::Result<String> {
-    csv_document(
-        CYCLE_HEADER,
-        result.samples.iter().map(|s| {
-            numbers(
-                s.t,
-                [
-                    s.a,
-                    s.piston.phi,
-                    s.piston.sigma,
-                    s.piston.q_f,
-                    s.middle.q_f,
-                ],
-            )
-        }),
-    )
+    numbers_document(CYCLE_HEADER, cycle_rows(result))
 }
 
 /// `profiles.csv` of a run.
 pub fn profiles_csv(result: &simulation::RunResult) -> io::Result<String> {
-    csv_document(
-        PROFILES_HEADER,
-        result.profiles.iter().flat_map(|snapshot| {
-            snapshot
-                .points
-                .iter()
-                .map(|p| numbers(snapshot.t_frac, point_fields(p)))
-        }),
-    )
+    numbers_document(PROFILES_HEADER, profile_rows(result))
 }
 
 /// Removes `path` if it exists.

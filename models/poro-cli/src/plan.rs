@@ -12,7 +12,7 @@
 use crate::error::CliError;
 use crate::scenario::{Discretisation, Scenario};
 use mol_time::cycles::CycleStop;
-use mol_time::Options;
+use mol_time::{Cancel, Options};
 use poroelastic::defaults::default_finite_volume_grid;
 use poroelastic::simulation::{Grid, Outputs, RunSettings};
 use poroelastic::{Parameters, StandardConstitutive};
@@ -106,6 +106,13 @@ impl Plan {
     /// The plan with the wall-clock budget `seconds` (`None`: unlimited).
     pub fn with_max_seconds(mut self, seconds: Option<f64>) -> Plan {
         self.settings.max_seconds = seconds;
+        self
+    }
+
+    /// The plan with the cancellation flag `cancel` (`None`: none): once another thread raises
+    /// it, the run stops before its next step attempt (`mol_time::Options::cancel`).
+    pub fn with_cancel(mut self, cancel: Option<Cancel>) -> Plan {
+        self.settings.options.cancel = cancel;
         self
     }
 

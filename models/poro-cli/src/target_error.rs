@@ -26,7 +26,7 @@
 use crate::console::Console;
 use crate::error::CliError;
 use crate::scenario::choice::deserialize_optional;
-use crate::scenario::{Discretisation, Integrator, Scenario, ScenarioArgs};
+use crate::scenario::{Discretisation, Integrator, Scenario, ScenarioFile};
 use poroelastic::defaults::default_periodic_tolerance;
 use serde::Deserialize;
 
@@ -157,11 +157,12 @@ pub fn pick<'a>(
 
 /// Applies `--target-error target` to the resolved `scenario`: picks (see the module
 /// documentation), tells `console` the choice, and returns the scenario with the picked
-/// numerics where the command line (`cli`) did not set them.
+/// numerics where the options given explicitly (`cli`: the command line's, as a partial
+/// scenario) did not set them.
 pub fn apply(
     target: f64,
     scenario: &Scenario,
-    cli: &ScenarioArgs,
+    cli: &ScenarioFile,
     console: &dyn Console,
 ) -> Result<Scenario, CliError> {
     let front = parse_front(FRONT_CSV)?;

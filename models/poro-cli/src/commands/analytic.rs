@@ -13,8 +13,8 @@
 
 use crate::console::Console;
 use crate::error::CliError;
-use crate::output::{csv_document, remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
-use crate::scenario::ScenarioArgs;
+use crate::output::{numbers_document, remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
+use crate::scenario::{ScenarioArgs, ScenarioFile};
 use clap::Args;
 use mol_io::write_atomic;
 use poroelastic::analytic::{
@@ -49,6 +49,28 @@ pub enum Solution {
     Vf,
     /// Quasi-static nonlinear.
     Qs,
+}
+
+impl Solution {
+    /// The solution named `name` (`lpe`, `et`, `vf`, `qs`; any case).
+    pub fn from_name(name: &str) -> Result<Solution, CliError> {
+        <Solution as clap::ValueEnum>::from_str(name.trim(), true).map_err(|_| {
+            CliError::out_of_range(
+                "solution",
+                name,
+                format!("one of {}", Self::names().join(", ")),
+            )
+        })
+    }
+
+    /// The names of the solutions, as the command line takes them.
+    pub fn names() -> Vec<String> {
+        <Solution as clap::ValueEnum>::value_variants()
+            .iter()
+            .filter_map(clap::ValueEnum::to_possible_value)
+            .map(|v| v.get_name().to_string())
+            .collect()
+    }
 }
 
 struct Point {
@@ -96,15 +118,38 @@ impl Evaluator<'_> {
     }
 }
 
-/// Runs `poro analytic`.
-pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliError> {
-    let scenario = args.options.to_file().resolve()?;
+/// An analytical solution over one cycle, in the columns of a run: the rows of `cycle.csv`
+/// and `profiles.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalyticCycle {
+    /// Start of the cycle written (see the module documentation).
+    pub t0: f64,
+    /// The period T.
+    pub period: f64,
+    /// Rows of `cycle.csv` (`crate::output::CYCLE_HEADER`), `samples` times over the cycle.
+    pub cycle: Vec<[f64; 6]>,
+    /// Rows of `profiles.csv` (`crate::output::PROFILES_HEADER`): t_frac = 0, 0.1, …, 1,
+    /// 101 evenly spaced X each.
+    pub profiles: Vec<[f64; 11]>,
+    /// The time of each profile, t0 + t_frac·T.
+    pub profile_times: Vec<f64>,
+}
+
+/// Snapshots of a profile over the cycle: t_frac = 0, 1/PROFILE_FRACTIONS, …, 1.
+pub const PROFILE_FRACTIONS: usize = 10;
+/// Evenly spaced X of a profile, 0 and 1 included.
+pub const PROFILE_POINTS: usize = 101;
+
+/// Evaluates `solution` for the scenario `options` (φ0, A, T, the elasticity law of `qs`,
+/// samples).
+pub fn compute(solution: Solution, options: &ScenarioFile) -> Result<AnalyticCycle, CliError> {
+    let scenario = options.clone().resolve()?;
     let params = Parameters::new(scenario.phi0, scenario.amplitude, scenario.period)
         .map_err(CliError::Model)?;
     let elasticity =
         ElasticityLaw::new(scenario.elasticity, scenario.phi0).map_err(CliError::Model)?;
     let period = params.period();
-    let (solution, first_cycle): (Box<dyn AnalyticSolution>, f64) = match args.solution {
+    let (solution_box, first_cycle): (Box<dyn AnalyticSolution>, f64) = match solution {
         Solution::Lpe => (
             Box::new(LinearPoroelastic::new(params)),
             (3.0 / period).ceil(),
@@ -114,38 +159,40 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
         Solution::Qs => (Box::new(QuasiStatic::from_parameters(params)), 0.0),
     };
     let evaluator = Evaluator {
-        kind: args.solution,
-        solution: solution.as_ref(),
+        kind: solution,
+        solution: solution_box.as_ref(),
         params,
         elasticity: &elasticity,
     };
     let t0 = first_cycle * period;
     let loading = params.loading();
     let m = scenario.samples;
-    let mut cycle_rows = Vec::with_capacity(m);
+    let mut cycle = Vec::with_capacity(m);
     for k in 0..m {
         let t = t0 + period * k as f64 / (m - 1) as f64;
         let piston = evaluator.point(0.0, t).map_err(CliError::Analytic)?;
         let middle = evaluator.point(0.5, t).map_err(CliError::Analytic)?;
-        cycle_rows.push(text([
+        cycle.push([
             t,
             loading.position(t),
             piston.phi,
             piston.sigma,
             piston.q_f,
             middle.q_f,
-        ]));
+        ]);
     }
     let mean = Scales::new(&params).mean_porosity;
-    let mut profile_rows = Vec::with_capacity(11 * 101);
-    for j in 0..=10 {
-        let frac = j as f64 / 10.0;
+    let mut profiles = Vec::with_capacity((PROFILE_FRACTIONS + 1) * PROFILE_POINTS);
+    let mut profile_times = Vec::with_capacity(PROFILE_FRACTIONS + 1);
+    for j in 0..=PROFILE_FRACTIONS {
+        let frac = j as f64 / PROFILE_FRACTIONS as f64;
         let t = t0 + frac * period;
+        profile_times.push(t);
         let sigma_piston = evaluator.point(0.0, t).map_err(CliError::Analytic)?.sigma;
-        for i in 0..=100 {
-            let big_x = i as f64 / 100.0;
+        for i in 0..PROFILE_POINTS {
+            let big_x = i as f64 / (PROFILE_POINTS - 1) as f64;
             let p = evaluator.point(big_x, t).map_err(CliError::Analytic)?;
-            profile_rows.push(text([
+            profiles.push([
                 frac,
                 big_x,
                 p.x,
@@ -157,11 +204,23 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
                 p.q_f,
                 p.sigma,
                 p.sigma - sigma_piston,
-            ]));
+            ]);
         }
     }
-    let cycle = csv_document(CYCLE_HEADER, cycle_rows)?;
-    let profiles = csv_document(PROFILES_HEADER, profile_rows)?;
+    Ok(AnalyticCycle {
+        t0,
+        period,
+        cycle,
+        profiles,
+        profile_times,
+    })
+}
+
+/// Runs `poro analytic`.
+pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliError> {
+    let computed = compute(args.solution, &args.options.to_file())?;
+    let cycle = numbers_document(CYCLE_HEADER, computed.cycle)?;
+    let profiles = numbers_document(PROFILES_HEADER, computed.profiles)?;
     std::fs::create_dir_all(&args.out)?;
     // A run's summary.json and probes.csv in the same directory would not describe these files.
     remove_if_present(&args.out.join("summary.json"))?;
@@ -170,14 +229,10 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
     write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
     say!(
         console,
-        "poro analytic {:?}: cycle starting at t = {t0:.6}; wrote {}/cycle.csv, profiles.csv",
+        "poro analytic {:?}: cycle starting at t = {:.6}; wrote {}/cycle.csv, profiles.csv",
         args.solution,
+        computed.t0,
         args.out.display()
     );
     Ok(())
-}
-
-/// The fields of a row, as text.
-fn text<const N: usize>(values: [f64; N]) -> Vec<String> {
-    values.iter().map(|x| x.to_string()).collect()
 }

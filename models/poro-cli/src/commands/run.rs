@@ -1,13 +1,14 @@
-//! `poro run`: resolve the scenario (file, then options, then `--target-error`), plan it, run
-//! it, write the outputs (`crate::output`) and print a summary.
+//! `poro run`: the request of the command line (`crate::request`: scenario file, options,
+//! `--target-error`, `--max-seconds`) resolved, planned and run, the outputs written
+//! (`crate::output`) and a summary printed.
 
 use crate::console::Console;
 use crate::error::CliError;
 use crate::output::write_run;
-use crate::plan::{run_seconds, Plan};
 use crate::refine::describe;
-use crate::run::{run, RunResult};
-use crate::scenario::{Scenario, ScenarioArgs, ScenarioFile};
+use crate::request::RunRequest;
+use crate::run::RunResult;
+use crate::scenario::{ScenarioArgs, ScenarioFile};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -47,23 +48,25 @@ impl Default for RunArgs {
     }
 }
 
-/// Reads the scenario file (if any) and merges the command-line options over it.
-pub fn resolve_scenario(args: &RunArgs) -> Result<Scenario, CliError> {
+/// The request of `args`: the scenario file (if any) and the options over it.
+pub fn request(args: &RunArgs) -> Result<RunRequest, CliError> {
     let file = match &args.scenario {
         Some(path) => ScenarioFile::read(path)?,
         None => ScenarioFile::default(),
     };
-    Ok(file.overridden_by(args.options.to_file()).resolve()?)
+    Ok(RunRequest {
+        file,
+        options: args.options.to_file(),
+        target_error: args.target_error,
+        max_seconds: args.max_seconds,
+        cancel: None,
+    })
 }
 
-/// Runs `poro run`: scenario, plan, run, write, and the summary lines on `console`.
+/// Runs `poro run`: scenario, plan, run ([`RunRequest::run`]), write, and the summary lines on
+/// `console`.
 pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
-    let mut scenario = resolve_scenario(args)?;
-    if let Some(target) = args.target_error {
-        scenario = crate::target_error::apply(target, &scenario, &args.options, console)?;
-    }
-    let plan = Plan::new(&scenario)?.with_max_seconds(Some(run_seconds(args.max_seconds)?));
-    let run = run(&scenario, &plan)?;
+    let run = request(args)?.run(console)?;
     write_run(&args.out, &run)?;
     report(&run, &args.out, console);
     Ok(())

@@ -34,8 +34,19 @@ pub struct UnitsArgs {
     pub porosity: f64,
 }
 
-/// Runs `poro units`.
-pub fn execute(args: &UnitsArgs, console: &dyn Console) -> Result<(), CliError> {
+/// The time scale and the dimensionless loading of SI inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Units {
+    /// The poroelastic time T_pe = μL²/(k0 M), in seconds.
+    pub t_pe: f64,
+    /// The dimensionless amplitude A = amplitude/L.
+    pub amplitude: f64,
+    /// The dimensionless period T = (1/f)/T_pe.
+    pub period: f64,
+}
+
+/// Converts the SI inputs of `args`.
+pub fn convert(args: &UnitsArgs) -> Result<Units, CliError> {
     let problem = DimensionalParameters {
         length: args.length,
         amplitude: args.amplitude,
@@ -47,13 +58,23 @@ pub fn execute(args: &UnitsArgs, console: &dyn Console) -> Result<(), CliError> 
     };
     let t_pe = problem.poroelastic_time().map_err(CliError::Model)?;
     let parameters = problem.to_parameters().map_err(CliError::Model)?;
-    say!(console, "T_pe = {t_pe:.6e} s");
-    say!(console, "A = {:.6e}", parameters.amplitude());
+    Ok(Units {
+        t_pe,
+        amplitude: parameters.amplitude(),
+        period: parameters.period(),
+    })
+}
+
+/// Runs `poro units`.
+pub fn execute(args: &UnitsArgs, console: &dyn Console) -> Result<(), CliError> {
+    let units = convert(args)?;
+    say!(console, "T_pe = {:.6e} s", units.t_pe);
+    say!(console, "A = {:.6e}", units.amplitude);
     say!(
         console,
         "T = {:.6e} (= {:.6e} pi)",
-        parameters.period(),
-        parameters.period() / std::f64::consts::PI
+        units.period,
+        units.period / std::f64::consts::PI
     );
     Ok(())
 }

@@ -29,6 +29,16 @@ pub enum ScenarioError {
         /// The names accepted (in any case).
         allowed: Vec<&'static str>,
     },
+    /// A value of the wrong type, or a key that is no scenario key, given as a `key = value`
+    /// pair rather than in a file (`ScenarioFile::from_table`).
+    #[error("{}", named(.name, .message))]
+    Value {
+        /// The key.
+        name: String,
+        /// What the reader says, e.g. `invalid type: string "half", expected f64`, or the
+        /// message of a misspelt name, which names its parameter itself.
+        message: String,
+    },
     /// A TOML file that does not parse, or a key of the wrong type, located in the file.
     #[error(
         "{what} {path}: line {line}, column {column}: {message}\n  {line} | {source_line}\n  \
@@ -72,6 +82,17 @@ pub enum ScenarioError {
         /// Why.
         source: std::io::Error,
     },
+}
+
+/// `message` about the value of `name`, prefixed by the parameter unless it names it already
+/// (the message of [`ScenarioError::UnknownName`]).
+fn named(name: &str, message: &str) -> String {
+    let prefix = format!("parameter `{name}`");
+    if message.starts_with(&prefix) {
+        message.to_string()
+    } else {
+        format!("{prefix}: {message}")
+    }
 }
 
 /// `^` under columns `column .. column + width` (1-based).

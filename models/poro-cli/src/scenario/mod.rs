@@ -199,6 +199,24 @@ impl ScenarioFile {
         toml_text::parse(WHAT, path, text)
     }
 
+    /// A partial scenario from `key = value` pairs already read (a front end's arguments, a
+    /// table of a sweep), each value read as in a scenario file; a bad key or value is named
+    /// by its key ([`ScenarioError::Value`]).
+    pub fn from_table(table: toml::Table) -> Result<Self, ScenarioError> {
+        table
+            .into_iter()
+            .try_fold(ScenarioFile::default(), |file, (key, value)| {
+                let pair = toml::Table::from_iter([(key.clone(), value)]);
+                let one = pair
+                    .try_into::<ScenarioFile>()
+                    .map_err(|e| ScenarioError::Value {
+                        name: key,
+                        message: e.message().trim_end().to_string(),
+                    })?;
+                Ok(file.overridden_by(one))
+            })
+    }
+
     /// Reads and parses the scenario file at `path`.
     pub fn read(path: &Path) -> Result<Self, ScenarioError> {
         let name = path.display().to_string();

@@ -88,6 +88,35 @@ fn options_override_the_file() {
 }
 
 #[test]
+fn a_table_reads_as_the_same_file_and_a_bad_pair_is_named_by_its_key() {
+    let text =
+        "phi0 = 0.5\nperiod = \"0.3pi\"\nn = 16\nprobes = [0.25, 1]\nelasticity = \"Linear\"\n";
+    let table: toml::Table = toml::from_str(text).unwrap();
+    assert_eq!(
+        ScenarioFile::from_table(table).unwrap(),
+        ScenarioFile::from_toml("s.toml", text).unwrap()
+    );
+    let bad = |text: &str| {
+        let table: toml::Table = toml::from_str(text).unwrap();
+        ScenarioFile::from_table(table).unwrap_err().to_string()
+    };
+    assert_eq!(
+        bad("n = 16\nphi0 = \"half\""),
+        "parameter `phi0`: invalid type: string \"half\", expected f64"
+    );
+    let unknown = bad("colour = 3");
+    assert!(
+        unknown.starts_with("parameter `colour`: unknown field `colour`"),
+        "{unknown}"
+    );
+    assert_eq!(
+        bad("discretisation = \"chebychev\""),
+        "parameter `discretisation` = chebychev is out of range: allowed one of chebyshev, \
+         finite-volume"
+    );
+}
+
+#[test]
 fn names_in_any_case_and_misspelt_names_in_a_file() {
     let s = ScenarioFile::from_toml(
         "s.toml",

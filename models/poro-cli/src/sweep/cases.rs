@@ -45,10 +45,9 @@ fn digits(spec: &SweepSpec, mut id: usize) -> Vec<usize> {
     digits
 }
 
-/// Every case of the sweep, validated; the first invalid case (in id order) is reported with
-/// its grid values and the scenario's message naming the parameter.
-pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
-    let total = spec
+/// The number of cases of the sweep (at most [`MAX_CASES`]).
+pub fn count(path: &str, spec: &SweepSpec) -> Result<usize, CliError> {
+    Ok(spec
         .axes
         .iter()
         .try_fold(1usize, |p, (_, v)| p.checked_mul(v.len()))
@@ -56,29 +55,37 @@ pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
         .ok_or_else(|| SweepError::TooManyCases {
             path: path.to_string(),
             max: MAX_CASES,
-        })?;
-    (0..total)
-        .map(|id| {
-            let digits = digits(spec, id);
-            let mut table = spec.base.clone();
-            for ((key, values), &j) in spec.axes.iter().zip(&digits) {
-                table.insert((*key).to_string(), values[j].clone());
-            }
-            let invalid = |reason: String| SweepError::InvalidCase {
-                path: path.to_string(),
-                id,
-                label: label(spec, &digits),
-                reason,
-            };
-            let scenario = table
-                .try_into::<ScenarioFile>()
-                .map_err(|e| invalid(e.message().to_string()))?
-                .resolve()
-                .map_err(|e| invalid(e.to_string()))?;
-            // The model's own checks (e.g. the constitutive laws at this φ0) before anything runs.
-            Plan::new(&scenario).map_err(|e| invalid(e.to_string()))?;
-            Ok(Case { id, scenario })
-        })
+        })?)
+}
+
+/// Case `id` (below [`count`]) of the sweep, validated: an invalid case is reported with its
+/// grid values and the scenario's message naming the parameter.
+pub fn case(path: &str, spec: &SweepSpec, id: usize) -> Result<Case, CliError> {
+    let digits = digits(spec, id);
+    let mut table = spec.base.clone();
+    for ((key, values), &j) in spec.axes.iter().zip(&digits) {
+        table.insert((*key).to_string(), values[j].clone());
+    }
+    let invalid = |reason: String| SweepError::InvalidCase {
+        path: path.to_string(),
+        id,
+        label: label(spec, &digits),
+        reason,
+    };
+    let scenario = table
+        .try_into::<ScenarioFile>()
+        .map_err(|e| invalid(e.message().to_string()))?
+        .resolve()
+        .map_err(|e| invalid(e.to_string()))?;
+    // The model's own checks (e.g. the constitutive laws at this φ0) before anything runs.
+    Plan::new(&scenario).map_err(|e| invalid(e.to_string()))?;
+    Ok(Case { id, scenario })
+}
+
+/// Every case of the sweep, validated; the first invalid case (in id order) is reported.
+pub fn enumerate(path: &str, spec: &SweepSpec) -> Result<Vec<Case>, CliError> {
+    (0..count(path, spec)?)
+        .map(|id| case(path, spec, id))
         .collect()
 }
 

@@ -19,6 +19,7 @@ pub mod merge;
 pub mod runner;
 pub mod shard;
 pub mod spec;
+pub mod values;
 
 pub use error::SweepError;
 
@@ -96,12 +97,13 @@ fn run_sweep(path: &Path, args: &SweepArgs, console: &dyn Console) -> Result<(),
         .filter(|c| !rows.contains_key(&c.id))
         .collect();
     let jobs = args.jobs.map(|j| j as usize);
-    rows.extend(runner::run_pending(
+    rows.extend(runner::run_cases(
         &pending,
         jobs,
-        &journal,
+        &|id, line| journal.append(id, line),
         (resumed, mine.len()),
         console,
+        None,
     )?);
     let csv_path = args.out.join(csv_name(shard));
     mol_io::write_atomic(&csv_path, csv::document(rows.values()).as_bytes())?;

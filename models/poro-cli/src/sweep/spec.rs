@@ -34,7 +34,12 @@ pub struct SweepSpec {
 
 /// Parses and shape-checks the text of a sweep file named `path` (for messages).
 pub fn parse(path: &str, text: &str) -> Result<SweepSpec, CliError> {
-    let top: Table = toml_text::parse("sweep file", path, text)?;
+    from_table(path, toml_text::parse("sweep file", path, text)?)
+}
+
+/// Shape-checks the tables of a sweep already read (a file's, or a front end's `base` and
+/// `grid` arguments), named `path` in messages.
+pub fn from_table(path: &str, top: Table) -> Result<SweepSpec, CliError> {
     let path = path.to_string();
     if let Some(key) = top.keys().find(|k| *k != "base" && *k != "grid") {
         return Err(SweepError::UnknownTopLevel {
