@@ -11,4 +11,5 @@ mod sweep_cases;
 mod sweep_common;
 mod sweep_resume;
 mod sweep_shard;
+mod sweep_slurm;
 mod target_error;
