@@ -1,0 +1,156 @@
+"""``poro.run`` and ``poro.analytic``: the keyword arguments of the command line's options,
+handed to the library as they are (it resolves, validates and runs them as ``poro run`` does).
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Mapping, Optional, Sequence, Union
+
+from . import _poro
+from ._result import Result
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _given(values: Mapping[str, Any], keys: Sequence[str]) -> dict:
+    """The values of ``keys`` that are not None (unset keys take the library's defaults)."""
+    return {k: values[k] for k in keys if values[k] is not None}
+
+
+def run(
+    scenario: Union[PathLike, Mapping[str, Any], None] = None,
+    *,
+    phi0: Optional[float] = None,
+    amplitude: Optional[float] = None,
+    period: Union[float, str, None] = None,
+    elasticity: Optional[str] = None,
+    permeability: Optional[str] = None,
+    formulation: Optional[str] = None,
+    discretisation: Optional[str] = None,
+    n: Optional[int] = None,
+    integrator: Optional[str] = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    cycles: Optional[int] = None,
+    samples: Optional[int] = None,
+    periodic_tol: Optional[float] = None,
+    max_cycles: Optional[int] = None,
+    probes: Optional[Sequence[float]] = None,
+    periodic: Optional[str] = None,
+    target_error: Optional[float] = None,
+    max_seconds: Optional[float] = None,
+    out: Optional[PathLike] = None,
+) -> Result:
+    """Runs the model to its periodic regime (or a fixed number of cycles), as ``poro run``.
+
+    Every keyword is the ``poro run`` option (or scenario key) of the same name, with the same
+    default, allowed range and messages (docs/cli.md); a keyword left at None takes the
+    default. Keywords override ``scenario``. All quantities are dimensionless: lengths in
+    units of the relaxed length L, time in units of T_pe = mu L^2 / (k0 M) (see
+    ``poro.units``), stress in units of M.
+
+    Parameters
+    ----------
+    scenario : path or dict, optional
+        A scenario file (TOML) or a dict of its keys.
+    phi0 : float
+        Relaxed porosity, in (0, 1). Default 0.75.
+    amplitude : float
+        A, the peak compression of the piston a(t) = (A/2)(1 - cos 2 pi t/T), in (0, phi0).
+        Default 0.2.
+    period : float or str
+        T, in [1e-8, 1e8] (units of T_pe); a number or a multiple of pi such as "0.3pi".
+        Default 0.3 pi.
+    elasticity : str
+        "linear", "hencky" (default), "neo-hookean", "log-neo-hookean" (any case).
+    permeability : str
+        "kozeny-carman" (default), "power-law", "constant".
+    formulation : str
+        "eulerian" (default), "lagrangian", "linearised".
+    discretisation : str
+        "chebyshev" (default), "finite-volume".
+    n : int
+        Chebyshev degree (default max(48, ceil(3.5/sqrt(T))), at least 4) or number of finite
+        volumes (default from an error estimate, at least 400; at least 8); at most 4096.
+    integrator : str
+        "bdf" (default), "radau5", "sdirk".
+    rtol, atol : float
+        Tolerances of the time integration, in (0, 1). Defaults 1e-8 and 1e-10.
+    cycles : int
+        0 (default): until periodic; otherwise exactly this many cycles.
+    samples : int
+        Samples of the last cycle (the length of ``Result.t``), 3 ... 100000. Default 101.
+    periodic_tol : float
+        Cycle-to-cycle RMS relative difference of phi that counts as periodic. Default
+        min(rtol, 3e-6 T).
+    max_cycles : int
+        Cycle budget when integrating until periodic. Default 10000.
+    probes : sequence of float
+        Lagrangian coordinates X in [0, 1] of the time series in ``Result.probes``.
+    periodic : str
+        "auto" (default), "transient", "shooting": how the periodic regime is reached.
+    target_error : float
+        Pick the cheapest measured configuration with RMS relative error of phi(a, t) at most
+        this (``--target-error``); explicit keywords override the pick.
+    max_seconds : float
+        Wall-clock budget in seconds (default 3600): past it, NumericalError.
+    out : path
+        Also write summary.json, cycle.csv, profiles.csv (and probes.csv) there, as
+        ``poro run --out`` does, after the run succeeded.
+
+    Returns
+    -------
+    Result
+        The arrays of the last cycle and the summary.
+
+    Raises
+    ------
+    InputError
+        Bad input (exit code 2 of ``poro``), with the command line's message.
+    NumericalError
+        A numerical failure (exit code 3), with the typed error and what to change.
+    KeyboardInterrupt
+        On Ctrl-C, within a fraction of a second; nothing is written.
+
+    The GIL is released while the model runs.
+    """
+    options = _given(locals(), _poro.scenario_keys())
+    return Result(
+        _poro.run(
+            scenario,
+            options,
+            target_error=target_error,
+            max_seconds=max_seconds,
+            out=None if out is None else os.fspath(out),
+        )
+    )
+
+
+def analytic(
+    kind: str,
+    *,
+    phi0: Optional[float] = None,
+    amplitude: Optional[float] = None,
+    period: Union[float, str, None] = None,
+    elasticity: Optional[str] = None,
+    samples: Optional[int] = None,
+) -> Result:
+    """An analytical solution of the paper's section 3 over one cycle, in the arrays of a run,
+    as ``poro analytic`` writes it (docs/cli.md).
+
+    Parameters
+    ----------
+    kind : str
+        "lpe" (full linear poroelasticity, the first cycle starting after t = 3), "et" (early
+        time), "vf" (very fast loading), "qs" (quasi-static, with ``elasticity``).
+    phi0, amplitude, period, elasticity, samples
+        As for ``poro.run`` (same defaults, ranges and messages).
+
+    Returns
+    -------
+    Result
+        With ``summary`` None and no probes.
+    """
+    options = _given(locals(), ("phi0", "amplitude", "period", "elasticity", "samples"))
+    return Result(_poro.analytic(kind, options))

@@ -1,0 +1,120 @@
+"""Every keyword of ``poro.run`` reaches the library: one test per option, each checking the
+scenario as run (``summary["parameters"]``) and, where it is cheap to see, the effect."""
+
+import inspect
+import json
+import math
+
+import numpy as np
+import pytest
+
+import poro
+from conftest import CHEAP, cli, cli_options
+
+
+def run(**changes):
+    return poro.run(**{**CHEAP, **changes})
+
+
+def test_the_keywords_are_the_scenario_keys_and_the_run_options():
+    keywords = [
+        name
+        for name, p in inspect.signature(poro.run).parameters.items()
+        if p.kind is inspect.Parameter.KEYWORD_ONLY
+    ]
+    extras = ["target_error", "max_seconds", "out"]
+    assert keywords == poro._poro.scenario_keys() + extras
+
+
+@pytest.mark.parametrize(
+    "key, value, expected",
+    [
+        ("phi0", 0.6, 0.6),
+        ("amplitude", 0.03, 0.03),
+        ("period", "0.2pi", 0.2 * math.pi),
+        ("elasticity", "Linear", "linear"),
+        ("permeability", "constant", "constant"),
+        ("formulation", "linearised", "linearised"),
+        ("integrator", "sdirk", "sdirk"),
+        ("rtol", 1e-5, 1e-5),
+        ("atol", 1e-7, 1e-7),
+        ("periodic_tol", 1e-3, 1e-3),
+        ("periodic", "transient", "transient"),
+    ],
+)
+def test_a_scenario_keyword_is_the_scenario_as_run(key, value, expected):
+    assert run(**{key: value}).scenario[key] == expected
+
+
+def test_n_and_discretisation():
+    r = run(discretisation="finite-volume", n=40)
+    assert (r.scenario["discretisation"], r.scenario["n"]) == ("finite-volume", 40)
+    assert r.summary["grid"]["description"] == "40 uniform cells"
+    assert run(n=20).summary["grid"]["description"] == "Chebyshev degree 20"
+
+
+def test_cycles_and_samples():
+    r = run(cycles=3, samples=7)
+    assert (r.summary["cycles"], r.scenario["cycles"]) == (3, 3)
+    assert r.t.shape == (7,)
+    # The samples span the last cycle, [2T, 3T].
+    period = r.scenario["period"]
+    np.testing.assert_allclose([r.t[0], r.t[-1]], [2 * period, 3 * period], rtol=1e-12)
+
+
+def test_max_cycles_bounds_a_run_until_periodic():
+    r = run(cycles=0, max_cycles=2, periodic="transient", periodic_tol=1e-12)
+    assert (r.summary["cycles"], r.summary["converged"]) == (2, False)
+    assert r.scenario["max_cycles"] == 2
+
+
+def test_probes():
+    r = run(probes=np.array([0.0, 0.5]))
+    assert r.scenario["probes"] == [0.0, 0.5]
+    # The probe at X = 0 is the piston.
+    np.testing.assert_array_equal(r.probes.phi[:, 0], r.phi_piston)
+    assert run().probes is None
+
+
+def test_a_scenario_file_or_dict_with_keywords_over_it(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text('phi0 = 0.6\namplitude = 0.04\nperiod = "0.2pi"\nn = 12\ncycles = 1\n')
+    from_file = poro.run(path, n=16, samples=11)
+    from_dict = poro.run(
+        {"phi0": 0.6, "amplitude": 0.04, "period": "0.2pi", "n": 12, "cycles": 1},
+        n=16,
+        samples=11,
+    )
+    for r in (from_file, from_dict):
+        p = r.scenario
+        assert (p["phi0"], p["amplitude"], p["n"], p["samples"]) == (0.6, 0.04, 16, 11)
+    assert np.array_equal(from_file.sigma_piston, from_dict.sigma_piston)
+    code, _, stderr = cli("run", path, "--n", 16, "--samples", 11, "--out", tmp_path / "cli")
+    assert code == 0, stderr
+    summary = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    assert summary["parameters"] == from_file.scenario
+
+
+def test_target_error_picks_what_the_command_line_picks(tmp_path, capsys):
+    options = dict(amplitude=0.2, period="0.3pi", cycles=1)
+    r = poro.run(**options, target_error=1e-4)
+    code, stdout, stderr = cli("run", *cli_options(options), "--target-error", "1e-4",
+                               "--out", tmp_path)
+    assert code == 0, stderr
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert r.scenario == summary["parameters"]
+    # The line naming the pick goes to sys.stdout, as the command line prints it.
+    picked = [line for line in stdout.splitlines() if "--target-error" in line]
+    assert picked and capsys.readouterr().out.splitlines() == picked
+
+
+def test_max_seconds_is_the_wall_clock_budget():
+    # The time reached depends on the machine; the budget is named as `poro run` names it.
+    with pytest.raises(poro.NumericalError, match="wall-clock budget of 0.02 s exhausted at t = "):
+        run(cycles=100000, max_seconds=0.02)
+
+
+def test_out_writes_the_files_of_poro_run(tmp_path):
+    run(out=tmp_path / "out", probes=[0.5])
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == ["cycle.csv", "probes.csv", "profiles.csv", "summary.json"]
