@@ -50,6 +50,14 @@ pub enum SolverError {
     /// The step budget ran out before the end time.
     #[error("step budget of {max_steps} steps exhausted at t = {t}")]
     TooManySteps { t: f64, max_steps: usize },
+    /// Dense output requested into a slice whose length is not the system dimension.
+    #[error("dense output into a slice of length {found}: the system has dimension {expected}")]
+    DenseOutputLength {
+        /// The system dimension.
+        expected: usize,
+        /// The length of the slice given.
+        found: usize,
+    },
     /// Dense output requested outside the last step.
     #[error("dense output at t = {t} requested outside the last step [{t_start}, {t_end}]")]
     OutsideStep { t: f64, t_start: f64, t_end: f64 },

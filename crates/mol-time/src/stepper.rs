@@ -77,6 +77,30 @@ pub fn check_stop_time(t: f64, t_stop: f64) -> Result<(), SolverError> {
     }
 }
 
+/// Checks a dense-output request: `out` must have the system dimension `n` and `t` must lie
+/// in the last step `[t_start, t_end]`, up to the round-off `16 ε max(|t_start|, |t_end|)` of
+/// the step's end points. Nothing is written to `out` on error.
+pub(crate) fn check_dense_output(
+    t: f64,
+    out: &[f64],
+    n: usize,
+    t_start: f64,
+    t_end: f64,
+) -> Result<(), SolverError> {
+    if out.len() != n {
+        return Err(SolverError::DenseOutputLength {
+            expected: n,
+            found: out.len(),
+        });
+    }
+    let slack = 16.0 * f64::EPSILON * t_start.abs().max(t_end.abs());
+    if t >= t_start - slack && t <= t_end + slack {
+        Ok(())
+    } else {
+        Err(SolverError::OutsideStep { t, t_start, t_end })
+    }
+}
+
 /// Smallest step allowed at time `t`: the user's floor or round-off, `16 ε |t|`.
 pub fn step_floor(min_step: f64, t: f64) -> f64 {
     min_step.max(16.0 * f64::EPSILON * t.abs())

@@ -105,6 +105,7 @@ pub use options::BdfOptions;
 use crate::jacobian::JacobianCache;
 use crate::newton::NewtonWork;
 use crate::norm::ErrorWeights;
+use crate::stepper::check_dense_output;
 use crate::{check_initial_state, check_state, Options, SolverError, Stats, Stepper};
 use coefficients::Coefficients;
 use differences::{DenseOutput, Differences};
@@ -289,15 +290,7 @@ impl Stepper for Bdf {
         self.advance(sys, t_stop)
     }
     fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        // Round-off slack at the ends of the step.
-        let slack = 16.0 * f64::EPSILON * self.t.abs().max(self.t_prev.abs());
-        if !(t >= self.t_prev - slack && t <= self.t + slack) {
-            return Err(SolverError::OutsideStep {
-                t,
-                t_start: self.t_prev,
-                t_end: self.t,
-            });
-        }
+        check_dense_output(t, out, self.work.z.len(), self.t_prev, self.t)?;
         self.dense.evaluate(t, out);
         Ok(())
     }

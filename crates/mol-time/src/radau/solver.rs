@@ -9,8 +9,9 @@ use super::RadauOptions;
 use crate::initial_step::initial_step;
 use crate::jacobian::JacobianCache;
 use crate::norm::ErrorWeights;
+use crate::stepper::check_dense_output;
 use crate::{check_initial_state, check_state, Options, SolverError, Stats, Stepper};
-use mol_core::{OdeSystem, StructureError};
+use mol_core::OdeSystem;
 
 /// Radau IIA of order 5 (see the [module documentation](super)).
 ///
@@ -222,31 +223,13 @@ impl Stepper for Radau5 {
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        if out.len() != self.y.len() {
-            return Err(SolverError::Structure(StructureError::DimensionMismatch {
-                expected: self.y.len(),
-                found: out.len(),
-            }));
+        check_dense_output(t, out, self.y.len(), self.t_previous, self.t)?;
+        if self.has_step {
+            self.dense
+                .evaluate(&self.y, (t - self.t) / self.h_last, out);
+        } else {
+            out.copy_from_slice(&self.y);
         }
-        let outside = SolverError::OutsideStep {
-            t,
-            t_start: self.t_previous,
-            t_end: self.t,
-        };
-        if !self.has_step {
-            return if t == self.t {
-                out.copy_from_slice(&self.y);
-                Ok(())
-            } else {
-                Err(outside)
-            };
-        }
-        let slack = 16.0 * f64::EPSILON * self.t.abs().max(self.t_previous.abs());
-        if !(t >= self.t_previous - slack && t <= self.t + slack) {
-            return Err(outside);
-        }
-        self.dense
-            .evaluate(&self.y, (t - self.t) / self.h_last, out);
         Ok(())
     }
 

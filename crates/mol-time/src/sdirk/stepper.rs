@@ -35,6 +35,7 @@ use crate::initial_step::initial_step;
 use crate::jacobian::JacobianCache;
 use crate::newton::NewtonWork;
 use crate::norm::ErrorWeights;
+use crate::stepper::check_dense_output;
 use crate::{check_state, step_floor, Options, SolverError, Stats, Stepper};
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::IterationMatrix;
@@ -473,15 +474,8 @@ impl Stepper for Sdirk {
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
+        check_dense_output(t, out, self.y.len(), self.t_prev, self.t)?;
         let h = self.t - self.t_prev;
-        let slack = 1e-12 * h.abs().max(f64::EPSILON * self.t.abs());
-        if !(t >= self.t_prev - slack && t <= self.t + slack) {
-            return Err(SolverError::OutsideStep {
-                t,
-                t_start: self.t_prev,
-                t_end: self.t,
-            });
-        }
         if h == 0.0 {
             out.copy_from_slice(&self.y);
             return Ok(());

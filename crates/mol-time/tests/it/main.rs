@@ -1,6 +1,8 @@
 //! Integration tests of this crate, one binary (one link) with a module per topic.
 
 mod cycles;
+mod dense_output;
+mod methods;
 mod periodic_shooting;
 mod radau_adaptive;
 mod radau_convergence;

@@ -43,7 +43,7 @@ fn occasional_refusals_are_retried_with_smaller_steps() {
         fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
             let calls = self.calls.get() + 1;
             self.calls.set(calls);
-            if calls % 10 == 0 {
+            if calls.is_multiple_of(10) {
                 return Err(StateRefused {
                     index: 0,
                     value: y[0],
