@@ -148,7 +148,6 @@ mod tests {
         let mut s = StandardController::new(3, settings);
         let h1 = g.propose(1.0, 0.1);
         assert_eq!(h1, StandardController::new(3, settings).propose(1.0, 0.1));
-        // The error grew tenfold: the predictive controller is more cautious.
         // Same step size, error grew fivefold: the predictive factor
         // 0.9 · (0.1/0.5)^{1/4} · 0.5^{-1/4} = 0.716 undercuts the standard 0.9 · 0.5^{-1/4} = 1.07.
         let h2 = g.propose(1.0, 0.5);

@@ -15,6 +15,16 @@ pub enum SolverError {
         value: f64,
         allowed: &'static str,
     },
+    /// The SDIRK engine was given a tableau that is not stiffly accurate (it takes
+    /// `y_{n+1}` as the last stage, so the last row of `A` must equal `b`).
+    #[error(
+        "tableau `{tableau}` is not stiffly accurate: the SDIRK engine takes y_(n+1) as the last \
+         stage, so the last row of A must equal b"
+    )]
+    TableauNotStifflyAccurate {
+        /// The tableau's name.
+        tableau: &'static str,
+    },
     /// The initial state has the wrong length or is not finite.
     #[error("invalid initial state: {reason} (component {index})")]
     InvalidInitialState { index: usize, reason: &'static str },

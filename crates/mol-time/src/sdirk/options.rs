@@ -97,11 +97,9 @@ impl SdirkOptions {
             })
         };
         if !self.tableau.stiffly_accurate() {
-            return invalid(
-                "tableau",
-                self.tableau.stages() as f64,
-                "stiffly accurate (last row of A equal to b): y_{n+1} is the last stage",
-            );
+            return Err(SolverError::TableauNotStifflyAccurate {
+                tableau: self.tableau.name(),
+            });
         }
         if self.newton.max_iterations == 0 {
             return invalid("newton.max_iterations", 0.0, ">= 1");

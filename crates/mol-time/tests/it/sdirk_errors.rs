@@ -210,13 +210,17 @@ fn invalid_input_is_rejected() {
         l_stable: false,
     })
     .unwrap();
+    // The error names the tableau (its stage count, 2, is no name).
+    let refused = stepper(&PLAIN, &[1.0], &Options::default(), &crouzeix);
     assert!(matches!(
-        stepper(&PLAIN, &[1.0], &Options::default(), &crouzeix),
-        Err(SolverError::InvalidOption {
-            name: "tableau",
-            ..
+        refused,
+        Err(SolverError::TableauNotStifflyAccurate {
+            tableau: "crouzeix3"
         })
     ));
+    assert!(refused
+        .err()
+        .is_some_and(|e| e.to_string().contains("`crouzeix3`")));
     let mut s = stepper(&PLAIN, &[1.0], &Options::default(), &t).unwrap();
     assert!(matches!(
         s.step(&PLAIN, 0.0),
