@@ -56,6 +56,17 @@ impl Method {
         }
     }
 
+    /// The family's name, as [`from_name`](Self::from_name) accepts it: `"bdf"` (NDF
+    /// included), `"radau5"` or `"sdirk"` (any tableau). [`Display`](std::fmt::Display) adds
+    /// the variant where the family has several.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Bdf(_) => "bdf",
+            Method::Radau5(_) => "radau5",
+            Method::Sdirk(_) => "sdirk",
+        }
+    }
+
     /// Builds the stepper at `(t0, y0)`.
     pub fn build<S: OdeSystem + ?Sized>(
         &self,
@@ -72,9 +83,21 @@ impl Method {
     }
 }
 
+/// The family name, followed by the variant in parentheses where the family has several:
+/// `bdf`, `bdf (ndf)`, `radau5`, `sdirk (esdirk436l2sa)`.
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Method::Bdf(o) if o.ndf => write!(f, "{} (ndf)", self.name()),
+            Method::Sdirk(o) => write!(f, "{} ({})", self.name(), o.tableau.name()),
+            _ => f.write_str(self.name()),
+        }
+    }
+}
+
 /// A method name that is not one of [`METHOD_NAMES`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown integrator `{name}`: expected one of bdf, radau5, sdirk")]
+#[error("unknown integrator `{name}`: expected one of {}", METHOD_NAMES.join(", "))]
 pub struct UnknownMethod {
     /// The name given.
     pub name: String,

@@ -2,6 +2,7 @@
 
 mod cycles;
 mod dense_output;
+mod method_names;
 mod methods;
 mod periodic_shooting;
 mod radau_adaptive;
