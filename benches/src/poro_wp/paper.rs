@@ -45,12 +45,13 @@ pub const POINTS: [(&str, usize, JacobianKind, bool); 4] = [
 
 /// ode15s' choices in our BDF: NDFs, no error bias, Jacobian refreshed only on Newton failure.
 pub fn ode15s_like() -> BdfOptions {
-    BdfOptions {
+    let mut options = BdfOptions {
         ndf: true,
         error_bias: 1.0,
-        max_jacobian_age: None,
         ..BdfOptions::default()
-    }
+    };
+    options.jacobian.max_age = None;
+    options
 }
 
 /// Measures the paper-like points on `case`.

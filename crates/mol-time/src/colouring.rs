@@ -50,16 +50,6 @@ impl Colouring {
         };
         Self { groups }
     }
-
-    /// Number of colours, i.e. evaluations of `f` per Jacobian.
-    pub fn len(&self) -> usize {
-        self.groups.len()
-    }
-
-    /// Whether there are no columns.
-    pub fn is_empty(&self) -> bool {
-        self.groups.is_empty()
-    }
 }
 
 #[cfg(test)]
@@ -70,7 +60,7 @@ mod tests {
     #[test]
     fn band_colouring_uses_band_width_colours() {
         let c = Colouring::new(300, &JacobianStructure::Banded { lower: 1, upper: 1 });
-        assert_eq!(c.len(), 3);
+        assert_eq!(c.groups.len(), 3);
         assert_eq!(c.groups.iter().map(Vec::len).sum::<usize>(), 300);
     }
 
@@ -87,11 +77,16 @@ mod tests {
         let p = SparsityPattern::from_entries(n, &e).unwrap();
         let c = Colouring::new(n, &JacobianStructure::Sparse(p));
         // Every column shares row 0 with every other: n colours are needed.
-        assert_eq!(c.len(), n);
+        assert_eq!(c.groups.len(), n);
         let tri: Vec<_> = (0..n)
             .flat_map(|i| [(i, i), (i.saturating_sub(1), i), ((i + 1).min(n - 1), i)])
             .collect();
         let p = SparsityPattern::from_entries(n, &tri).unwrap();
-        assert_eq!(Colouring::new(n, &JacobianStructure::Sparse(p)).len(), 3);
+        assert_eq!(
+            Colouring::new(n, &JacobianStructure::Sparse(p))
+                .groups
+                .len(),
+            3
+        );
     }
 }

@@ -14,15 +14,34 @@
 //!   formula is used. It avoids the step-size oscillations of the standard controller on stiff
 //!   problems.
 
-/// Safety factor and clamps shared by both controllers.
+use crate::SolverError;
+
+/// Which step-size controller drives a Runge–Kutta method's adaptive mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ControllerKind {
+    /// The elementary controller `h·safety·err^{−1/(q+1)}`.
+    Standard,
+    /// Gustafsson's predictive controller, as in RADAU5; it damps the step-size oscillations
+    /// the standard controller shows on stiff problems. The default.
+    #[default]
+    Predictive,
+}
+
+/// The step-size ratios every method uses: the safety factor and the clamps of its proposals,
+/// and the ratios after failed attempts. Defaults: safety 0.9, `h_new/h ∈ [0.2, 8]`, 0.5 after
+/// a Newton failure, 0.25 after a refused state; each method documents its own.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControllerSettings {
-    /// Safety factor (default 0.9).
+    /// Safety factor of the proposals, in `(0, 1]` (default 0.9).
     pub safety: f64,
-    /// Smallest ratio `h_new / h` (default 0.2).
+    /// Smallest ratio `h_new / h` after a failed error test, in `(0, 1)` (default 0.2).
     pub fac_min: f64,
-    /// Largest ratio `h_new / h` (default 8, as in RADAU5).
+    /// Largest ratio `h_new / h`, finite and `> 1` (default 8, as in RADAU5).
     pub fac_max: f64,
+    /// Ratio after a Newton failure that shrinks the step, in `(0, 1)` (default 0.5).
+    pub newton_failure_factor: f64,
+    /// Ratio after a state refused by the right-hand side, in `(0, 1)` (default 0.25).
+    pub refusal_factor: f64,
 }
 
 impl Default for ControllerSettings {
@@ -31,7 +50,45 @@ impl Default for ControllerSettings {
             safety: 0.9,
             fac_min: 0.2,
             fac_max: 8.0,
+            newton_failure_factor: 0.5,
+            refusal_factor: 0.25,
         }
+    }
+}
+
+impl ControllerSettings {
+    /// Checks every field; the error names it as `controller_settings.<field>`.
+    pub fn validate(&self) -> Result<(), SolverError> {
+        let invalid = |name, value, allowed| {
+            Err(SolverError::InvalidOption {
+                name,
+                value,
+                allowed,
+            })
+        };
+        if !(self.safety > 0.0 && self.safety <= 1.0) {
+            return invalid("controller_settings.safety", self.safety, "in (0, 1]");
+        }
+        if !(self.fac_max > 1.0 && self.fac_max.is_finite()) {
+            return invalid(
+                "controller_settings.fac_max",
+                self.fac_max,
+                "finite and > 1",
+            );
+        }
+        for (name, value) in [
+            ("controller_settings.fac_min", self.fac_min),
+            (
+                "controller_settings.newton_failure_factor",
+                self.newton_failure_factor,
+            ),
+            ("controller_settings.refusal_factor", self.refusal_factor),
+        ] {
+            if !(value > 0.0 && value < 1.0) {
+                return invalid(name, value, "in (0, 1)");
+            }
+        }
+        Ok(())
     }
 }
 

@@ -13,10 +13,9 @@
 //! memory does not grow with the number of cycles. A user-supplied measure can replace the
 //! plain relative difference (e.g. to compare derived fields instead of the raw state).
 //!
-//! **Noise floor.** An adaptive integrator's step sequence differs from cycle to cycle, so
-//! `δ_c` does not fall below the level of the local error the tolerances allow (measured: SDIRK
-//! at rtol 1e-8 stalls at `δ ≈ 3e-8` at `T = 100π`, where the transient is gone after one
-//! cycle). A transient decays geometrically, `δ_c ≈ δ_{c−1} e^{−λT}`, so `δ` never fails to fall
+//! **Noise floor.** An adaptive integrator's step sequence may differ from cycle to cycle, so
+//! `δ_c` need not fall below the level of the local error the tolerances allow (measured in
+//! `docs/stability.md`, "Noise floor"). A transient decays geometrically, `δ_c ≈ δ_{c−1} e^{−λT}`, so `δ` never fails to fall
 //! over [`NOISE_WINDOW`] cycles while a transient remains; noise does. The run therefore also
 //! stops when the last [`NOISE_WINDOW`] + 1 differences all lie below
 //! [`NOISE_FACTOR`] × tolerance and the last is not below the one [`NOISE_WINDOW`] cycles
@@ -29,8 +28,7 @@
 //! own budget bounds the run: `Options::wall_clock` (checked before every step attempt) and
 //! `Options::max_steps`.
 
-pub use crate::wall_clock::WallClock;
-use crate::{SolverError, Stepper};
+use crate::{SolverError, Stepper, WallClock};
 use mol_core::OdeSystem;
 
 /// Cycles over which a difference that stopped falling counts as the noise floor.
@@ -260,7 +258,7 @@ mod tests {
 
     #[test]
     fn a_stalled_difference_below_ten_tolerances_is_a_noise_floor() {
-        // SDIRK at T = 100π (stability map quick case 20): δ ≈ 3e-8, fluctuating, tol 1e-8.
+        // A difference fluctuating about 3e-8 at tolerance 1e-8.
         let noise = [3.1e-8, 2.9e-8, 3.0e-8, 3.2e-8, 2.8e-8, 3.1e-8];
         assert!(at_noise_floor(&noise, 1e-8));
         // Too few cycles to tell, or above 10 × tolerance: not accepted.

@@ -16,8 +16,8 @@ use crate::norm::ErrorWeights;
 use crate::{SolverError, Stats};
 use mol_core::{MassMatrix, OdeSystem};
 
-/// Proposes a first step size for a method of order `order`, from `f0 = f(t0, y0)`.
-/// The result is clipped to `[min_step, max_step]` and to `|t_end − t0|`.
+/// Proposes a first step size for a method of order `order`, from `f0 = f(t0, y0)`, at most
+/// `max_step` and `span` (the distance to the first stop time).
 #[allow(clippy::too_many_arguments)]
 pub fn initial_step<S: OdeSystem + ?Sized>(
     sys: &S,

@@ -3,39 +3,50 @@
 //! Three families, each adaptive with dense output and statistics, behind one [`Stepper`]
 //! interface:
 //!
-//! * `bdf`: variable-order (1–5), variable-step BDF in the style of CVODE / ode15s;
-//! * `radau`: Radau IIA, 3 stages, order 5, after Hairer & Wanner's RADAU5;
-//! * `sdirk`: L-stable, stiffly accurate singly diagonally implicit Runge–Kutta methods with
+//! * [`bdf`]: variable-order (1–5), variable-step BDF in the style of CVODE / ode15s;
+//! * [`radau`]: Radau IIA, 3 stages, order 5, after Hairer & Wanner's RADAU5;
+//! * [`sdirk`]: L-stable, stiffly accurate singly diagonally implicit Runge–Kutta methods with
 //!   embedded error estimators, one engine driven by Butcher tableaus given as data.
 //!
-//! The pieces they share live once: the weighted RMS error norm ([`norm`]), step controllers
-//! ([`controller`]), Hairer's initial step ([`initial_step`]), the simplified Newton iteration
-//! ([`newton`]), the Jacobian cache with coloured finite differences ([`jacobian`],
-//! [`colouring`]), the output driver ([`output`]) and the statistics ([`Stats`]).
+//! [`Method`] picks one by value (or by name). Each method supplies one step *attempt*; one
+//! driver (`driver/`) owns the loop around it for all of them: the budgets, the stop time, the
+//! step floor, the failures and their typed errors, and the Jacobian policy
+//! (`jacobian_policy.rs`, tuned by [`JacobianReuse`]). The other pieces they share live once
+//! too: the weighted RMS error norm, the step controllers ([`ControllerSettings`]), Hairer's
+//! initial step, the simplified Newton iteration ([`NewtonSettings`]), the Jacobian by
+//! coloured finite differences, and the output driver ([`solve`], [`integrate`]). On top:
+//! [`cycles`] integrates periodically forced problems cycle by cycle, [`periodic`] finds
+//! their periodic state by shooting.
 
 pub mod bdf;
-pub mod colouring;
-pub mod controller;
+mod colouring;
+mod controller;
 pub mod cycles;
+mod driver;
 mod error;
-pub mod initial_step;
-pub mod jacobian;
+mod initial_slope;
+mod initial_step;
+mod jacobian;
+mod jacobian_policy;
 mod method;
-pub mod newton;
-pub mod norm;
+mod newton;
+mod norm;
 mod options;
-pub mod output;
+mod output;
 pub mod periodic;
 pub mod radau;
 pub mod sdirk;
 mod stats;
 mod stepper;
-pub mod wall_clock;
+mod wall_clock;
 
+pub use controller::{ControllerKind, ControllerSettings};
 pub use error::SolverError;
+pub use jacobian_policy::JacobianReuse;
 pub use method::{AnyStepper, Method, UnknownMethod, METHOD_NAMES};
+pub use newton::NewtonSettings;
 pub use options::{Options, Tolerance};
 pub use output::{integrate, solve, OutputSpec, Solution};
 pub use stats::Stats;
-pub use stepper::{check_initial_state, check_state, check_stop_time, step_floor, Stepper};
+pub use stepper::Stepper;
 pub use wall_clock::WallClock;

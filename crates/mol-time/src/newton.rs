@@ -18,35 +18,86 @@
 //! first iteration uses `η_0 = max(η_prev, ε)^{0.8}` carried over from the previous stage.
 
 use crate::norm::ErrorWeights;
-use crate::Stats;
+use crate::{SolverError, Stats};
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::IterationMatrix;
 
-/// Knobs of the simplified Newton iteration.
+/// Knobs of the simplified Newton iteration, shared by every method (Radau IIA runs its own
+/// coupled iteration, `radau/newton.rs`, with the same two knobs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewtonSettings {
-    /// Iteration budget per solve (default 7 for BDF; 4 is CVODE's, 7 RADAU5's).
+    /// Iteration budget per solve, at least 1 (each method documents its default: 4 for BDF
+    /// as in CVODE, 7 for Radau IIA as in RADAU5, 10 for SDIRK).
     pub max_iterations: usize,
-    /// Stopping threshold `κ` on the estimated remaining error (default 0.03).
-    pub kappa: f64,
+    /// Stopping threshold `κ` on the estimated remaining error, a fraction of the local error
+    /// tolerance in `(0, 1)`; `None`: RADAU5's `max(10ε/rtol, min(0.03, √rtol))`.
+    pub kappa: Option<f64>,
 }
 
+/// RADAU5's settings: 7 iterations, `κ` from the tolerance.
 impl Default for NewtonSettings {
     fn default() -> Self {
         Self {
             max_iterations: 7,
-            kappa: 0.03,
+            kappa: None,
         }
     }
 }
 
+impl NewtonSettings {
+    /// The threshold `κ` for the relative tolerance `rtol` (see [`kappa`](Self::kappa)).
+    pub(crate) fn kappa_for(&self, rtol: f64) -> f64 {
+        self.kappa
+            .unwrap_or_else(|| (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt())))
+    }
+
+    /// The iteration limits for the relative tolerance `rtol`.
+    pub(crate) fn limits(&self, rtol: f64) -> NewtonLimits {
+        NewtonLimits {
+            max_iterations: self.max_iterations,
+            kappa: self.kappa_for(rtol),
+        }
+    }
+
+    /// Checks both fields; the error names them `<prefix>.max_iterations` and
+    /// `<prefix>.kappa` through `names`.
+    pub(crate) fn validate(&self, names: [&'static str; 2]) -> Result<(), SolverError> {
+        if self.max_iterations == 0 {
+            return Err(SolverError::InvalidOption {
+                name: names[0],
+                value: 0.0,
+                allowed: ">= 1",
+            });
+        }
+        if let Some(kappa) = self.kappa {
+            if !(kappa > 0.0 && kappa < 1.0) {
+                return Err(SolverError::InvalidOption {
+                    name: names[1],
+                    value: kappa,
+                    allowed: "None or in (0, 1)",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The limits of one solve: the iteration budget and the resolved threshold `κ`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NewtonLimits {
+    /// Iteration budget.
+    pub(crate) max_iterations: usize,
+    /// Stopping threshold.
+    pub(crate) kappa: f64,
+}
+
 /// What one Newton solve ended in.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum NewtonOutcome {
+pub(crate) enum NewtonOutcome {
     /// Converged after `iterations`, last contraction estimate `rate` (0 after one iteration).
     Converged { iterations: usize, rate: f64 },
     /// Diverged or too slow: the caller refreshes the Jacobian or shrinks the step.
-    Diverged { iterations: usize },
+    Diverged,
     /// The system refused an iterate: the caller shrinks the step.
     Refused(StateRefused),
     /// A non-finite residual or update.
@@ -55,18 +106,18 @@ pub enum NewtonOutcome {
 
 /// Scratch vectors of [`solve_stage`].
 #[derive(Debug, Clone)]
-pub struct NewtonWork {
+pub(crate) struct NewtonWork {
     f: Vec<f64>,
     diff: Vec<f64>,
     m_diff: Vec<f64>,
     delta: Vec<f64>,
     /// `η` carried between solves.
-    pub eta: f64,
+    pub(crate) eta: f64,
 }
 
 impl NewtonWork {
     /// Scratch for dimension `n`.
-    pub fn new(n: usize) -> Self {
+    pub(crate) fn new(n: usize) -> Self {
         Self {
             f: vec![0.0; n],
             diff: vec![0.0; n],
@@ -75,35 +126,29 @@ impl NewtonWork {
             eta: 1.0,
         }
     }
-
-    /// `f(t, z)` at the last iterate evaluated (valid after a converged solve, before its last
-    /// update).
-    pub fn last_f(&self) -> &[f64] {
-        &self.f
-    }
 }
 
 /// Everything a stage solve reads besides the iterate.
-pub struct StageProblem<'a> {
+pub(crate) struct StageProblem<'a> {
     /// Time of the stage.
-    pub t: f64,
+    pub(crate) t: f64,
     /// `c = 1/(h γ)`.
-    pub c: f64,
+    pub(crate) c: f64,
     /// History term `ψ`.
-    pub psi: &'a [f64],
+    pub(crate) psi: &'a [f64],
     /// Extra additive term `s` (None for 0).
-    pub s: Option<&'a [f64]>,
+    pub(crate) s: Option<&'a [f64]>,
 }
 
 /// Solves `c·M(z − ψ) = f(t, z) + s` for `z`, starting from the guess in `z`.
 #[allow(clippy::too_many_arguments)]
-pub fn solve_stage<S: OdeSystem + ?Sized>(
+pub(crate) fn solve_stage<S: OdeSystem + ?Sized>(
     sys: &S,
     stage: &StageProblem<'_>,
     z: &mut [f64],
     lu: &IterationMatrix<f64>,
     weights: &ErrorWeights,
-    settings: NewtonSettings,
+    settings: NewtonLimits,
     work: &mut NewtonWork,
     stats: &mut Stats,
 ) -> Result<NewtonOutcome, mol_linalg::LinalgError> {
@@ -138,11 +183,11 @@ pub fn solve_stage<S: OdeSystem + ?Sized>(
         if k > 0 {
             rate = norm / previous_norm;
             if rate >= 1.0 {
-                return Ok(NewtonOutcome::Diverged { iterations: k + 1 });
+                return Ok(NewtonOutcome::Diverged);
             }
             let remaining = (settings.max_iterations - 1 - k) as i32;
             if rate.powi(remaining) / (1.0 - rate) * norm > settings.kappa {
-                return Ok(NewtonOutcome::Diverged { iterations: k + 1 });
+                return Ok(NewtonOutcome::Diverged);
             }
             eta = rate / (1.0 - rate);
         }
@@ -155,7 +200,5 @@ pub fn solve_stage<S: OdeSystem + ?Sized>(
             });
         }
     }
-    Ok(NewtonOutcome::Diverged {
-        iterations: settings.max_iterations,
-    })
+    Ok(NewtonOutcome::Diverged)
 }

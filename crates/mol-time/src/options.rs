@@ -35,15 +35,16 @@ pub struct Options {
     /// Absolute tolerance `atol` (scalar or per component). Default `1e-8`; must be `≥ 0`, and
     /// `> 0` wherever a component can vanish.
     pub atol: Tolerance,
-    /// First step size; `None` (default) selects it by Hairer's algorithm
-    /// ([`crate::initial_step`]).
+    /// First step size; `None` (default) selects it by Hairer's algorithm `HINIT` (Hairer,
+    /// Nørsett & Wanner, *Solving ODEs I*, §II.4), at least `min_step`.
     pub initial_step: Option<f64>,
     /// Largest step size. Default `∞`.
     pub max_step: f64,
     /// Smallest step size before [`SolverError::StepSizeTooSmall`]. Default `0`, in which case
     /// the floor is round-off: `16 ε |t|`.
     pub min_step: f64,
-    /// Budget of accepted + rejected steps. Default `1_000_000`.
+    /// Budget of step attempts: accepted, rejected by the error test, or failed (Newton,
+    /// refusal). Default `1_000_000`.
     pub max_steps: usize,
     /// Consecutive refused states tolerated before [`SolverError::PersistentRefusal`].
     /// Default `20`.
@@ -52,7 +53,8 @@ pub struct Options {
     /// `20`.
     pub max_newton_failures: usize,
     /// Fixed-step mode: take steps of exactly this size (the last one clipped to the end time),
-    /// with no error control; Newton is iterated to convergence. Default `None` (adaptive).
+    /// with no error control; Newton is iterated to convergence. At most `max_step`. Default
+    /// `None` (adaptive).
     pub fixed_step: Option<f64>,
     /// Wall-clock budget, checked before every step attempt; past it the step ends with
     /// [`SolverError::WallClock`]. Default `None` (unlimited).
@@ -143,6 +145,9 @@ impl Options {
             if !(h > 0.0 && h.is_finite()) {
                 return Err(invalid("fixed_step", h, "finite and > 0"));
             }
+            if h > self.max_step {
+                return Err(invalid("fixed_step", h, "<= max_step"));
+            }
         }
         if let Some(w) = &self.wall_clock {
             if !(w.seconds > 0.0 && w.seconds.is_finite()) {
@@ -154,7 +159,7 @@ impl Options {
 
     /// The wall-clock check of a step attempt at time `t`: [`SolverError::WallClock`] once
     /// [`Options::wall_clock`] has run out.
-    pub fn check_wall_clock(&self, t: f64) -> Result<(), SolverError> {
+    pub(crate) fn check_wall_clock(&self, t: f64) -> Result<(), SolverError> {
         crate::wall_clock::check_budget(self.wall_clock.as_ref(), t)
     }
 }

@@ -3,7 +3,7 @@
 //! An integrator is a value that holds the current state `(t, y)` and whatever history it needs;
 //! [`Stepper::step`] advances it by one *accepted* step (rejected attempts are retried inside),
 //! never past a stop time, and [`Stepper::interpolate`] evaluates its dense output anywhere in
-//! the last step. The problem is passed to each call, so one system can drive several
+//! the last step. Every method's `step` is the one loop of the step driver (`driver/`). The problem is passed to each call, so one system can drive several
 //! steppers and a stepper holds no borrow.
 
 use crate::{SolverError, Stats};
@@ -33,7 +33,7 @@ pub trait Stepper {
 }
 
 /// Checks that `y0` has dimension `n` and finite entries.
-pub fn check_initial_state(n: usize, y0: &[f64]) -> Result<(), SolverError> {
+pub(crate) fn check_initial_state(n: usize, y0: &[f64]) -> Result<(), SolverError> {
     if y0.len() != n {
         return Err(SolverError::InvalidInitialState {
             index: y0.len(),
@@ -51,7 +51,12 @@ pub fn check_initial_state(n: usize, y0: &[f64]) -> Result<(), SolverError> {
 
 /// Checks a state `(t, y)` given to a constructor or to [`Stepper::reset`]: `y` as
 /// [`check_initial_state`], and `t` finite (reported under the option name `name`).
-pub fn check_state(name: &'static str, n: usize, t: f64, y: &[f64]) -> Result<(), SolverError> {
+pub(crate) fn check_state(
+    name: &'static str,
+    n: usize,
+    t: f64,
+    y: &[f64],
+) -> Result<(), SolverError> {
     check_initial_state(n, y)?;
     if t.is_finite() {
         Ok(())
@@ -62,46 +67,4 @@ pub fn check_state(name: &'static str, n: usize, t: f64, y: &[f64]) -> Result<()
             allowed: "finite",
         })
     }
-}
-
-/// Checks that a stop time lies ahead of the current time `t`.
-pub fn check_stop_time(t: f64, t_stop: f64) -> Result<(), SolverError> {
-    if t_stop > t {
-        Ok(())
-    } else {
-        Err(SolverError::InvalidOption {
-            name: "t_stop",
-            value: t_stop,
-            allowed: "greater than the current time",
-        })
-    }
-}
-
-/// Checks a dense-output request: `out` must have the system dimension `n` and `t` must lie
-/// in the last step `[t_start, t_end]`, up to the round-off `16 ε max(|t_start|, |t_end|)` of
-/// the step's end points. Nothing is written to `out` on error.
-pub(crate) fn check_dense_output(
-    t: f64,
-    out: &[f64],
-    n: usize,
-    t_start: f64,
-    t_end: f64,
-) -> Result<(), SolverError> {
-    if out.len() != n {
-        return Err(SolverError::DenseOutputLength {
-            expected: n,
-            found: out.len(),
-        });
-    }
-    let slack = 16.0 * f64::EPSILON * t_start.abs().max(t_end.abs());
-    if t >= t_start - slack && t <= t_end + slack {
-        Ok(())
-    } else {
-        Err(SolverError::OutsideStep { t, t_start, t_end })
-    }
-}
-
-/// Smallest step allowed at time `t`: the user's floor or round-off, `16 ε |t|`.
-pub fn step_floor(min_step: f64, t: f64) -> f64 {
-    min_step.max(16.0 * f64::EPSILON * t.abs())
 }

@@ -49,6 +49,16 @@ impl Differences {
         }
     }
 
+    /// Order-one start from the state held in `D_0`: `D_1 = h y'`, higher rows zero.
+    pub fn restart(&mut self, h: f64, yp: &[f64]) {
+        for row in &mut self.rows[1..] {
+            row.fill(0.0);
+        }
+        for (d, &v) in self.rows[1].iter_mut().zip(yp) {
+            *d = h * v;
+        }
+    }
+
     /// Start from equally spaced values `history[j] = y(t_0 − j h)`: `D_j = ∇^j y(t_0)`.
     pub fn load_history(&mut self, history: &[Vec<f64>]) {
         for row in &mut self.rows {
@@ -169,6 +179,14 @@ impl DenseOutput {
                 .collect(),
             len: 1,
         }
+    }
+
+    /// Makes the polynomial the constant `y` at `t`, keeping the storage.
+    pub fn set_constant(&mut self, t: f64, y: &[f64]) {
+        self.t = t;
+        self.h = 0.0;
+        self.rows[0].copy_from_slice(y);
+        self.len = 1;
     }
 
     /// Stores the polynomial of order `k` through the grid ending at `t` with spacing `h`.

@@ -17,25 +17,30 @@
 //! (`coefficients.rs`); `κ_k = 0` is the BDF, the NDF takes `κ = (−0.1850, −1/9, −0.0823,
 //! −0.0415, 0)` (Shampine & Reichelt, Table 1). This is the BDF/NDF of order `k` written for
 //! `d = y − y⁽⁰⁾ = ∇^{k+1} y_{n+1}`,
-//! solved by the shared simplified Newton iteration ([`crate::newton::solve_stage`] with
-//! `c = α_k/h` and history term `y⁽⁰⁾ − ψ`), with the iteration matrix `E = c·M − J`.
+//! solved by the shared simplified Newton iteration ([`NewtonSettings`](crate::NewtonSettings),
+//! with `c = α_k/h` and history term `y⁽⁰⁾ − ψ`), with the iteration matrix `E = c·M − J`.
+//! The step driver every method shares (budgets, stop time, floor, failures, the Jacobian
+//! policy) is described in `docs/integrators.md`; this module supplies BDF's attempt.
 //!
 //! * **Error test**: `err = C_k ‖d‖`, `d = y − y⁽⁰⁾ = ∇^{k+1} y_{n+1}`, in the weighted RMS norm
 //!   with weights `atol_i + rtol·max(|y_n,i|, |y_{n+1},i|)`; accepted if `err ≤ 1`, otherwise
-//!   `h ← h·max(min_factor, s·(b·err)^{−1/(k+1)})` with scipy's iteration-dependent safety
-//!   `s = 0.9 (2K + 1)/(2K + m)` (`K` the Newton budget, `m` the iterations used) and CVODE's
+//!   `h ← h·max(fac_min, s·(b·err)^{−1/(k+1)})` with scipy's iteration-dependent safety
+//!   `s = safety·(2K + 1)/(2K + m)` (`safety = 0.9`, `K` the Newton budget, `m` the iterations
+//!   used) and CVODE's
 //!   bias `b` ([`BdfOptions::error_bias`], default 6: steps aim at 1/6 of the tolerance).
 //!   From the second failed error test of a step on, the order also drops by one (CVODE's
 //!   reaction to a kink in the solution, e.g. a switched load, which high orders fit badly).
 //! * **Order and step selection**, only after `k + 1` accepted steps at the same `h` (the
 //!   quasi-constant-step strategy): the error estimates of orders `k − 1` (`C_{k−1} ‖D_k‖`),
 //!   `k` and `k + 1` (`C_{k+1} ‖D_{k+2}‖`) each propose `h·(b·err_q)^{−1/(q+1)}`; the largest
-//!   proposal wins, times the safety `s`, capped at `max_factor` and `max_step`.
-//! * **Jacobian and LU reuse**: `J` is evaluated at the start of a step only on the first
-//!   step, after a Newton failure with a stale `J` (the step is then retried with the same `h`),
-//!   or when it is `max_jacobian_age` accepted steps old. `E` is refactorised when `J` changes
-//!   or when `c` has moved by more than `lu_refresh_ratio` (default 30 %) since the last
-//!   factorisation.
+//!   proposal wins, times the safety `s`, capped at `fac_max` and `max_step`. After a step
+//!   that a stop time cut below `min_step` the next step restarts at order 1 (the history lives
+//!   on that grid).
+//! * **Jacobian and LU reuse** (CVODE's, [`JacobianReuse::cvode`](crate::JacobianReuse::cvode)):
+//!   `J` is evaluated at the start of a step only on the first step, after a Newton failure
+//!   with a stale `J` (the step is then retried with the same `h`), or when it is `max_age`
+//!   accepted steps old. `E` is refactorised when `J` changes or when `c` has moved by more
+//!   than `lu_refresh_ratio` (default 30 %) since the last factorisation.
 //! * **Failures**: a Newton failure with a fresh `J` shrinks `h` by `newton_failure_factor`
 //!   (0.5), a refused state by `refusal_factor` (0.25); `max_newton_failures` /
 //!   `max_refusals` failures in a row end in [`SolverError::NewtonFailure`] /
@@ -48,9 +53,7 @@
 //!   `M` is factorised; if singular, the start uses `y' = 0` and relies on the corrector).
 //! * **Dense output**: the interpolating polynomial of degree `k` through `D_0..D_k` of the
 //!   last step, `y(t_n + s h) = D_0 + Σ_{j=1}^{k} D_j Π_{m=0}^{j−1} (s + m)/(m + 1)`.
-//! * **Budget**: `Options::max_steps` counts every attempt (accepted, rejected by the error
-//!   test, or failed in Newton or by a refusal).
-//! * **Start**: order 1 with `D_1 = h y'(t_0)` and `h` from [`crate::initial_step`] (or
+//! * **Start**: order 1 with `D_1 = h y'(t_0)` and `h` from Hairer's `HINIT` (or
 //!   [`Options::initial_step`]); or, through [`Bdf::with_history`], from `k + 1` given equally
 //!   spaced values at order `k`.
 //!
@@ -102,11 +105,12 @@ mod tests;
 pub use coefficients::MAX_ORDER;
 pub use options::BdfOptions;
 
+use crate::driver::{self, Core};
 use crate::jacobian::JacobianCache;
-use crate::newton::NewtonWork;
+use crate::newton::{NewtonLimits, NewtonWork};
 use crate::norm::ErrorWeights;
-use crate::stepper::check_dense_output;
-use crate::{check_initial_state, check_state, Options, SolverError, Stats, Stepper};
+use crate::stepper::{check_initial_state, check_state};
+use crate::{Options, SolverError, Stats, Stepper};
 use coefficients::Coefficients;
 use differences::{DenseOutput, Differences};
 use mol_core::OdeSystem;
@@ -114,36 +118,28 @@ use mol_linalg::IterationMatrix;
 
 /// The variable-order BDF / NDF integrator; see the module documentation.
 pub struct Bdf {
-    options: Options,
+    core: Core,
     bdf: BdfOptions,
     coeffs: Coefficients,
-    /// Time and order of the current state `D_0`.
-    t: f64,
-    t_prev: f64,
+    /// Newton limits of the adaptive and of the fixed-step mode.
+    newton_limits: NewtonLimits,
+    fixed_step_newton_limits: NewtonLimits,
+    /// Order of the next attempt.
     order: usize,
-    /// The spacing of the difference array, i.e. the size the next step tries.
-    h: f64,
-    /// Accepted steps since the last change of `h`.
+    /// The spacing of the difference array.
+    spacing: f64,
+    /// Accepted steps since the last change of the spacing.
     n_equal_steps: usize,
+    /// Iteration-dependent safety factor of the last attempt that passed Newton.
+    safety: f64,
     diffs: Differences,
     dense: DenseOutput,
     weights: ErrorWeights,
     jac: JacobianCache,
-    /// Whether `J` has been evaluated at all, and whether at the current `(t, y)`.
-    jac_valid: bool,
-    jac_current: bool,
-    jac_age: usize,
     /// Whether `work.f` holds `f(t, y)` of the current state (right after a start).
     f_current: bool,
     lu: IterationMatrix<f64>,
-    /// `c` of the current factorisation (`None`: none valid).
-    lu_c: Option<f64>,
     newton: NewtonWork,
-    stats: Stats,
-    /// Every step attempt (accepted, rejected or failed), against `max_steps`.
-    attempts: usize,
-    /// A restart (after [`Stepper::reset`]) is due at the next step.
-    needs_start: bool,
     work: Work,
 }
 
@@ -167,7 +163,7 @@ impl Bdf {
         bdf: BdfOptions,
     ) -> Result<Self, SolverError> {
         let mut this = Self::allocate(sys, t0, y0, options, bdf)?;
-        this.start(sys, f64::INFINITY)?;
+        driver::StepMethod::start(&mut this, sys, f64::INFINITY)?;
         Ok(this)
     }
 
@@ -214,43 +210,30 @@ impl Bdf {
         bdf: BdfOptions,
     ) -> Result<Self, SolverError> {
         let n = sys.dim();
-        options.validate(n)?;
+        let core = Core::new(n, t0, options, bdf.jacobian)?;
         bdf.validate()?;
-        check_initial_state(n, y0)?;
-        if !t0.is_finite() {
-            return Err(SolverError::InvalidOption {
-                name: "t0",
-                value: t0,
-                allowed: "finite",
-            });
-        }
+        check_state("t0", n, t0, y0)?;
         sys.mass().validate(n)?;
         let structure = sys.jacobian_structure();
         structure.validate(n)?;
         let mut diffs = Differences::new(n);
         diffs.start(y0, 0.0, y0);
         Ok(Self {
+            core,
             coeffs: Coefficients::new(bdf.ndf),
-            options: options.clone(),
-            t: t0,
-            t_prev: t0,
+            newton_limits: bdf.newton.limits(options.rtol),
+            fixed_step_newton_limits: bdf.fixed_step_newton.limits(options.rtol),
             order: 1,
-            h: 0.0,
+            spacing: 0.0,
             n_equal_steps: 0,
+            safety: bdf.controller_settings.safety,
             diffs,
             dense: DenseOutput::constant(t0, y0),
             weights: ErrorWeights::new(options.rtol, options.atol.clone(), n),
             jac: JacobianCache::new(sys),
-            jac_valid: false,
-            jac_current: false,
-            jac_age: 0,
             f_current: false,
             lu: IterationMatrix::new(n, &structure),
-            lu_c: None,
             newton: NewtonWork::new(n),
-            stats: Stats::default(),
-            attempts: 0,
-            needs_start: false,
             work: Work {
                 y_pred: vec![0.0; n],
                 psi: vec![0.0; n],
@@ -275,38 +258,34 @@ impl Bdf {
 
 impl Stepper for Bdf {
     fn t(&self) -> f64 {
-        self.t
+        self.core.t
     }
     fn y(&self) -> &[f64] {
         self.diffs.row(0)
     }
     fn t_previous(&self) -> f64 {
-        self.t_prev
+        self.core.t_previous
     }
     fn next_step_size(&self) -> f64 {
-        self.options.fixed_step.unwrap_or(self.h)
+        self.core.next_step_size()
     }
     fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        self.advance(sys, t_stop)
+        driver::step(self, sys, t_stop)
     }
     fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        check_dense_output(t, out, self.work.z.len(), self.t_prev, self.t)?;
+        self.core.check_dense_output(t, out)?;
         self.dense.evaluate(t, out);
         Ok(())
     }
     fn stats(&self) -> &Stats {
-        &self.stats
+        &self.core.stats
     }
     fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
         check_state("t", self.work.z.len(), t, y)?;
-        self.t = t;
-        self.t_prev = t;
+        self.core.restart(t);
         self.diffs.start(y, 0.0, y);
-        self.dense = DenseOutput::constant(t, y);
-        // The Jacobian is kept (it may still serve Newton) but is no longer current.
-        self.jac_current = false;
+        self.dense.set_constant(t, y);
         self.f_current = false;
-        self.needs_start = true;
         Ok(())
     }
     fn name(&self) -> &'static str {

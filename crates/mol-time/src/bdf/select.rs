@@ -2,23 +2,29 @@
 //! scipy's `BDF`): see the module documentation of [`super`].
 
 use super::Bdf;
+use crate::driver::Plan;
 
 impl Bdf {
-    /// Chooses the order and step size of the next step; `err` is the scaled error estimate of
-    /// the accepted step at the current order, `safety` its safety factor. The weights still
-    /// hold those of the step's error test.
-    pub(super) fn select_order_and_step(&mut self, err: f64, safety: f64) {
+    /// Chooses the order and the step size of the next step after the accepted attempt `plan`
+    /// with scaled error `err`, whose error test left its weights in place.
+    pub(super) fn select_order_and_step(&mut self, plan: &Plan, err: f64) -> f64 {
         let k = self.order;
         let cap = self.order_cap();
-        if self.options.fixed_step.is_some() {
+        if plan.fixed {
             // The difference D_{k+1} = ∇^{k+1} y just computed completes the order-(k+1) history.
             if k < cap {
                 self.order = k + 1;
             }
-            return;
+            return self.spacing;
+        }
+        if plan.lands && self.spacing < self.core.options.min_step {
+            // A stop time cut the step below the floor, and the history lives on that grid:
+            // stretching it back would amplify its round-off, so the next step restarts.
+            self.core.needs_start = true;
+            return self.spacing;
         }
         if self.n_equal_steps < k + 1 {
-            return;
+            return self.spacing;
         }
         let (lo, hi) = if self.bdf.fixed_order.is_some() {
             ((k + 1).min(cap), (k + 1).min(cap))
@@ -44,8 +50,8 @@ impl Bdf {
             }
         }
         self.order = best.1;
-        let factor = (safety * best.0).min(self.bdf.max_factor);
-        let h = (self.h * factor).min(self.options.max_step);
-        self.set_step_size(h);
+        let factor = (self.safety * best.0).min(self.bdf.controller_settings.fac_max);
+        let h = (self.spacing * factor).min(self.core.options.max_step);
+        self.core.jacobian.held_step(self.spacing, h)
     }
 }

@@ -69,11 +69,6 @@ impl Linearisation {
         }
     }
 
-    /// Number of steps `K`.
-    pub fn steps(&self) -> usize {
-        self.factors.len()
-    }
-
     /// Evaluates and factorises step `k` (1-based) at the state `y` at its end time `t`.
     pub fn factor_step<S: OdeSystem + ?Sized>(
         &mut self,

@@ -5,18 +5,17 @@
 //! ([`crate::cycles::run_cycles`]) reaches it at the rate of the slowest multiplier of `DΦ_T`,
 //! which for a diffusive problem is `e^{−λ₁T}`: `~1/(λ₁T)` cycles per decade, hundreds for fast
 //! loading. [`shoot`] instead solves `Φ_T(y) − y = 0` by Newton's method, the linear systems
-//! `(I − DΦ_T) d = r` by GMRES ([`gmres()`]) with products from the variational equation along the
-//! cycle ([`linearisation`]), and stops on the criterion of the transient run: the difference of
+//! `(I − DΦ_T) d = r` by GMRES (`gmres.rs`) with products from the variational equation along
+//! the cycle (`linearisation.rs`), and stops on the criterion of the transient run: the difference of
 //! two consecutive plain cycles below the tolerance. Linear invariants (conserved directions,
-//! where `I − DΦ_T` is singular) are handled by bordering; see [`shooting`].
+//! where `I − DΦ_T` is singular) are handled by bordering; see [`shoot`].
 //!
 //! GMRES converges fast because the spectrum of `I − DΦ_T` is clustered: a diffusive mode of
 //! rate `λ_n` has multiplier `e^{−λ_n T}`, so every mode with `λ_n T ≫ 1` gives an eigenvalue
 //! ≈ 1 of `I − DΦ_T` and only the `~1/√(λ₁T)` slow modes give distinct small ones.
 
-pub mod gmres;
-pub mod linearisation;
-pub mod shooting;
+mod gmres;
+mod linearisation;
+mod shooting;
 
-pub use gmres::{gmres, GmresOutcome};
-pub use shooting::{shoot, ShootingReport, ShootingSettings};
+pub use shooting::{shoot, ShootingReport, ShootingSettings, MAX_HALVINGS};

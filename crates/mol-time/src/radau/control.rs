@@ -20,7 +20,7 @@
 //! the Newton-dependent safety factor and in flooring only the stored error; hence this small
 //! controller of its own.
 
-use super::RadauOptions;
+use crate::{ControllerKind, ControllerSettings};
 
 /// RADAU5's step-size controller.
 #[derive(Debug, Clone, Copy)]
@@ -34,14 +34,14 @@ pub struct Controller {
 }
 
 impl Controller {
-    /// Controller with the settings of `options`.
-    pub fn new(options: &RadauOptions) -> Self {
+    /// Controller of the given kind and settings, for a Newton budget of `max_iterations`.
+    pub fn new(kind: ControllerKind, settings: &ControllerSettings, max_iterations: usize) -> Self {
         Self {
-            safety: options.safety,
-            fac_min: options.fac_min,
-            fac_max: options.fac_max,
-            predictive: options.predictive_control,
-            max_iterations: options.max_newton_iterations,
+            safety: settings.safety,
+            fac_min: settings.fac_min,
+            fac_max: settings.fac_max,
+            predictive: kind == ControllerKind::Predictive,
+            max_iterations,
             previous: None,
         }
     }
@@ -85,7 +85,12 @@ mod tests {
 
     #[test]
     fn proposals_follow_radau5() {
-        let mut c = Controller::new(&RadauOptions::default());
+        let defaults = super::super::RadauOptions::default();
+        let mut c = Controller::new(
+            defaults.controller,
+            &defaults.controller_settings,
+            defaults.newton.max_iterations,
+        );
         // One Newton iteration: fac = min(0.9, 0.9·15/15) = 0.9; err = (0.9/2)^4 doubles h.
         let err = (0.9f64 / 2.0).powi(4);
         assert!((c.propose(1.0, err, 1) - 2.0).abs() < 1e-12);

@@ -20,20 +20,25 @@
 //! * `estimate`: the embedded error estimate filtered through `(γ/h·M − J)⁻¹`, with the second
 //!   filtered estimate at the first step and after a rejection.
 //! * `control`: RADAU5's step-size rule, Gustafsson's predictive control by default.
-//! * Jacobian reuse: after an accepted step whose Newton iteration contracted with `θ ≤ θ̄`
-//!   (`THET = 0.001`) the Jacobian is kept; if moreover the proposed `h_new/h ∈ [quot1, quot2]`
-//!   (`[1, 1.2]`) the step size and both LU factorisations are kept.
+//! * `step`: the attempt the step driver every method shares runs (budgets, stop time, floor,
+//!   failures and the Jacobian policy: `docs/integrators.md`).
+//! * Jacobian reuse ([`JacobianReuse::radau5`](crate::JacobianReuse::radau5)): after an
+//!   accepted step whose Newton iteration contracted with `θ ≤ θ̄` (`THET = 0.001`) the Jacobian
+//!   is kept; if moreover the proposed `h_new/h ∈ [quot1, quot2]` (`[1, 1.2]`) the step size and
+//!   both LU factorisations are kept.
 //! * Failures: a state refused by `f`, a diverging Newton iteration (`θ ≥ 0.99` or budget
 //!   exhausted), a non-finite update or a singular iteration matrix reject the step with `h`
 //!   halved (as RADAU5), with a fresh Jacobian unless it is already fresh; a Newton iteration that
 //!   converges too slowly shrinks `h` by RADAU5's predicted factor. An error-test rejection uses
-//!   the controller's proposal, or `h/10` at the very first step.
+//!   the controller's proposal, or `h/10` at the very first step. RADAU5 stops after five
+//!   singular matrices in a row; here they count among the Newton failures.
 //!
 //! Statistics ([`crate::Stats`]): `rhs_evals` counts every `f` evaluation outside
 //! finite-difference Jacobians (three per Newton iteration, one per accepted step for
 //! `f(t_{n+1}, y_{n+1})`, one per second error estimate, one or two for the initial step);
 //! `lu_factorisations` counts the real and the complex factorisation once each, i.e. twice
-//! RADAU5's `NDEC`; `newton_failures` counts divergent, non-finite and too-slow iterations;
+//! RADAU5's `NDEC`; `newton_failures` counts divergent, non-finite and too-slow iterations and
+//! singular matrices;
 //! `rejected_steps` counts error-test rejections only; the `max_steps` budget counts every step
 //! attempt (RADAU5's `NSTEP`).
 //!
@@ -43,8 +48,8 @@
 //! error and saves steps at tight tolerances. All norms (Newton, error test) use RADAU5's weights
 //! `atol + rtol|y_n|` from the start of the step.
 //!
-//! Initial step: `Options::initial_step` if given, otherwise Hairer's algorithm
-//! ([`crate::initial_step`]) with order 3, the order of the embedded estimate (RADAU5 itself
+//! Initial step: `Options::initial_step` if given, otherwise Hairer's algorithm `HINIT` with
+//! order 3, the order of the embedded estimate (RADAU5 itself
 //! starts from `h = 10⁻⁶` when none is given; the estimate adapts faster and costs one `f`).
 //!
 //! Fixed-step mode (`Options::fixed_step`): every step has the given size (the last one clipped

@@ -1,38 +1,31 @@
 //! Knobs specific to [`Radau5`](super::Radau5); the tolerances and step limits shared by every
 //! integrator live in [`crate::Options`]. Defaults are those of Hairer & Wanner's RADAU5.
 
-use crate::{SolverError, Tolerance};
+use crate::Tolerance;
+use crate::{ControllerKind, ControllerSettings, JacobianReuse, NewtonSettings, SolverError};
 
 /// Options of the Radau IIA integrator (defaults from RADAU5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RadauOptions {
-    /// Simplified Newton iterations allowed per step (RADAU5's `NIT`). Default 7.
-    pub max_newton_iterations: usize,
-    /// Newton stopping threshold `κ` (RADAU5's `FNEWT`): iterate until `η‖ΔW‖ ≤ κ`, with `η`
-    /// the contraction estimate `θ/(1 − θ)` and `‖·‖` the weighted RMS norm. `None` (default)
-    /// selects RADAU5's `max(10ε/rtol, min(0.03, √rtol))`.
-    pub newton_tolerance: Option<f64>,
-    /// Jacobian reuse threshold `θ̄` (RADAU5's `THET`, default `0.001`): after an accepted step
-    /// whose Newton iteration contracted with rate `θ ≤ θ̄`, the Jacobian is kept for the next
-    /// step. A negative value is not allowed; `0` re-evaluates it after every step that needed
-    /// more than one iteration.
-    pub jacobian_reuse_threshold: f64,
-    /// Lower end `quot1` of the step-keeping band (default 1): if the Jacobian is kept and the
-    /// proposed ratio `h_new/h` lies in `[quot1, quot2]`, the step size and the LU
-    /// factorisations are kept too.
-    pub keep_step_lower: f64,
-    /// Upper end `quot2` of the step-keeping band (default 1.2).
-    pub keep_step_upper: f64,
-    /// Gustafsson's predictive step-size control (RADAU5's `IWORK(8) = 1`, default `true`);
-    /// `false` selects the classical controller.
-    pub predictive_control: bool,
-    /// Safety factor (RADAU5's `SAFE`, default 0.9). It is further reduced when Newton needed
-    /// many iterations: `fac = min(safety, safety·(1 + 2 k_max)/(k + 2 k_max))`.
-    pub safety: f64,
-    /// Smallest ratio `h_new/h` (RADAU5's `1/FACL`, default 0.2).
-    pub fac_min: f64,
-    /// Largest ratio `h_new/h` (RADAU5's `1/FACR`, default 8).
-    pub fac_max: f64,
+    /// The simplified Newton iteration: `max_iterations` per step (RADAU5's `NIT`, default 7)
+    /// and the stopping threshold `κ` (RADAU5's `FNEWT`): iterate until `η‖ΔW‖ ≤ κ`, with `η`
+    /// the contraction estimate `θ/(1 − θ)` and `‖·‖` the weighted RMS norm. Default `None`,
+    /// RADAU5's `max(10ε/rtol, min(0.03, √rtol))`.
+    pub newton: NewtonSettings,
+    /// Gustafsson's predictive step-size control (RADAU5's `IWORK(8) = 1`, the default) or the
+    /// classical controller.
+    pub controller: ControllerKind,
+    /// Step-size ratios: `safety` (RADAU5's `SAFE`, 0.9), reduced further when Newton needed
+    /// many iterations, `fac = min(safety, safety·(1 + 2 k_max)/(k + 2 k_max))`; `fac_min`,
+    /// `fac_max` (RADAU5's `1/FACL` = 0.2, `1/FACR` = 8); 0.5 after a Newton failure, a
+    /// singular iteration matrix or (here) a refused state (RADAU5's halving).
+    pub controller_settings: ControllerSettings,
+    /// Reuse of the Jacobian and of the factorisations. Default [`JacobianReuse::radau5`]:
+    /// `J` kept after an accepted step whose Newton iteration contracted with rate
+    /// `θ ≤ max_rate = 0.001` (RADAU5's `THET`; raise it, e.g. to 0.1, when the Jacobian is
+    /// expensive), and then `h` and both factorisations kept while the proposed `h_new/h` lies
+    /// in `[hold_lower, hold_upper] = [1, 1.2]` (RADAU5's `QUOT1`, `QUOT2`).
+    pub jacobian: JacobianReuse,
     /// RADAU5's tolerance transformation (default `false`): the error test and the Newton
     /// threshold use `rtol' = 0.1·rtol^{2/3}` and `atol' = atol·rtol'/rtol` instead of the given
     /// tolerances. RADAU5 always applies it, so that the *global* error of the order-5 method
@@ -45,15 +38,13 @@ pub struct RadauOptions {
 impl Default for RadauOptions {
     fn default() -> Self {
         Self {
-            max_newton_iterations: 7,
-            newton_tolerance: None,
-            jacobian_reuse_threshold: 0.001,
-            keep_step_lower: 1.0,
-            keep_step_upper: 1.2,
-            predictive_control: true,
-            safety: 0.9,
-            fac_min: 0.2,
-            fac_max: 8.0,
+            newton: NewtonSettings::default(),
+            controller: ControllerKind::Predictive,
+            controller_settings: ControllerSettings {
+                refusal_factor: 0.5,
+                ..ControllerSettings::default()
+            },
+            jacobian: JacobianReuse::radau5(),
             radau5_tolerances: false,
         }
     }
@@ -62,47 +53,10 @@ impl Default for RadauOptions {
 impl RadauOptions {
     /// Checks every field against its allowed range.
     pub fn validate(&self) -> Result<(), SolverError> {
-        let invalid = |name, value, allowed| SolverError::InvalidOption {
-            name,
-            value,
-            allowed,
-        };
-        if self.max_newton_iterations == 0 {
-            return Err(invalid("max_newton_iterations", 0.0, ">= 1"));
-        }
-        if let Some(k) = self.newton_tolerance {
-            if !(k > 0.0 && k < 1.0) {
-                return Err(invalid("newton_tolerance", k, "in (0, 1)"));
-            }
-        }
-        let thet = self.jacobian_reuse_threshold;
-        if !(0.0..1.0).contains(&thet) {
-            return Err(invalid("jacobian_reuse_threshold", thet, "in [0, 1)"));
-        }
-        if !(self.keep_step_lower > 0.0 && self.keep_step_lower <= 1.0) {
-            return Err(invalid(
-                "keep_step_lower",
-                self.keep_step_lower,
-                "in (0, 1]",
-            ));
-        }
-        if !(self.keep_step_upper >= 1.0 && self.keep_step_upper.is_finite()) {
-            return Err(invalid(
-                "keep_step_upper",
-                self.keep_step_upper,
-                "finite and >= 1",
-            ));
-        }
-        if !(self.safety > 0.0 && self.safety < 1.0) {
-            return Err(invalid("safety", self.safety, "in (0, 1)"));
-        }
-        if !(self.fac_min > 0.0 && self.fac_min <= 1.0) {
-            return Err(invalid("fac_min", self.fac_min, "in (0, 1]"));
-        }
-        if !(self.fac_max >= 1.0 && self.fac_max.is_finite()) {
-            return Err(invalid("fac_max", self.fac_max, "finite and >= 1"));
-        }
-        Ok(())
+        self.newton
+            .validate(["newton.max_iterations", "newton.kappa"])?;
+        self.controller_settings.validate()?;
+        self.jacobian.validate()
     }
 
     /// The tolerances `(rtol, atol)` the error test uses (see
@@ -118,11 +72,5 @@ impl RadauOptions {
             Tolerance::Vector(v) => Tolerance::Vector(v.iter().map(|&a| scale(a)).collect()),
         };
         (r, a)
-    }
-
-    /// The Newton threshold `κ` for the (effective) relative tolerance `rtol`.
-    pub fn newton_tolerance_for(&self, rtol: f64) -> f64 {
-        self.newton_tolerance
-            .unwrap_or_else(|| (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt())))
     }
 }

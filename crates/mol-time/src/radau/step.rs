@@ -1,185 +1,85 @@
-//! One accepted step of [`Radau5`]: the attempt loop with RADAU5's decisions (Hairer & Wanner,
-//! *Solving ODEs II*, §IV.8, and the flow of RADAU5's core routine):
+//! One attempt of [`Radau5`] for the driver ([`crate::driver`]), with RADAU5's decisions
+//! (Hairer & Wanner, *Solving ODEs II*, §IV.8, and the flow of RADAU5's core routine):
 //!
-//! 1. clip `h` so as not to pass the stop time (a remainder below `1.0001 h` is taken whole);
-//! 2. evaluate the Jacobian if required, factorise both iteration matrices if `h` changed;
-//! 3. extrapolate starting values from the last collocation polynomial and run Newton;
-//! 4. estimate the error; accept if `err < 1`, else shrink and retry;
-//! 5. after acceptance, propose `h_new`; keep the Jacobian if `θ ≤ θ̄`, and keep `h` (and the
-//!    factorisations) if also `h_new/h ∈ [quot1, quot2]`.
+//! 1. both iteration matrices are factorised for `h` (the driver asks the Jacobian policy);
+//! 2. starting values are extrapolated from the last collocation polynomial and Newton runs;
+//! 3. the error is estimated; the attempt is accepted if `err < 1`, otherwise rejected with the
+//!    controller's proposal (`h/10` at the very first step);
+//! 4. the accepted attempt is committed once `f(t_{n+1}, y_{n+1})` is finite and not refused;
+//!    then `h_new` is proposed: never larger than `h` right after a failed attempt, and `h`
+//!    (with both factorisations) kept when the Jacobian is kept and `h_new/h` lies in the hold
+//!    band. A Newton failure halves `h` (or shrinks it by RADAU5's predicted factor when the
+//!    iteration converged too slowly), with a fresh Jacobian unless it is fresh already.
 
-use super::newton::{self, NewtonControl, Outcome};
-use super::solver::{Radau5, MAX_SINGULAR};
-use crate::{step_floor, SolverError};
+use super::coefficients::GAMMA;
+use super::newton::{self, NewtonControl, Outcome as NewtonOutcome};
+use super::solver::Radau5;
+use crate::driver::{self, Core, Failure, FailureRatios, Outcome, Plan, StepMethod};
+use crate::SolverError;
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::LinalgError;
 
-/// Step reduction after a refusal, a Newton failure or a singular matrix (RADAU5's 0.5).
-const FAILURE_FACTOR: f64 = 0.5;
 /// Step reduction after an error-test failure of the very first step (RADAU5's 0.1).
 const FIRST_REJECTION_FACTOR: f64 = 0.1;
 
-/// Why an attempt was abandoned before the error test.
-enum Failure {
-    Refused(StateRefused),
-    Newton {
-        factor: f64,
-        non_finite: Option<usize>,
-    },
-    Singular(LinalgError),
-}
+impl StepMethod for Radau5 {
+    /// RADAU5 halves the step after every Newton failure, refreshing a stale Jacobian too.
+    const SHRINKS_AFTER_STALE_FAILURE: bool = true;
 
-/// Consecutive failures within one call of `advance`.
-#[derive(Default)]
-struct Streak {
-    refusals: usize,
-    last_refusal: Option<mol_core::StateRefused>,
-    newton: usize,
-    singular: usize,
-}
+    fn core(&self) -> &Core {
+        &self.core
+    }
 
-impl Radau5 {
-    /// Advances by one accepted step without passing `t_stop`.
-    pub(super) fn advance<S: OdeSystem + ?Sized>(
+    fn core_mut(&mut self) -> &mut Core {
+        &mut self.core
+    }
+
+    /// Evaluates `f(t, y)` at the installed state and selects the first step size; Hairer's
+    /// `HINIT` uses order 3, the order of the embedded estimate.
+    fn start<S: OdeSystem + ?Sized>(&mut self, sys: &S, span: f64) -> Result<(), SolverError> {
+        self.core
+            .start(sys, &self.y, &mut self.f0, &mut self.weights, 3, span)
+    }
+
+    fn evaluate_jacobian<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> Result<(), StateRefused> {
+        let core = &mut self.core;
+        let evaluated = self.jacobian.evaluate(
+            sys,
+            core.t,
+            &self.y,
+            &self.f0,
+            &self.weights,
+            &mut core.stats,
+        );
+        if evaluated.is_err() {
+            core.stats.refusals += 1;
+        }
+        evaluated
+    }
+
+    fn shift(&self, plan: &Plan) -> f64 {
+        GAMMA / plan.h
+    }
+
+    fn factorise<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,
-        t_stop: f64,
-    ) -> Result<(), SolverError> {
-        crate::check_stop_time(self.t, t_stop)?;
-        if !self.prepared {
-            self.prepare(sys)?;
-        }
-        let fixed = self.options.fixed_step.is_some();
-        let mut h = self.h;
-        let mut streak = Streak::default();
-        loop {
-            let t = self.t;
-            let last = t + 1.0001 * h >= t_stop;
-            let h_try = if last { t_stop - t } else { h };
-            self.options.check_wall_clock(t)?;
-            self.attempts += 1;
-            if self.attempts > self.options.max_steps {
-                return Err(SolverError::TooManySteps {
-                    t,
-                    max_steps: self.options.max_steps,
-                });
-            }
-            let floor = step_floor(self.options.min_step, t);
-            if h_try < floor && !last {
-                return Err(SolverError::StepSizeTooSmall {
-                    t,
-                    h: h_try,
-                    h_min: floor,
-                    last_refusal: streak.last_refusal,
-                });
-            }
-            let failure = match self.attempt(sys, h_try)? {
-                Ok(Some(err)) if err >= 1.0 => {
-                    // Error-test failure.
-                    self.stats.rejected_steps += 1;
-                    h = if self.has_step {
-                        self.controller.propose(h_try, err, self.last_iterations)
-                    } else {
-                        h_try * FIRST_REJECTION_FACTOR
-                    };
-                    self.after_rejection();
-                    continue;
-                }
-                Ok(err) => match self.accept(sys, h_try, last, t_stop, err) {
-                    Ok(()) => return Ok(()),
-                    Err(failure) => failure,
-                },
-                Err(failure) => failure,
-            };
-            // An attempt abandoned before (or at) acceptance.
-            match failure {
-                Failure::Refused(refusal) => {
-                    streak.refusals += 1;
-                    streak.last_refusal = Some(refusal);
-                    if fixed || streak.refusals > self.options.max_refusals {
-                        return Err(SolverError::PersistentRefusal {
-                            t,
-                            refusals: streak.refusals,
-                            refusal,
-                        });
-                    }
-                    h = h_try * FAILURE_FACTOR;
-                    self.reject = true;
-                }
-                Failure::Newton { factor, non_finite } => {
-                    self.stats.newton_failures += 1;
-                    streak.newton += 1;
-                    let exhausted = streak.newton > self.options.max_newton_failures
-                        || (fixed && self.jacobian_fresh);
-                    if exhausted {
-                        return Err(match non_finite {
-                            Some(index) => SolverError::NonFinite { t, index },
-                            None => SolverError::NewtonFailure {
-                                t,
-                                h: h_try,
-                                failures: streak.newton,
-                            },
-                        });
-                    }
-                    h = if fixed { h_try } else { h_try * factor };
-                    self.after_rejection();
-                }
-                Failure::Singular(source) => {
-                    streak.singular += 1;
-                    if fixed || streak.singular >= MAX_SINGULAR {
-                        return Err(SolverError::Linalg { t, source });
-                    }
-                    h = h_try * FAILURE_FACTOR;
-                    self.after_rejection();
-                }
-            }
-        }
+        plan: &Plan,
+    ) -> Result<(), LinalgError> {
+        self.lu.factor(
+            plan.h,
+            sys.mass(),
+            self.jacobian.matrix(),
+            &mut self.core.stats,
+        )
     }
 
-    /// After a rejected attempt: refresh the Jacobian unless it was evaluated at this state.
-    fn after_rejection(&mut self) {
-        self.reject = true;
-        if !self.jacobian_fresh {
-            self.need_jacobian = true;
-        }
-    }
-
-    /// One attempt with step `h`: Jacobian, factorisations, Newton and (in adaptive mode) the
-    /// error estimate, returned as `Some(err)`; `None` in fixed-step mode.
     fn attempt<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &S,
-        h: f64,
-    ) -> Result<Result<Option<f64>, Failure>, SolverError> {
-        let t = self.t;
-        if self.need_jacobian {
-            let evaluated =
-                self.jacobian
-                    .evaluate(sys, t, &self.y, &self.f0, &self.weights, &mut self.stats);
-            if let Err(refusal) = evaluated {
-                // The Jacobian is evaluated at the accepted state: a smaller step cannot help.
-                self.stats.refusals += 1;
-                return Err(SolverError::PersistentRefusal {
-                    t,
-                    refusals: 1,
-                    refusal,
-                });
-            }
-            self.need_jacobian = false;
-            self.jacobian_fresh = true;
-            self.lu_h = None;
-        }
-        if self.lu_h != Some(h) {
-            self.lu_h = None;
-            let factored = self
-                .lu
-                .factor(h, sys.mass(), self.jacobian.matrix(), &mut self.stats);
-            match factored {
-                Ok(()) => self.lu_h = Some(h),
-                Err(e @ LinalgError::Singular { .. }) => return Ok(Err(Failure::Singular(e))),
-                Err(source) => return Err(SolverError::Linalg { t, source }),
-            }
-        }
+        plan: &Plan,
+    ) -> Result<Outcome, SolverError> {
+        let (t, h) = (plan.t, plan.h);
         if self.has_step {
             self.dense.extrapolate(h / self.h_last, &mut self.newton.z);
         } else {
@@ -187,9 +87,9 @@ impl Radau5 {
         }
         let control = NewtonControl {
             kappa: self.kappa,
-            max_iterations: self.radau.max_newton_iterations,
-            theta_reuse: self.radau.jacobian_reuse_threshold,
-            allow_step_reduction: self.options.fixed_step.is_none(),
+            max_iterations: self.radau.newton.max_iterations,
+            theta_reuse: self.radau.jacobian.max_rate.unwrap_or(0.0),
+            allow_step_reduction: !plan.fixed,
         };
         let outcome = newton::solve(
             sys,
@@ -200,41 +100,38 @@ impl Radau5 {
             &self.lu,
             &control,
             &mut self.newton,
-            &mut self.stats,
+            &mut self.core.stats,
         )
         .map_err(|source| SolverError::Linalg { t, source })?;
-        match outcome {
-            Outcome::Converged { iterations, theta } => {
+        let theta = match outcome {
+            NewtonOutcome::Converged { iterations, theta } => {
                 self.last_iterations = iterations;
-                self.last_theta = theta;
+                theta
             }
-            Outcome::Slow { factor } => {
-                return Ok(Err(Failure::Newton {
-                    factor,
+            NewtonOutcome::Slow { factor } => {
+                return Ok(Outcome::Failed(Failure::NewtonFailed {
+                    factor: Some(factor),
                     non_finite: None,
                 }))
             }
-            Outcome::Diverged => {
-                return Ok(Err(Failure::Newton {
-                    factor: FAILURE_FACTOR,
-                    non_finite: None,
-                }))
+            NewtonOutcome::Diverged => return Ok(Outcome::Failed(Failure::DIVERGED)),
+            NewtonOutcome::NonFinite { index } => {
+                return Ok(Outcome::Failed(Failure::non_finite(index)))
             }
-            Outcome::NonFinite { index } => {
-                return Ok(Err(Failure::Newton {
-                    factor: FAILURE_FACTOR,
-                    non_finite: Some(index),
-                }))
+            NewtonOutcome::Refused(refusal) => {
+                return Ok(Outcome::Failed(Failure::Refused(refusal)))
             }
-            Outcome::Refused(refusal) => return Ok(Err(Failure::Refused(refusal))),
-        }
+        };
         for k in 0..self.y.len() {
             self.y_new[k] = self.y[k] + self.newton.z[2][k];
         }
-        if self.options.fixed_step.is_some() {
-            return Ok(Ok(None));
+        if plan.fixed {
+            return Ok(Outcome::Accepted {
+                err: 0.0,
+                rate: theta,
+            });
         }
-        let second = !self.has_step || self.reject;
+        let second = !self.has_step || plan.retry;
         let err = self
             .estimator
             .estimate(
@@ -247,32 +144,26 @@ impl Radau5 {
                 &self.lu,
                 &self.weights,
                 second,
-                &mut self.stats,
+                &mut self.core.stats,
             )
             .map_err(|source| SolverError::Linalg { t, source })?;
-        if !err.is_finite() {
-            return Ok(Err(Failure::Newton {
-                factor: FAILURE_FACTOR,
-                non_finite: Some(self.estimator.first_non_finite().unwrap_or(0)),
-            }));
-        }
-        Ok(Ok(Some(err)))
+        Ok(if !err.is_finite() {
+            let index = self.estimator.first_non_finite().unwrap_or(0);
+            Outcome::Failed(Failure::non_finite(index))
+        } else if err >= 1.0 {
+            Outcome::Rejected { err }
+        } else {
+            Outcome::Accepted { err, rate: theta }
+        })
     }
 
-    /// Accepts the attempt held in `y_new` and the stages (error `err`, `None` in fixed-step
-    /// mode), unless `f` refuses or is not finite at the new state.
-    fn accept<S: OdeSystem + ?Sized>(
-        &mut self,
-        sys: &S,
-        h: f64,
-        last: bool,
-        t_stop: f64,
-        err: Option<f64>,
-    ) -> Result<(), Failure> {
-        let t_new = if last { t_stop } else { self.t + h };
-        self.stats.rhs_evals += 1;
-        if let Err(refusal) = sys.rhs(t_new, &self.y_new, &mut self.f_new) {
-            self.stats.refusals += 1;
+    /// Accepts the attempt held in `y_new` and the stages, unless `f` refuses or is not finite
+    /// at the new state.
+    fn commit<S: OdeSystem + ?Sized>(&mut self, sys: &S, plan: &Plan) -> Result<(), Failure> {
+        let stats = &mut self.core.stats;
+        stats.rhs_evals += 1;
+        if let Err(refusal) = sys.rhs(plan.t_end, &self.y_new, &mut self.f_new) {
+            stats.refusals += 1;
             return Err(Failure::Refused(refusal));
         }
         let non_finite = self
@@ -281,41 +172,38 @@ impl Radau5 {
             .chain(&self.f_new)
             .position(|v| !v.is_finite());
         if let Some(index) = non_finite {
-            return Err(Failure::Newton {
-                factor: FAILURE_FACTOR,
-                non_finite: Some(index % self.y.len()),
-            });
+            return Err(Failure::non_finite(index % self.y.len()));
         }
-        self.stats.accepted_steps += 1;
-        self.t_previous = self.t;
-        self.t = t_new;
         std::mem::swap(&mut self.y, &mut self.y_new);
         std::mem::swap(&mut self.f0, &mut self.f_new);
         self.dense.update(&self.newton.z);
-        self.h_last = h;
+        self.h_last = plan.h;
         self.has_step = true;
-        self.jacobian_fresh = false;
         self.weights.update(&self.y);
-        let theta = self.last_theta;
-        let keep_jacobian = theta <= self.radau.jacobian_reuse_threshold;
-        if !keep_jacobian {
-            self.need_jacobian = true;
-        }
-        if let Some(err) = err {
-            let mut h_new = self
-                .controller
-                .accepted(h, err, self.last_iterations)
-                .min(self.options.max_step);
-            if self.reject {
-                h_new = h_new.min(h);
-            }
-            let ratio = h_new / h;
-            let keep_step = keep_jacobian
-                && ratio >= self.radau.keep_step_lower
-                && ratio <= self.radau.keep_step_upper;
-            self.h = if keep_step { h } else { h_new };
-        }
-        self.reject = false;
         Ok(())
+    }
+
+    fn next_step_size(&mut self, plan: &Plan, err: f64) -> f64 {
+        if plan.fixed {
+            return self.core.h;
+        }
+        let proposal = self.controller.accepted(plan.h, err, self.last_iterations);
+        driver::one_step_next(&self.core, plan, proposal)
+    }
+
+    fn step_after_rejection(&mut self, plan: &Plan, err: f64, _rejections: usize) -> f64 {
+        if self.has_step {
+            self.controller.propose(plan.h, err, self.last_iterations)
+        } else {
+            plan.h * FIRST_REJECTION_FACTOR
+        }
+    }
+
+    fn failure_ratios(&self) -> FailureRatios {
+        let settings = &self.radau.controller_settings;
+        FailureRatios {
+            newton: settings.newton_failure_factor,
+            refusal: settings.refusal_factor,
+        }
     }
 }

@@ -20,14 +20,8 @@
 //! `V_s` does not depend on the explicit first stage's `V_1 = v_n` (the coefficient is
 //! `R(∞) = 0`), so an inexact initial slope does not propagate.
 //!
-//! The initial slope `v_0` solves `M v_0 = f(t_0, y_0)`: `f` itself for `M = I`, `f_i/m_i` on
-//! the differential rows of a diagonal `M` (zero on algebraic rows, whose derivative is not
-//! known at the start), one LU of `M` for a general `M` (zero if `M` is singular). It only
+//! The initial slope `v_0` solves `M v_0 = f(t_0, y_0)` ([`crate::initial_slope`]); it only
 //! enters the first step's dense output and stage predictor.
-
-use crate::Stats;
-use mol_core::{JacobianStructure, MassMatrix, Matrix};
-use mol_linalg::IterationMatrix;
 
 /// Writes `u(t_n + θh)` into `out`.
 pub(super) fn hermite(
@@ -46,34 +40,5 @@ pub(super) fn hermite(
     let ((y0, v0), (y1, v1)) = (start, end);
     for i in 0..out.len() {
         out[i] = h00 * y0[i] + h10 * v0[i] + h01 * y1[i] + h11 * v1[i];
-    }
-}
-
-/// The initial slope `v_0` with `M v_0 = f_0` (see the module documentation).
-pub(super) fn initial_slope(
-    mass: &MassMatrix,
-    structure: &JacobianStructure,
-    f0: &[f64],
-    stats: &mut Stats,
-) -> Vec<f64> {
-    let n = f0.len();
-    match mass {
-        MassMatrix::Identity => f0.to_vec(),
-        MassMatrix::Diagonal(d) => (0..n)
-            .map(|i| if d[i] != 0.0 { f0[i] / d[i] } else { 0.0 })
-            .collect(),
-        MassMatrix::General(_) => {
-            let mut lu = IterationMatrix::<f64>::new(n, structure);
-            let zero = Matrix::zeros(n, structure);
-            stats.lu_factorisations += 1;
-            let mut v = f0.to_vec();
-            let solved = lu
-                .factor(1.0, mass, &zero)
-                .and_then(|()| lu.solve_in_place(&mut v));
-            match solved {
-                Ok(()) if v.iter().all(|x| x.is_finite()) => v,
-                _ => vec![0.0; n],
-            }
-        }
     }
 }

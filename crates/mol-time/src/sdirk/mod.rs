@@ -18,7 +18,8 @@
 //! * [`tableau`]: the tableau type and its checks; [`tableaus`]: the registered methods and
 //!   [`all_tableaus`];
 //! * `stages`: stage equations, predictors, error estimate; `dense`: dense output;
-//! * `stepper`: the step loop, step-size control, Jacobian/LU reuse and failure handling.
+//! * `stepper`: the state, the attempt the step driver every method shares runs (budgets, stop
+//!   time, floor, failures and the Jacobian policy: `docs/integrators.md`), step-size control.
 //!
 //! References: E. Hairer, G. Wanner, *Solving Ordinary Differential Equations II*, 2nd ed.,
 //! Springer 1996, §IV.6 (SDIRK methods), §IV.8 (implementation), §IV.15 (order reduction);
@@ -32,7 +33,7 @@ mod stepper;
 pub mod tableau;
 pub mod tableaus;
 
-pub use options::{ControllerKind, SdirkOptions};
+pub use options::SdirkOptions;
 pub use stepper::Sdirk;
 pub use tableau::{SdirkTableau, TableauData, TableauError};
 pub use tableaus::{all_tableaus, esdirk324l2sa, esdirk436l2sa, sdirk4, tableau_registry};

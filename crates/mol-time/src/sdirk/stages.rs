@@ -40,7 +40,7 @@
 
 use super::dense::hermite;
 use super::SdirkTableau;
-use crate::newton::{solve_stage, NewtonOutcome, NewtonSettings, NewtonWork, StageProblem};
+use crate::newton::{solve_stage, NewtonLimits, NewtonOutcome, NewtonWork, StageProblem};
 use crate::norm::ErrorWeights;
 use crate::Stats;
 use mol_core::{OdeSystem, StateRefused};
@@ -110,7 +110,7 @@ const MAX_EXTRAPOLATION: f64 = 3.0;
 pub(super) struct Solver<'a> {
     pub lu: &'a IterationMatrix<f64>,
     pub weights: &'a ErrorWeights,
-    pub settings: NewtonSettings,
+    pub limits: NewtonLimits,
 }
 
 /// Computes all stages of a step of size `start.h`.
@@ -160,12 +160,12 @@ pub(super) fn run_stages<S: OdeSystem + ?Sized>(
             z,
             solver.lu,
             solver.weights,
-            solver.settings,
+            solver.limits,
             newton,
             stats,
         )? {
             NewtonOutcome::Converged { rate, .. } => max_rate = max_rate.max(rate),
-            NewtonOutcome::Diverged { .. } => return Ok(Attempt::Diverged),
+            NewtonOutcome::Diverged => return Ok(Attempt::Diverged),
             NewtonOutcome::Refused(refusal) => return Ok(Attempt::Refused(refusal)),
             NewtonOutcome::NonFinite { index } => return Ok(Attempt::NonFinite { index }),
         }

@@ -2,6 +2,8 @@
 
 mod cycles;
 mod dense_output;
+mod driver_rules;
+mod jacobian_reuse;
 mod method_names;
 mod methods;
 mod periodic_shooting;

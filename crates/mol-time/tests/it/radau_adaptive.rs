@@ -78,10 +78,8 @@ fn hires_jacobian_reuse_with_costly_jacobian_setting() {
     // steps per Jacobian); the accuracy must not suffer.
     let (rtol, atol) = (1e-8, 1e-12);
     let options = Options::with_tolerances(rtol, atol);
-    let radau = RadauOptions {
-        jacobian_reuse_threshold: 0.1,
-        ..RadauOptions::default()
-    };
+    let mut radau = RadauOptions::default();
+    radau.jacobian.max_rate = Some(0.1);
     let problem = Hires;
     let mut solver = Radau5::new(&problem, 0.0, &problem.initial_state(), &options, radau).unwrap();
     let t_end = problem.t_end();

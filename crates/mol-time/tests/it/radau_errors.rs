@@ -205,18 +205,16 @@ fn step_budget() {
 fn invalid_inputs_are_rejected() {
     let options = Options::default();
     // Radau options out of range name the field.
-    let bad = RadauOptions {
-        keep_step_upper: 0.5,
-        ..RadauOptions::default()
-    };
+    let mut bad = RadauOptions::default();
+    bad.jacobian.hold_upper = 0.5;
     assert!(matches!(
         Radau5::new(&BlowUp, 0.0, &[1.0], &options, bad),
         Err(SolverError::InvalidOption {
-            name: "keep_step_upper",
+            name: "jacobian.hold_upper",
             ..
         })
     ));
-    // A refused initial state.
+    // A refused initial state: the refusal, as for every method.
     assert!(matches!(
         Radau5::new(
             &RefuseAfter { t_refuse: -1.0 },
@@ -225,7 +223,11 @@ fn invalid_inputs_are_rejected() {
             &options,
             RadauOptions::default()
         ),
-        Err(SolverError::InvalidInitialState { index: 0, .. })
+        Err(SolverError::PersistentRefusal {
+            t: 0.0,
+            refusals: 1,
+            refusal: StateRefused { index: 0, .. }
+        })
     ));
     // Wrong length.
     assert!(matches!(

@@ -2,9 +2,8 @@
 
 use mol_core::{OdeSystem, StateRefused};
 use mol_problems::{ReferenceProblem, VanDerPol};
-use mol_time::newton::NewtonSettings;
 use mol_time::sdirk::{all_tableaus, Sdirk, SdirkOptions, SdirkTableau, TableauData};
-use mol_time::{solve, Options, OutputSpec, SolverError, Stepper};
+use mol_time::{solve, NewtonSettings, Options, OutputSpec, SolverError, Stepper};
 
 /// `y' = −y`, refusing every state once `t > t_refuse`, and returning NaN once `t > t_nan`.
 struct Decay {
@@ -84,7 +83,7 @@ fn newton_failure_is_reported_with_t_and_h() {
         let sdirk = SdirkOptions {
             newton: NewtonSettings {
                 max_iterations: 1,
-                kappa: 1e-300,
+                kappa: Some(1e-300),
             },
             ..SdirkOptions::with_tableau(t.clone())
         };
@@ -183,14 +182,12 @@ fn invalid_input_is_rejected() {
         stepper(&PLAIN, &[1.0], &Options::with_tolerances(2.0, 1e-8), &t),
         Err(SolverError::InvalidOption { name: "rtol", .. })
     ));
-    let bad = SdirkOptions {
-        jacobian_rate: 1.5,
-        ..SdirkOptions::default()
-    };
+    let mut bad = SdirkOptions::default();
+    bad.jacobian.max_rate = Some(1.5);
     assert!(matches!(
         Sdirk::new(&PLAIN, 0.0, &[1.0], &Options::default(), bad),
         Err(SolverError::InvalidOption {
-            name: "jacobian_rate",
+            name: "jacobian.max_rate",
             ..
         })
     ));

@@ -189,43 +189,58 @@ fn the_long_run_neither_drifts_nor_grows() {
 }
 
 /// Quick case 20 (φ0 = 0.25, A = 0.01, T = 100π, neo-Hookean, constant permeability) on a
-/// coarse grid (degree 16): SDIRK's cycle-to-cycle RMS stalls at ≈ 3e-8 > 1e-8 = rtol (its step
-/// sequence, and so its error at the rtol level, differs from cycle to cycle), while the
-/// transient is gone after one cycle (e^(−π²T) = e^(−3100)). The run stops at the noise floor
-/// (`mol_time::cycles`: below 10 × tolerance and no longer decreasing over 5 cycles), reported
-/// as such, instead of spending its 300-cycle budget; BDF reaches the tolerance itself on the
-/// same case and is not flagged.
+/// coarse grid (degree 16), where the transient is gone after one cycle (e^(−π²T) = e^(−3100)):
+/// at rtol = 1e-8 and a periodic tolerance of 5e-10, Radau IIA's cycle-to-cycle RMS stalls at
+/// ≈ 2e-9 (its step sequence, and so its error at the rtol level, differs from cycle to
+/// cycle). The run stops at the noise floor (`mol_time::cycles`: below 10 × tolerance and no
+/// longer decreasing over 5 cycles), reported as such, instead of spending its 300-cycle budget.
+/// BDF and SDIRK repeat their step sequences from cycle to cycle on this case and reach the
+/// tolerance themselves (BDF 1e-11, SDIRK 5e-16 at cycles 3 and 5), so they are not flagged.
 #[test]
-fn sdirk_at_t_100pi_stops_at_its_noise_floor() {
+fn radau_at_t_100pi_stops_at_its_noise_floor() {
     use mol_time::cycles::{CycleStop, NOISE_FACTOR, NOISE_WINDOW};
     use poroelastic::simulation::{run, Grid, RunSettings};
     use poroelastic::{Parameters, StandardConstitutive};
     let t = 100.0 * std::f64::consts::PI;
+    let tolerance = 5e-10;
     let c = StandardConstitutive::from_names("neo-hookean", "constant", 0.25).unwrap();
     let mut s = RunSettings::recommended(Parameters::new(0.25, 0.01, t).unwrap());
     s.grid = Grid::Chebyshev(16);
     s.outputs.profiles = false;
     s.stop = CycleStop::Periodic {
-        tolerance: 1e-8,
+        tolerance,
         max_cycles: 300,
     };
-    s.method = mol_time::Method::from_name("sdirk").unwrap();
-    let sdirk = run(c, s.parameters.loading(), &s).unwrap();
-    assert!(sdirk.converged && sdirk.noise_floor, "{:?}", sdirk.history);
-    assert!(sdirk.periodic_rms >= 1e-8 && sdirk.periodic_rms < NOISE_FACTOR * 1e-8);
+    s.method = mol_time::Method::from_name("radau5").unwrap();
+    let radau = run(c, s.parameters.loading(), &s).unwrap();
+    assert!(radau.converged && radau.noise_floor, "{:?}", radau.history);
+    assert!(
+        radau.periodic_rms >= tolerance && radau.periodic_rms < NOISE_FACTOR * tolerance,
+        "{:?}",
+        radau.history
+    );
     // The first difference that can be judged is cycle NOISE_WINDOW + 2; noise stops soon after.
     assert!(
-        sdirk.cycles >= NOISE_WINDOW + 2 && sdirk.cycles <= 30,
+        radau.cycles >= NOISE_WINDOW + 2 && radau.cycles <= 30,
         "{}",
-        sdirk.cycles
+        radau.cycles
     );
-    s.method = mol_time::Method::from_name("bdf").unwrap();
-    let bdf = run(c, s.parameters.loading(), &s).unwrap();
-    assert!(bdf.converged && !bdf.noise_floor && bdf.periodic_rms < 1e-8);
     // Both are the same periodic state to well within the noise: piston porosity at the end of
     // the cycle agrees to 1e-6 relative (the tolerances are 1e-8; the grid is the same).
     let end = |r: &poroelastic::simulation::RunResult| r.samples.last().unwrap().piston.phi;
-    assert!((end(&sdirk) - end(&bdf)).abs() < 1e-6 * end(&bdf));
+    for name in ["bdf", "sdirk"] {
+        s.method = mol_time::Method::from_name(name).unwrap();
+        let other = run(c, s.parameters.loading(), &s).unwrap();
+        assert!(
+            other.converged && !other.noise_floor && other.periodic_rms < tolerance,
+            "{name}: {:?}",
+            other.history
+        );
+        assert!(
+            (end(&radau) - end(&other)).abs() < 1e-6 * end(&other),
+            "{name}"
+        );
+    }
 }
 
 /// `poro stress --max-seconds`: a budget of 1 ns is over before the first step of quick

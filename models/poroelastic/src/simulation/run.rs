@@ -35,11 +35,9 @@ use crate::defaults;
 use crate::loading::Loading;
 use crate::{Parameters, PoroError};
 use mol_space::{AnyDiscretisation, Chebyshev, FiniteVolume, Side};
-use mol_time::cycles::{
-    rms_relative_difference, run_cycles_within, CycleReport, CycleStop, WallClock,
-};
+use mol_time::cycles::{rms_relative_difference, run_cycles_within, CycleReport, CycleStop};
 use mol_time::periodic::{shoot, ShootingSettings};
-use mol_time::{Method, Options, Stats, Stepper};
+use mol_time::{Method, Options, Stats, Stepper, WallClock};
 use std::time::Instant;
 
 /// Spatial discretisation of a run.

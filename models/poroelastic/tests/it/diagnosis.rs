@@ -27,7 +27,7 @@ fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive
 fn newton_cannot_converge() -> (StandardConstitutive, RunSettings, PoroError) {
     let mut sdirk = SdirkOptions::default();
     sdirk.newton.max_iterations = 1;
-    sdirk.newton.kappa = 1e-300;
+    sdirk.newton.kappa = Some(1e-300);
     let s = sdirk_settings(0.75, 0.2, 0.3 * PI, Grid::Chebyshev(48), sdirk);
     let c = laws("hencky", "kozeny-carman", 0.75);
     let e = run(c, s.parameters.loading(), &s).unwrap_err();

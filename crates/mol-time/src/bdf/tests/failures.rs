@@ -165,16 +165,11 @@ fn invalid_options_name_the_field() {
         "fixed_order",
     );
     let mut bad_newton = d();
-    bad_newton.newton.kappa = 1.5;
+    bad_newton.newton.kappa = Some(1.5);
     expect_field(&ok, bad_newton, "newton.kappa");
-    expect_field(
-        &ok,
-        BdfOptions {
-            max_jacobian_age: Some(0),
-            ..d()
-        },
-        "max_jacobian_age",
-    );
+    let mut bad_age = d();
+    bad_age.jacobian.max_age = Some(0);
+    expect_field(&ok, bad_age, "jacobian.max_age");
     expect_field(
         &ok,
         BdfOptions {
@@ -183,14 +178,9 @@ fn invalid_options_name_the_field() {
         },
         "error_bias",
     );
-    expect_field(
-        &ok,
-        BdfOptions {
-            refusal_factor: 1.0,
-            ..d()
-        },
-        "refusal_factor",
-    );
+    let mut bad_refusal = d();
+    bad_refusal.controller_settings.refusal_factor = 1.0;
+    expect_field(&ok, bad_refusal, "controller_settings.refusal_factor");
     expect_field(&Options::with_tolerances(2.0, 1e-8), d(), "rtol");
     // Wrong state length.
     assert!(matches!(
@@ -261,7 +251,7 @@ fn newton_failure_in_fixed_step_mode_is_fatal() {
     let bdf = BdfOptions {
         fixed_step_newton: crate::newton::NewtonSettings {
             max_iterations: 3,
-            kappa: 1e-4,
+            kappa: Some(1e-4),
         },
         ..BdfOptions::default()
     };
