@@ -22,18 +22,36 @@ pub struct StateRefused {
 pub enum StructureError {
     /// A sparsity pattern's column pointers or row indices are malformed.
     #[error("sparsity pattern of dimension {n}: {reason}")]
-    MalformedPattern { n: usize, reason: &'static str },
+    MalformedPattern {
+        /// Dimension of the pattern.
+        n: usize,
+        /// What is malformed.
+        reason: &'static str,
+    },
     /// An entry that the structure does not hold was written.
     #[error("entry ({row}, {col}) lies outside the declared structure")]
-    OutsideStructure { row: usize, col: usize },
+    OutsideStructure {
+        /// Row of the entry.
+        row: usize,
+        /// Column of the entry.
+        col: usize,
+    },
     /// Two objects that must have the same dimension do not.
     #[error("dimension mismatch: expected {expected}, found {found}")]
-    DimensionMismatch { expected: usize, found: usize },
+    DimensionMismatch {
+        /// The dimension required.
+        expected: usize,
+        /// The dimension given.
+        found: usize,
+    },
     /// A band width larger than the matrix allows.
     #[error("band widths lower = {lower}, upper = {upper} exceed dimension {n}")]
     BandTooWide {
+        /// Dimension of the matrix.
         n: usize,
+        /// Sub-diagonals declared.
         lower: usize,
+        /// Super-diagonals declared.
         upper: usize,
     },
 }

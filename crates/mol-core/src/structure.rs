@@ -13,7 +13,12 @@ pub enum JacobianStructure {
     /// Every entry may be nonzero.
     Dense,
     /// `J[i][j] = 0` unless `j - upper ≤ i ≤ j + lower`.
-    Banded { lower: usize, upper: usize },
+    Banded {
+        /// Sub-diagonals below the main diagonal.
+        lower: usize,
+        /// Super-diagonals above the main diagonal.
+        upper: usize,
+    },
     /// Nonzeros only at the pattern's positions (compressed sparse column).
     Sparse(SparsityPattern),
 }

@@ -9,7 +9,12 @@ pub enum LinalgError {
     /// of `c·M − J` being eliminated (in the original numbering) and `pivot` the modulus of the
     /// offending pivot (zero for a structurally singular sparse matrix).
     #[error("iteration matrix is singular: pivot {pivot} at column {column}")]
-    Singular { column: usize, pivot: f64 },
+    Singular {
+        /// Column being eliminated, in the original numbering.
+        column: usize,
+        /// Modulus of the offending pivot.
+        pivot: f64,
+    },
     /// `solve` called before a successful `factor`.
     #[error("solve called before the iteration matrix was factorised")]
     NotFactorised,

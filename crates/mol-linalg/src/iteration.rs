@@ -7,13 +7,9 @@
 //! | `Banded { lower, upper }` | compact band LU with partial pivoting, `lower` extra rows for the fill-in of `U` (LAPACK `dgbtrf` storage) | `O(n·lower·(lower + upper))` |
 //! | `Sparse(pattern)` | pattern ∪ diagonal, faer's simplicial sparse LU after a COLAMD column ordering computed once per pattern | depends on the fill |
 //!
-//! For a band the compact band LU was measured against faer's sparse LU (on the band's pattern)
-//! and the dense LU, for tridiagonal and pentadiagonal `E` at `n = 64, 300, 1000`, real and
-//! complex (`benches/band_vs_sparse.rs`, figures in `docs/benchmarks.md`): its factorisation
-//! (assembly included) is 2–4× faster than the sparse one and 8–1500× faster than the dense
-//! one; its solves are 2–2.8× faster than the sparse ones in complex arithmetic and level with
-//! them (within ±20 %, the noise of the measurement) in real arithmetic. `Banded` therefore
-//! always selects the band LU.
+//! On a band the compact band LU factorises and solves faster than faer's sparse LU on the
+//! band's pattern and far faster than the dense LU (`benches/band_vs_sparse.rs`; the figures
+//! are in `docs/benchmarks.md`), so `Banded` always selects it.
 
 use crate::banded::BandedLu;
 use crate::dense::DenseLu;

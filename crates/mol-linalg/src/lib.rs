@@ -20,6 +20,8 @@
 //!
 //! The scalar is `f64` or `faer::c64` ([`LuScalar`]).
 
+#![warn(missing_docs)]
+
 mod assemble;
 mod band_lu;
 mod banded;

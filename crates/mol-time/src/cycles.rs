@@ -51,8 +51,13 @@ pub fn at_noise_floor(history: &[f64], tolerance: f64) -> bool {
 pub enum CycleStop {
     /// Exactly this many cycles.
     Fixed(usize),
-    /// Until `δ_c < tolerance`, at most `max_cycles`.
-    Periodic { tolerance: f64, max_cycles: usize },
+    /// Until `δ_c < tolerance` (or the noise floor), at most `max_cycles`.
+    Periodic {
+        /// The periodic tolerance on `δ_c`.
+        tolerance: f64,
+        /// The cycle budget.
+        max_cycles: usize,
+    },
 }
 
 /// What [`run_cycles`] reports.

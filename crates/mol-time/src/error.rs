@@ -11,8 +11,11 @@ pub enum SolverError {
     /// An option outside its allowed range.
     #[error("invalid option `{name}` = {value}: must be {allowed}")]
     InvalidOption {
+        /// The option, e.g. `rtol` or `jacobian.max_age`.
         name: &'static str,
+        /// Its value (a count or a length as a number).
         value: f64,
+        /// The allowed range.
         allowed: &'static str,
     },
     /// The SDIRK engine was given a tableau that is not stiffly accurate (it takes
@@ -27,7 +30,12 @@ pub enum SolverError {
     },
     /// The initial state has the wrong length or is not finite.
     #[error("invalid initial state: {reason} (component {index})")]
-    InvalidInitialState { index: usize, reason: &'static str },
+    InvalidInitialState {
+        /// The offending component (for a wrong length: the length given).
+        index: usize,
+        /// What is wrong.
+        reason: &'static str,
+    },
     /// The step size fell below the floor `h_min` (or below round-off relative to `t`).
     /// `last_refusal` is the state refusal of the latest failed attempt, when the steps were
     /// being shrunk because the right-hand side refused the trial states (e.g. a porosity
@@ -37,29 +45,53 @@ pub enum SolverError {
         None => String::new(),
     })]
     StepSizeTooSmall {
+        /// Time of the accepted state the step started from.
         t: f64,
+        /// The step size that would have been attempted.
         h: f64,
+        /// The floor, `max(min_step, 16 ε |t|)`.
         h_min: f64,
+        /// The refusal of the latest refused attempt of the step, if any.
         last_refusal: Option<StateRefused>,
     },
     /// Newton's iteration failed repeatedly, even with a fresh Jacobian and smaller steps.
     #[error("Newton iteration failed {failures} times in a row at t = {t} (last step h = {h:e})")]
-    NewtonFailure { t: f64, h: f64, failures: usize },
+    NewtonFailure {
+        /// Time of the accepted state the step started from.
+        t: f64,
+        /// The step size of the last attempt.
+        h: f64,
+        /// Failed attempts in a row.
+        failures: usize,
+    },
     /// The state or the right-hand side became NaN or infinite.
     #[error("non-finite value in component {index} at t = {t}")]
-    NonFinite { t: f64, index: usize },
+    NonFinite {
+        /// Time of the accepted state the step started from.
+        t: f64,
+        /// The first non-finite component.
+        index: usize,
+    },
     /// The right-hand side refused every retried state.
     #[error(
         "the right-hand side refused the state {refusals} times in a row at t = {t}: {refusal}"
     )]
     PersistentRefusal {
+        /// Time of the accepted state the step started from.
         t: f64,
+        /// Refused attempts in a row.
         refusals: usize,
+        /// The last refusal.
         refusal: StateRefused,
     },
     /// The step budget ran out before the end time.
     #[error("step budget of {max_steps} steps exhausted at t = {t}")]
-    TooManySteps { t: f64, max_steps: usize },
+    TooManySteps {
+        /// Time reached.
+        t: f64,
+        /// The budget, `Options::max_steps` (step attempts).
+        max_steps: usize,
+    },
     /// Dense output requested into a slice whose length is not the system dimension.
     #[error("dense output into a slice of length {found}: the system has dimension {expected}")]
     DenseOutputLength {
@@ -70,17 +102,39 @@ pub enum SolverError {
     },
     /// Dense output requested outside the last step.
     #[error("dense output at t = {t} requested outside the last step [{t_start}, {t_end}]")]
-    OutsideStep { t: f64, t_start: f64, t_end: f64 },
+    OutsideStep {
+        /// The time requested.
+        t: f64,
+        /// Start of the last step.
+        t_start: f64,
+        /// End of the last step.
+        t_end: f64,
+    },
     /// The iteration matrix could not be factorised even after shrinking the step.
     #[error("linear algebra failure at t = {t}: {source}")]
-    Linalg { t: f64, source: LinalgError },
+    Linalg {
+        /// Time of the accepted state the step started from.
+        t: f64,
+        /// The failure.
+        source: LinalgError,
+    },
     /// The right-hand side refused a state of an accepted trajectory when it was evaluated
     /// again (to linearise a cycle for shooting).
     #[error("the right-hand side refused the state of the computed cycle at t = {t}: {refusal}")]
-    TrajectoryRefused { t: f64, refusal: StateRefused },
+    TrajectoryRefused {
+        /// Time of the refused state.
+        t: f64,
+        /// The refusal.
+        refusal: StateRefused,
+    },
     /// The wall-clock budget (`Options::wall_clock`, or the cycle runner's) ran out.
     #[error("wall-clock budget of {seconds} s exhausted at t = {t}")]
-    WallClock { t: f64, seconds: f64 },
+    WallClock {
+        /// Time reached.
+        t: f64,
+        /// The budget.
+        seconds: f64,
+    },
     /// The problem's structure or mass matrix is inconsistent.
     #[error(transparent)]
     Structure(#[from] StructureError),

@@ -18,6 +18,8 @@
 //! [`cycles`] integrates periodically forced problems cycle by cycle, [`periodic`] finds
 //! their periodic state by shooting.
 
+#![warn(missing_docs)]
+
 pub mod bdf;
 mod colouring;
 mod controller;

@@ -10,8 +10,7 @@ use crate::{ControllerKind, ControllerSettings, JacobianReuse, NewtonSettings, S
 pub struct SdirkOptions {
     /// The method. Default [`esdirk436l2sa`] (Kennedy & Carpenter's ESDIRK4(3)6L\[2\]SA): its
     /// stage order 2 avoids the order reduction of Hairer & Wanner's SDIRK4 (stage order 1) on
-    /// stiff problems, which made SDIRK4 7–44× slower at errors of 1e-7 to 1e-9 on the Test Set
-    /// problems (`docs/benchmarks.md`). Must be stiffly accurate.
+    /// stiff problems (measured in `docs/benchmarks.md`). Must be stiffly accurate.
     pub tableau: SdirkTableau,
     /// Simplified Newton iteration of each stage. Default 10 iterations, `κ = 0.03`: with a
     /// reused Jacobian, RADAU5's budget of 7 makes the divergence prediction give up on stages

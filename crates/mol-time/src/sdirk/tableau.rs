@@ -96,23 +96,33 @@ pub enum TableauError {
     /// A length inconsistent with the number of stages.
     #[error("tableau `{name}`: {what} has length {found}, expected {expected}")]
     Shape {
+        /// The tableau's name.
         name: &'static str,
+        /// Which coefficients (`a`, `b`, `b_hat`, `c`).
         what: &'static str,
+        /// The length given.
         found: usize,
+        /// The number of stages.
         expected: usize,
     },
     /// A NaN or infinite coefficient.
     #[error("tableau `{name}`: non-finite coefficient in {what}")]
     NonFinite {
+        /// The tableau's name.
         name: &'static str,
+        /// Which coefficients (`a`, `b`, `b_hat`, `c`).
         what: &'static str,
     },
     /// A nonzero entry above the diagonal.
     #[error("tableau `{name}`: a[{row}][{col}] = {value} above the diagonal")]
     NotLowerTriangular {
+        /// The tableau's name.
         name: &'static str,
+        /// Row of `A` (from 0).
         row: usize,
+        /// Column of `A` (from 0).
         col: usize,
+        /// The entry.
         value: f64,
     },
     /// A diagonal entry different from `γ` (only `a₁₁ = 0` may differ), or `γ ≤ 0`.
@@ -120,44 +130,69 @@ pub enum TableauError {
         "tableau `{name}`: a[{row}][{row}] = {value}, but the diagonal must be γ = {gamma} > 0"
     )]
     Diagonal {
+        /// The tableau's name.
         name: &'static str,
+        /// Row of `A` (from 0).
         row: usize,
+        /// The entry.
         value: f64,
+        /// The diagonal `γ` of the other implicit stages.
         gamma: f64,
     },
     /// `Σ_j a_ij ≠ c_i`.
     #[error("tableau `{name}`: row {row} of A sums to {sum}, but c[{row}] = {c}")]
     RowSum {
+        /// The tableau's name.
         name: &'static str,
+        /// Row of `A` (from 0).
         row: usize,
+        /// The sum.
         sum: f64,
+        /// The node `c_i`.
         c: f64,
     },
     /// `Σ b ≠ 1` or `Σ b̂ ≠ 1`.
     #[error("tableau `{name}`: the weights {what} sum to {sum}, not 1")]
     WeightSum {
+        /// The tableau's name.
         name: &'static str,
+        /// Which coefficients (`a`, `b`, `b_hat`, `c`).
         what: &'static str,
+        /// The sum.
         sum: f64,
     },
     /// `b = b̂`: no error estimate.
     #[error("tableau `{name}`: b and b̂ coincide, so there is no error estimate")]
-    NoEmbedding { name: &'static str },
+    NoEmbedding {
+        /// The tableau's name.
+        name: &'static str,
+    },
     /// The declared stiff accuracy disagrees with the data.
     #[error("tableau `{name}`: declared stiffly accurate = {declared}, but the last row of A {relation} b")]
     StifflyAccurate {
+        /// The tableau's name.
         name: &'static str,
+        /// The declared property.
         declared: bool,
+        /// How the last row of `A` relates to `b` (`equals` or `differs from`).
         relation: &'static str,
     },
     /// Declared L-stable, but `R(∞) ≠ 0`.
     #[error("tableau `{name}`: declared L-stable, but R(∞) = {r_infinity}")]
-    NotLStable { name: &'static str, r_infinity: f64 },
+    NotLStable {
+        /// The tableau's name.
+        name: &'static str,
+        /// `R(∞)`.
+        r_infinity: f64,
+    },
     /// An order of zero.
     #[error("tableau `{name}`: orders must be at least 1 (order {order}, embedded {embedded})")]
     Order {
+        /// The tableau's name.
         name: &'static str,
+        /// The declared order.
         order: usize,
+        /// The declared embedded order.
         embedded: usize,
     },
 }
