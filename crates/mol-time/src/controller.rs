@@ -186,15 +186,16 @@ impl StepController for GustafssonController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn standard_controller_follows_the_formula() {
         let mut c = StandardController::new(4, ControllerSettings::default());
         // err = 0.9^5 · 2^-5 gives factor exactly 2.
         let err = (0.9f64 / 2.0).powi(5);
-        assert!((c.propose(1.0, err) - 2.0).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, err), 2.0, epsilon = 1e-12);
         // Huge error clamps at fac_min; a rejection never grows the step.
-        assert!((c.propose(1.0, 1e12) - 0.2).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, 1e12), 0.2, epsilon = 1e-12);
         assert!(c.propose(1.0, 1.0001) <= 1.0);
     }
 
@@ -208,7 +209,11 @@ mod tests {
         // Same step size, error grew fivefold: the predictive factor
         // 0.9 · (0.1/0.5)^{1/4} · 0.5^{-1/4} = 0.716 undercuts the standard 0.9 · 0.5^{-1/4} = 1.07.
         let h2 = g.propose(1.0, 0.5);
-        assert!((h2 - 0.9 * 0.2f64.powf(0.25) * 0.5f64.powf(-0.25)).abs() < 1e-12);
+        assert_abs_diff_eq!(
+            h2,
+            0.9 * 0.2f64.powf(0.25) * 0.5f64.powf(-0.25),
+            epsilon = 1e-12
+        );
         assert!(h2 < s.propose(1.0, 0.5));
     }
 }

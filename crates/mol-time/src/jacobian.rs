@@ -155,6 +155,7 @@ impl JacobianCache {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     /// f_i = −(2 y_i − y_{i−1} − y_{i+1}) + y_i² (a discrete nonlinear diffusion), tridiagonal.
     struct Chain {
@@ -201,9 +202,9 @@ mod tests {
         for i in 0..n {
             // Forward differences with δ = sqrt(ε)(|y| + 1e-2) ≤ 2.3e-8: truncation δ·|f''|/2 ≤
             // 2.3e-8 (f'' = 2) plus round-off 2ε|f|/δ ≤ 1e-7 for |f| ≤ 4.
-            assert!((j.get(i, i) - (-2.0 + 2.0 * y[i])).abs() < 2e-7);
+            assert_abs_diff_eq!(j.get(i, i), (-2.0 + 2.0 * y[i]), epsilon = 2e-7);
             if i > 0 {
-                assert!((j.get(i, i - 1) - 1.0).abs() < 2e-7);
+                assert_abs_diff_eq!(j.get(i, i - 1), 1.0, epsilon = 2e-7);
             }
         }
     }

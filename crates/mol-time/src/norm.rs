@@ -77,6 +77,7 @@ pub fn rms_weighted(e: &[f64], w: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn weighted_rms_matches_definition() {
@@ -84,9 +85,9 @@ mod tests {
         w.update(&[1.0, -2.0]);
         let e = [1.001e-3, 2.001e-3];
         // e_i / w_i = 1 for both components.
-        assert!((w.norm(&e) - 1.0).abs() < 1e-12);
+        assert_abs_diff_eq!(w.norm(&e), 1.0, epsilon = 1e-12);
         w.update_max(&[0.0, 0.0], &[1.0, -2.0]);
-        assert!((w.norm(&e) - 1.0).abs() < 1e-12);
+        assert_abs_diff_eq!(w.norm(&e), 1.0, epsilon = 1e-12);
         // Zero weight: harmless for a zero entry, infinite for a nonzero one.
         assert_eq!(rms_weighted(&[0.0, 3.0], &[0.0, 1.0]), (4.5f64).sqrt());
         assert_eq!(rms_weighted(&[1e-300, 0.0], &[0.0, 1.0]), f64::INFINITY);

@@ -1,6 +1,7 @@
 //! Every analytic Jacobian of the problem library agrees with central differences of its
 //! right-hand side.
 
+use approx::assert_abs_diff_eq;
 use mol_core::{JacobianStructure, Matrix, OdeSystem};
 use mol_problems::{
     Hires, LinearDecay, ProtheroRobinson, ReferenceProblem, Robertson, RobertsonDae, VanDerPol,
@@ -58,16 +59,16 @@ fn exact_solutions_satisfy_their_equations() {
         p.rhs(t, &y, &mut f).unwrap();
         for i in 0..2 {
             // Truncation d²/6·|y'''| ≈ 1e-11.
-            assert!(((yp[i] - ym[i]) / (2.0 * d) - f[i]).abs() < 1e-9);
+            assert_abs_diff_eq!((yp[i] - ym[i]) / (2.0 * d), f[i], epsilon = 1e-9);
         }
         let pr = ProtheroRobinson::new(-1e6);
         let mut f = [0.0];
         pr.rhs(t, &pr.exact(t).unwrap(), &mut f).unwrap();
-        assert!((f[0] - t.cos()).abs() < 1e-9);
+        assert_abs_diff_eq!(f[0], t.cos(), epsilon = 1e-9);
     }
     // The Robertson reference conserves mass, y1 + y2 + y3 = 1: the printed values sum to
     // 1 − 1.0e-14, i.e. the reference's y3 is good to about 14 digits; no solver test can ask
     // for more than that in y3.
     let r = Robertson.reference();
-    assert!((r.iter().sum::<f64>() - 1.0).abs() < 2e-14);
+    assert_abs_diff_eq!(r.iter().sum::<f64>(), 1.0, epsilon = 2e-14);
 }

@@ -109,6 +109,7 @@ pub fn gmres<E>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     fn apply_matrix(a: &[Vec<f64>]) -> impl FnMut(&[f64], &mut [f64]) -> Result<(), ()> + '_ {
         move |v, out| {
@@ -152,7 +153,7 @@ mod tests {
         let mut ax = vec![0.0; n];
         apply_matrix(&a)(&out.x, &mut ax).unwrap();
         let true_res = norm(&ax.iter().zip(&b).map(|(p, q)| p - q).collect::<Vec<_>>()) / norm(&b);
-        assert!((true_res - out.relative_residual).abs() < 1e-12);
+        assert_abs_diff_eq!(true_res, out.relative_residual, epsilon = 1e-12);
     }
 
     /// `A = I − diag(μ)` with two distinct eigenvalues: the minimal polynomial has degree 2, so
@@ -177,7 +178,7 @@ mod tests {
         .unwrap();
         assert_eq!(out.iterations, 2);
         for i in 0..n {
-            assert!((out.x[i] - b[i] / diag[i]).abs() < 1e-9 * b[i] / diag[i]);
+            assert_abs_diff_eq!(out.x[i], b[i] / diag[i], epsilon = 1e-9 * b[i] / diag[i]);
         }
     }
 

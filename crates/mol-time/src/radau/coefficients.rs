@@ -81,6 +81,7 @@ pub fn apply(m: &[[f64; 3]; 3], x: &[Vec<f64>; 3], out: &mut [Vec<f64>; 3]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::{abs_diff_eq, assert_abs_diff_eq, relative_eq};
 
     /// The Radau IIA matrix from its closed form (Hairer & Wanner, Table IV.5.6).
     fn butcher() -> [[f64; 3]; 3] {
@@ -114,7 +115,8 @@ mod tests {
     fn constants_match_their_closed_forms() {
         let s6 = 6f64.sqrt();
         // Each constant is the correctly rounded value; 4 ulp leave room for the libm cbrt/sqrt.
-        let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * b.abs();
+        let close =
+            |a: f64, b: f64| relative_eq!(a, b, epsilon = 0.0, max_relative = 4.0 * f64::EPSILON);
         assert!(close(C1, (4.0 - s6) / 10.0) && close(C2, (4.0 + s6) / 10.0));
         let (c81, c9) = (81f64.cbrt(), 9f64.cbrt());
         let u1 = (6.0 + c81 - c9) / 30.0;
@@ -136,9 +138,12 @@ mod tests {
         for i in 0..3 {
             for j in 0..3 {
                 // The published 20-digit values agree to round-off (entries are O(1)).
-                assert!((lhs[i][j] - rhs[i][j]).abs() < 1e-14, "{i} {j}");
+                assert!(
+                    abs_diff_eq!(lhs[i][j], rhs[i][j], epsilon = 1e-14),
+                    "{i} {j}"
+                );
                 let e = if i == j { 1.0 } else { 0.0 };
-                assert!((id[i][j] - e).abs() < 1e-14);
+                assert_abs_diff_eq!(id[i][j], e, epsilon = 1e-14);
             }
         }
     }
@@ -156,14 +161,18 @@ mod tests {
             f0 + (0..3).map(|j| w[j] * C[j].powi(k)).sum::<f64>()
         };
         for k in 0..3 {
-            assert!(moment(k).abs() < 1e-13, "degree {k}: {}", moment(k));
+            assert!(
+                abs_diff_eq!(moment(k), 0.0, epsilon = 1e-13),
+                "degree {k}: {}",
+                moment(k)
+            );
         }
         assert!(moment(3).abs() > 1e-3);
         // Collocation: A c^{k−1} = c^k / k for k ≤ 3 (stage order 3).
         for k in 1..=3 {
             for i in 0..3 {
                 let s: f64 = (0..3).map(|j| a[i][j] * C[j].powi(k - 1)).sum();
-                assert!((s - C[i].powi(k) / k as f64).abs() < 1e-15);
+                assert_abs_diff_eq!(s, C[i].powi(k) / k as f64, epsilon = 1e-15);
             }
         }
     }

@@ -82,6 +82,7 @@ impl Controller {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn proposals_follow_radau5() {
@@ -93,20 +94,24 @@ mod tests {
         );
         // One Newton iteration: fac = min(0.9, 0.9·15/15) = 0.9; err = (0.9/2)^4 doubles h.
         let err = (0.9f64 / 2.0).powi(4);
-        assert!((c.propose(1.0, err, 1) - 2.0).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, err, 1), 2.0, epsilon = 1e-12);
         // Seven iterations: fac = 0.9·15/21.
         let fac = 0.9 * 15.0 / 21.0;
-        assert!((c.propose(1.0, 0.5, 7) - fac / 0.5f64.powf(0.25)).abs() < 1e-12);
+        assert_abs_diff_eq!(
+            c.propose(1.0, 0.5, 7),
+            fac / 0.5f64.powf(0.25),
+            epsilon = 1e-12
+        );
         // Clamps: at most 8×, at least 0.2×.
-        assert!((c.propose(1.0, 1e-12, 1) - 8.0).abs() < 1e-12);
-        assert!((c.propose(1.0, 1e6, 1) - 0.2).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, 1e-12, 1), 8.0, epsilon = 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, 1e6, 1), 0.2, epsilon = 1e-12);
         // Predictive: first acceptance is classical, the second uses the history.
         let h1 = c.accepted(1.0, 0.1, 1);
-        assert!((h1 - c.propose(1.0, 0.1, 1)).abs() < 1e-14);
+        assert_abs_diff_eq!(h1, c.propose(1.0, 0.1, 1), epsilon = 1e-14);
         let h2 = c.accepted(1.0, 0.5, 1);
         let q_pred: f64 = (0.25f64 / 0.1).powf(0.25) / 0.9;
         let q_std = 0.5f64.powf(0.25) / 0.9;
-        assert!((h2 - 1.0 / q_pred.max(q_std)).abs() < 1e-12);
+        assert_abs_diff_eq!(h2, 1.0 / q_pred.max(q_std), epsilon = 1e-12);
         assert!(h2 < c.propose(1.0, 0.5, 1));
     }
 }

@@ -77,6 +77,7 @@ impl Collocation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::{abs_diff_eq, assert_abs_diff_eq};
 
     #[test]
     fn polynomial_interpolates_the_stages_and_reproduces_cubics() {
@@ -94,14 +95,14 @@ mod tests {
         for &t in &[0.0, 0.1, C1 * h, 0.5, h, 1.3 * h] {
             p.evaluate(&[y(h)], (t - h) / h, &mut out);
             // Exact for a cubic up to round-off in the divided differences (values O(1)).
-            assert!((out[0] - y(t)).abs() < 1e-13, "t = {t}");
+            assert!(abs_diff_eq!(out[0], y(t), epsilon = 1e-13), "t = {t}");
         }
         // Extrapolation to a step of 1.5 h starting at h.
         let mut z0 = [vec![0.0], vec![0.0], vec![0.0]];
         p.extrapolate(1.5, &mut z0);
         for (i, c) in super::super::coefficients::C.iter().enumerate() {
             let t = h + c * 1.5 * h;
-            assert!((z0[i][0] - (y(t) - y(h))).abs() < 1e-13);
+            assert_abs_diff_eq!(z0[i][0], (y(t) - y(h)), epsilon = 1e-13);
         }
     }
 }

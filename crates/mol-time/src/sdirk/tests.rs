@@ -2,6 +2,7 @@
 
 use super::dense::hermite;
 use super::*;
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use faer::c64;
 
 /// The order conditions of Butcher's rooted trees up to order 4 for `(A, w, c)`: pairs of
@@ -59,7 +60,7 @@ fn order_conditions_hold_up_to_the_claimed_orders() {
                 // are ~1e-13. 1e-11 separates both from a wrong digit (≥ 1e-10 here).
                 if order <= p {
                     assert!(
-                        residual.abs() < 1e-11,
+                        abs_diff_eq!(residual, 0.0, epsilon = 1e-11),
                         "{} {label}: order-{order} condition residual {residual:e}",
                         t.name()
                     );
@@ -126,7 +127,11 @@ fn tableaus_are_l_stable_and_stiffly_accurate() {
 fn esdirk324_gamma_is_the_l_stability_root() {
     let g = esdirk324l2sa().map(|t| t.gamma()).unwrap_or(0.0);
     // 40 published digits, rounded to f64: the cubic vanishes to round-off (terms ~ 3).
-    assert!((6.0 * g.powi(3) - 18.0 * g * g + 9.0 * g - 1.0).abs() < 1e-14);
+    assert_abs_diff_eq!(
+        6.0 * g.powi(3) - 18.0 * g * g + 9.0 * g - 1.0,
+        0.0,
+        epsilon = 1e-14
+    );
 }
 
 fn alexander() -> TableauData {
@@ -212,7 +217,7 @@ fn malformed_tableaus_are_rejected_with_the_reason() {
     };
     match SdirkTableau::new(trapezoid) {
         Err(TableauError::NotLStable { r_infinity, .. }) => {
-            assert!((r_infinity + 1.0).abs() < 1e-8)
+            assert_abs_diff_eq!(r_infinity, -1.0, epsilon = 1e-8)
         }
         other => panic!("expected NotLStable, got {other:?}"),
     }
@@ -234,6 +239,6 @@ fn hermite_interpolant_reproduces_cubics() {
             (&[u(t0 + h)], &[du(t0 + h)]),
             &mut out,
         );
-        assert!((out[0] - u(t0 + theta * h)).abs() < 1e-13);
+        assert_abs_diff_eq!(out[0], u(t0 + theta * h), epsilon = 1e-13);
     }
 }

@@ -4,6 +4,7 @@
 //! `y_p = (λ sin ωt − ω cos ωt)/(λ² + ω²)` and the transient `(y0 − y_p(0)) e^{−λt}` decays by
 //! `e^{−λT}` per cycle, so the cycle-to-cycle difference falls geometrically at that rate.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, relative_eq};
 use mol_core::{OdeSystem, StateRefused};
 use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
 use mol_time::{Method, Options, METHOD_NAMES};
@@ -64,7 +65,7 @@ fn cycles_reach_the_periodic_solution_at_the_predicted_rate() {
         // cycle) and the integration error (~1e-10 against differences of ~1e-5).
         let ratio = report.history[4] / report.history[3];
         assert!(
-            (ratio - (-1.5f64).exp()).abs() < 1e-4,
+            abs_diff_eq!(ratio, (-1.5f64).exp(), epsilon = 1e-4),
             "{name}: ratio {ratio}"
         );
         // The cycle count follows from the exact solution: the difference between cycles c and
@@ -77,7 +78,10 @@ fn cycles_reach_the_periodic_solution_at_the_predicted_rate() {
             .map(|p| vec![exact((1.0 + p) * period)])
             .collect();
         let delta0 = rms_relative_difference(&second, &first);
-        assert!((report.history[0] - delta0).abs() < 1e-6 * delta0, "{name}");
+        assert!(
+            abs_diff_eq!(report.history[0], delta0, epsilon = 1e-6 * delta0),
+            "{name}"
+        );
         let predicted = (delta0 / tol).ln() / (sys.lambda * period);
         assert_eq!(
             report.cycles,
@@ -89,9 +93,16 @@ fn cycles_reach_the_periodic_solution_at_the_predicted_rate() {
         // (≤ tol/(1 − 0.223) relative) and the integration error.
         for (&t, y) in report.times.iter().zip(&report.states) {
             let exact = 2.0 + sys.periodic(t);
-            assert!(((y[0] - exact) / exact).abs() < 2e-7, "{name} at t = {t}");
+            assert!(
+                relative_eq!(y[0], exact, epsilon = 0.0, max_relative = 2e-7),
+                "{name} at t = {t}"
+            );
         }
-        assert!((report.times[10] - report.cycles as f64 * period).abs() < 1e-12);
+        assert_abs_diff_eq!(
+            report.times[10],
+            report.cycles as f64 * period,
+            epsilon = 1e-12
+        );
     }
 }
 

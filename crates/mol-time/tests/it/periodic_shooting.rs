@@ -9,6 +9,7 @@
 //! * The same with Neumann (zero-flux) ends and `Σ g = 0`: the total `Σ u` is conserved, so
 //!   `I − DΦ_T` is singular; the invariant passed to `shoot` must stay at its starting value.
 
+use approx::relative_eq;
 use mol_core::{JacobianStructure, OdeSystem, StateRefused};
 use mol_time::cycles::{rms_relative_difference, run_cycles, CycleStop};
 use mol_time::periodic::{shoot, ShootingSettings};
@@ -79,7 +80,7 @@ fn scalar_forced_decay_reaches_the_exact_periodic_solution() {
         for (t, y) in report.times.iter().zip(&report.states) {
             let exact = sys.periodic(*t);
             assert!(
-                ((y[0] - exact) / exact).abs() < 2e-8,
+                relative_eq!(y[0], exact, epsilon = 0.0, max_relative = 2e-8),
                 "{name}: t = {t}: {} vs {exact}",
                 y[0]
             );
@@ -328,7 +329,7 @@ fn conserved_total_stays_fixed_through_the_newton_steps() {
     for y in &report.states {
         let s: f64 = y.iter().sum();
         assert!(
-            (s - start_total).abs() < 1e-12 * start_total.abs(),
+            relative_eq!(s, start_total, epsilon = 0.0, max_relative = 1e-12),
             "{s} vs {start_total}"
         );
     }

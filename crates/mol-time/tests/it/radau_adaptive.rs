@@ -6,6 +6,7 @@
 //! requested tolerance, must be below 10 — equivalently, the error relative to
 //! `atol/rtol + |y_ref|` is below `10·rtol`. The solver and the judge use the same `atol`.
 
+use approx::assert_abs_diff_eq;
 use mol_problems::{
     scaled_error, Hires, LinearDecay, ReferenceProblem, Robertson, RobertsonDae, VanDerPol,
 };
@@ -125,7 +126,7 @@ fn robertson_dae_index_one() {
         assert!(err < 10.0, "scaled error {err}");
         // The algebraic constraint holds to round-off at every accepted step, since the last
         // stage satisfies it exactly (stiffly accurate): here at the end.
-        assert!((y.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+        assert_abs_diff_eq!(y.iter().sum::<f64>(), 1.0, epsilon = 1e-14);
     }
 }
 

@@ -1,5 +1,6 @@
 //! Convergence orders of Radau IIA (3 stages) in fixed-step mode, against exact solutions.
 
+use approx::{abs_diff_eq, relative_eq};
 use mol_problems::{LinearDecay, ProtheroRobinson, ReferenceProblem};
 use mol_time::radau::{Radau5, RadauOptions};
 use mol_time::{Options, Stepper};
@@ -63,13 +64,19 @@ fn fixed_step_order_five_on_a_linear_system() {
     // Radau IIA with s = 3 has classical order 2s − 1 = 5 (superconvergence at the step ends):
     // the measured slope must be within 0.3 of 5.
     for s in &end {
-        assert!((s - 5.0).abs() < 0.3, "end-point slopes {end:?}");
+        assert!(
+            abs_diff_eq!(*s, 5.0, epsilon = 0.3),
+            "end-point slopes {end:?}"
+        );
     }
     // Between the step ends the collocation polynomial is only accurate to O(h^{s+1}) = O(h⁴)
     // (Hairer, Nørsett & Wanner, Solving ODEs I, Thm. II.7.10), which dominates the O(h⁵) error
     // at the nodes: the dense output converges with order 4.
     for s in &dense {
-        assert!((s - 4.0).abs() < 0.3, "dense slopes {dense:?}");
+        assert!(
+            abs_diff_eq!(*s, 4.0, epsilon = 0.3),
+            "dense slopes {dense:?}"
+        );
     }
 }
 
@@ -103,13 +110,17 @@ fn prothero_robinson_stiff_limit_matches_the_theory() {
         // against errors ≥ 1.5e-13, ≤ 0.1 %) and the Newton residual (κ·w ≈ 4e-15 at most, in
         // practice far smaller for this linear problem with exact Jacobian): 2 % covers them.
         assert!(
-            (error - predicted).abs() < 0.02 * predicted.abs(),
+            relative_eq!(error, predicted, epsilon = 0.0, max_relative = 0.02),
             "h = {h}: error {error:e} vs predicted {predicted:e}"
         );
         errors.push(error.abs());
     }
     // Order 3 (not 5) in h; the O(h⁵/z) term shifts the slope by < 0.05 for these h.
     for s in slopes(&errors) {
-        assert!((s - 3.0).abs() < 0.3, "slopes {:?}", slopes(&errors));
+        assert!(
+            abs_diff_eq!(s, 3.0, epsilon = 0.3),
+            "slopes {:?}",
+            slopes(&errors)
+        );
     }
 }

@@ -1,5 +1,6 @@
 //! Every failure of Radau5 ends in its typed error, with the time (and step) where it happened.
 
+use approx::assert_abs_diff_eq;
 use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
 use mol_problems::{ReferenceProblem, RefuseAfter, Robertson};
 use mol_time::radau::{Radau5, RadauOptions};
@@ -81,7 +82,11 @@ fn transient_refusals_are_retried_and_counted() {
         radau.step(&sys, 1.0).unwrap();
     }
     // The exact solution e^{−t}: within 10 tolerances (rtol = 1e-6, atol = 1e-8).
-    assert!((radau.y()[0] - (-1f64).exp()).abs() < 10.0 * (1e-8 + 1e-6 * 0.37));
+    assert_abs_diff_eq!(
+        radau.y()[0],
+        (-1f64).exp(),
+        epsilon = 10.0 * (1e-8 + 1e-6 * 0.37)
+    );
 }
 
 /// y' = 1e10 sin(1e10 y) with a (wrong) zero Jacobian: simplified Newton is a fixed-point

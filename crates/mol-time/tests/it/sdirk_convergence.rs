@@ -1,5 +1,6 @@
 //! Fixed-step convergence orders and dense output of every registered SDIRK tableau.
 
+use approx::abs_diff_eq;
 use mol_core::OdeSystem;
 use mol_problems::{LinearDecay, ProtheroRobinson, ReferenceProblem};
 use mol_time::sdirk::{all_tableaus, Sdirk, SdirkOptions, SdirkTableau};
@@ -55,7 +56,7 @@ fn fixed_step_order_on_a_linear_system_is_the_classical_order() {
         );
         // Asymptotic slopes carry an O(h) correction; 0.3 is the brief's tolerance.
         assert!(
-            (p - t.order() as f64).abs() < 0.3,
+            abs_diff_eq!(p, t.order() as f64, epsilon = 0.3),
             "{}: slope {p}",
             t.name()
         );
@@ -81,7 +82,7 @@ fn prothero_robinson_shows_order_reduction_to_the_stage_order() {
             t.order()
         );
         assert!(
-            (p - q).abs() < 0.3,
+            abs_diff_eq!(p, q, epsilon = 0.3),
             "{}: slope {p}, stage order {q}",
             t.name()
         );

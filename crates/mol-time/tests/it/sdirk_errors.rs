@@ -1,5 +1,6 @@
 //! Every typed failure of the SDIRK integrator, provoked on purpose, for every tableau.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use mol_core::{OdeSystem, StateRefused};
 use mol_problems::{ReferenceProblem, VanDerPol};
 use mol_time::sdirk::{all_tableaus, Sdirk, SdirkOptions, SdirkTableau, TableauData};
@@ -242,7 +243,7 @@ fn reset_restarts_from_a_new_state_and_counts_statistics() {
         solve(&mut s, &PLAIN, 2.0, &OutputSpec::default()).unwrap();
         // Global error ≈ a few local tolerances (1e-8 relative): 1e-7 bounds it.
         assert!(
-            (s.y()[0] - 2.0 * (-1f64).exp()).abs() < 1e-7,
+            abs_diff_eq!(s.y()[0], 2.0 * (-1f64).exp(), epsilon = 1e-7),
             "{}",
             t.name()
         );
@@ -268,7 +269,7 @@ fn fixed_step_mode_takes_exactly_the_given_steps() {
         // 0.3, 0.6, 0.9 and the last step clipped to 1.0.
         assert_eq!(sol.t.len(), 4);
         for (k, &tk) in sol.t.iter().take(3).enumerate() {
-            assert!((tk - 0.3 * (k + 1) as f64).abs() < 1e-15);
+            assert_abs_diff_eq!(tk, 0.3 * (k + 1) as f64, epsilon = 1e-15);
         }
         assert_eq!(sol.t[3], 1.0);
         assert_eq!((s.stats().accepted_steps, s.stats().rejected_steps), (4, 0));

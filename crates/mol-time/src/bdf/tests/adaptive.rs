@@ -15,6 +15,7 @@
 use super::{bdf_options, run_to};
 use crate::bdf::{Bdf, BdfOptions};
 use crate::{Options, Stats, Stepper};
+use approx::assert_abs_diff_eq;
 use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
 use mol_problems::{
     scaled_error, Hires, LinearDecay, ReferenceProblem, Robertson, RobertsonDae, VanDerPol,
@@ -59,7 +60,7 @@ fn robertson_dae_to_1e11_within_tolerance() {
     run_to(&mut s, &p, p.t_end()).unwrap();
     let y = s.y();
     // κ·w ≈ 0.03 (1e-14 + 1e-8) ≈ 3e-10 bounds the Newton residual of the sum.
-    assert!((y[0] + y[1] + y[2] - 1.0).abs() < 3e-10);
+    assert_abs_diff_eq!(y[0] + y[1] + y[2], 1.0, epsilon = 3e-10);
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The difference array represents the interpolating polynomial exactly.
 
 use crate::bdf::differences::{DenseOutput, Differences};
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 
 /// A cubic, reproduced exactly by differences of order ≥ 3.
 fn cubic(t: f64) -> Vec<f64> {
@@ -24,7 +25,7 @@ fn rescaling_reproduces_the_differences_on_the_new_grid() {
             for c in 0..2 {
                 // Exact algebra on O(1) numbers: only round-off, a few ulps of the entries.
                 assert!(
-                    (d.row(j)[c] - expected.row(j)[c]).abs() < 1e-13,
+                    abs_diff_eq!(d.row(j)[c], expected.row(j)[c], epsilon = 1e-13),
                     "factor {factor}, row {j}"
                 );
             }
@@ -45,7 +46,7 @@ fn dense_output_interpolates_the_polynomial_and_accept_shifts_the_grid() {
         dense.evaluate(t, &mut out);
         let exact = cubic(t);
         // A cubic is reproduced exactly by its degree-3 interpolant: round-off only.
-        assert!((out[0] - exact[0]).abs() < 1e-14 && (out[1] - exact[1]).abs() < 1e-14);
+        assert_abs_diff_eq!(out[..], exact[..], epsilon = 1e-14);
     }
     // Accepting the exact next value with order 3 gives the differences at t0 + h.
     let coeffs = crate::bdf::coefficients::Coefficients::new(false);
@@ -54,11 +55,12 @@ fn dense_output_interpolates_the_polynomial_and_accept_shifts_the_grid() {
     let next = cubic(t0 + h);
     let corr = [next[0] - pred[0], next[1] - pred[1]];
     // The cubic's predictor (extrapolation by its own interpolant) is exact: d = ∇⁴ y = 0.
-    assert!(corr[0].abs() < 1e-14 && corr[1].abs() < 1e-14);
+    assert_abs_diff_eq!(corr[0], 0.0, epsilon = 1e-14);
+    assert_abs_diff_eq!(corr[1], 0.0, epsilon = 1e-14);
     d.accept(k, &corr);
     let mut expected = Differences::new(2);
     expected.load_history(&history(t0 + h, h, k));
     for j in 0..=k {
-        assert!((d.row(j)[0] - expected.row(j)[0]).abs() < 1e-14);
+        assert_abs_diff_eq!(d.row(j)[0], expected.row(j)[0], epsilon = 1e-14);
     }
 }

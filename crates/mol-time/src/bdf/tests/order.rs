@@ -4,6 +4,7 @@
 use super::bdf_options;
 use crate::bdf::{Bdf, BdfOptions};
 use crate::{Options, Stepper};
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use mol_problems::{LinearDecay, ProtheroRobinson, ReferenceProblem};
 
 /// Largest max-norm errors at the step points and at the step midpoints (dense output) of
@@ -35,7 +36,7 @@ fn errors<P: ReferenceProblem>(p: &P, k: usize, n: usize, t_end: f64, ndf: bool)
         mid_error = mid_error.max(max_diff(&out, &exact(mid)));
         step_error = step_error.max(max_diff(s.y(), &exact(s.t())));
     }
-    assert!((s.t() - t_end).abs() < 1e-14);
+    assert_abs_diff_eq!(s.t(), t_end, epsilon = 1e-14);
     // No error test in fixed-step mode: every step is accepted.
     assert_eq!(s.stats().accepted_steps, n);
     assert_eq!(s.stats().rejected_steps, 0);
@@ -68,7 +69,7 @@ fn check_orders<P: ReferenceProblem>(
         for (name, e, order) in [("steps", &end, k), ("midpoint", &mid, k + dense_extra)] {
             for s in slopes(e) {
                 assert!(
-                    (s - order as f64).abs() < 0.3,
+                    abs_diff_eq!(s, order as f64, epsilon = 0.3),
                     "ndf {ndf} k {k} {name}: errors {e:?}, slopes {:?}",
                     slopes(e)
                 );
