@@ -1,49 +1,5 @@
-//! Newton–Krylov shooting for the periodic state `Φ_T(y0) = y0`.
-//!
-//! Each iteration integrates two consecutive cycles with the caller's stepper, `A` restarted
-//! from the iterate `y` and `B` continuing the same integration from `Φ_T(y)`, and compares them
-//! at the sample phases with the caller's measure, exactly as the brute-force runner
-//! ([`crate::cycles::run_cycles`]) compares consecutive cycles. If the difference is below the
-//! tolerance the run has converged and `B` is the periodic cycle (verified by a plain cycle).
-//! Otherwise Newton's step from `x = Φ_T(y)` (the start of `B`, with `r = Φ_T(x) − x` its end
-//! minus start) solves
-//!
-//! ```text
-//!     (I − M̂) d = r,      x ← x + d,
-//! ```
-//!
-//! by GMRES ([`super::gmres()`]) with the products `M̂ v` of the variational equation along `B`
-//! ([`super::linearisation`]). The plain cycle between Newton steps costs one integration but
-//! gives the exact criterion of the transient run and contracts every mode by its multiplier.
-//!
-//! **Conserved directions.** A linear invariant `ℓᵀ y` of the system (`ℓᵀ f ≡ 0`: the total mass
-//! of a conservative discretisation integrated in its deviation from the exact total, or the
-//! undamped highest mode of a Chebyshev collocation with substituted boundary fluxes) gives
-//! `ℓᵀ M̂ = ℓᵀ`: `I − M̂` is singular, with the left null vector `ℓ`, and its null vector moves
-//! the orbit to another value of the invariant. With the invariants orthonormalised into
-//! `q_1..q_p`, GMRES solves the bordered system
-//!
-//! ```text
-//!     (I − M̂ + Σ_j q_j q_jᵀ) d = r,
-//! ```
-//!
-//! which is nonsingular when the null space of `I − M̂` is spanned by the invariants' directions,
-//! and whose solution has `q_jᵀ d = q_jᵀ r = 0` (apply `q_iᵀ`: `q_iᵀ(I − M̂) = 0`) and so solves
-//! the singular system inside the constraint set. After each update the state is projected back
-//! onto `q_jᵀ x = q_jᵀ y_start` (round-off only).
-//!
-//! **Noise floor.** Every Newton iterate restarts the integrator, so the difference of `A` and
-//! `B` contains the difference of two step sequences, of the order of the integration error.
-//! When a Newton step no longer halves the difference, Newton stops and plain cycles continue
-//! the integration (their step sequences converge as the state does), as in the transient run.
-//!
-//! **Globalisation.** A Newton iterate the integrator cannot integrate (a refused state, a step
-//! size collapse) is retried with the step halved, up to [`MAX_HALVINGS`] times.
-//!
-//! **Budgets.** The period integrations are bounded by `max_period_integrations`, each step by
-//! the stepper's `Options::max_steps` and `Options::wall_clock`; the wall clock is also checked
-//! before every GMRES product (with the `options` passed to [`shoot`]), and a
-//! [`SolverError::WallClock`] is never retried by halving.
+//! Newton–Krylov shooting for the periodic state `Φ_T(y0) = y0`: the method is described in
+//! the module documentation of [`super`].
 
 use super::gmres::gmres;
 use super::linearisation::Linearisation;
@@ -57,7 +13,7 @@ use mol_core::OdeSystem;
 const STAGNATION: f64 = 0.5;
 
 /// Halvings of a Newton step whose cycle cannot be integrated before giving up.
-pub const MAX_HALVINGS: usize = 6;
+const MAX_HALVINGS: usize = 6;
 
 /// Settings of [`shoot`].
 #[derive(Debug, Clone, PartialEq)]
@@ -287,7 +243,7 @@ fn orthonormal(invariants: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, SolverError> {
 }
 
 /// Finds the periodic state of `sys` forced with period `period`, starting from the stepper's
-/// current `(t0, y)` as the first guess; see the module documentation. `phases` (in `[0, 1]`,
+/// current `(t0, y)` as the first guess; see the module documentation of [`super`]. `phases` (in `[0, 1]`,
 /// increasing) are where the cycles are sampled and compared by `measure`, as in
 /// [`crate::cycles::run_cycles`]. `options` are the integrator's (for the increments of a
 /// finite-difference Jacobian).
