@@ -21,8 +21,7 @@
 mod jacobian_cost;
 
 use mol_problems::{scaled_error, ReferenceProblem};
-use mol_time::sdirk::{all_tableaus, SdirkOptions};
-use mol_time::{Method, Options, OutputSpec, SolverError, Stats, METHOD_NAMES};
+use mol_time::{Method, Options, OutputSpec, SolverError, Stats};
 
 /// How `atol` follows `rtol`: `atol = max(factor·rtol, floor)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,20 +72,20 @@ pub fn options_for(rtol: f64, rule: AtolRule) -> Options {
     Options::with_tolerances(rtol, rule.atol(rtol))
 }
 
-/// The integrators benchmarked, with a label each: `bdf`, `radau5` (default options, as
-/// [`Method::from_name`] gives them) and every registered SDIRK tableau (`sdirk:<name>`, default
-/// options with that tableau; plain `sdirk` would give only the default `sdirk4`).
+/// The integrators benchmarked ([`Method::registered`]), with a label each: `bdf`, `radau5`
+/// (default options) and every registered SDIRK tableau (`sdirk:<name>`, default options with
+/// that tableau).
 pub fn methods() -> Vec<(String, Method)> {
-    let mut list: Vec<(String, Method)> = METHOD_NAMES
-        .iter()
-        .filter(|name| **name != "sdirk")
-        .filter_map(|name| Method::from_name(name).ok().map(|m| (name.to_string(), m)))
-        .collect();
-    list.extend(all_tableaus().into_iter().map(|tableau| {
-        let label = format!("sdirk:{}", tableau.name());
-        (label, Method::Sdirk(SdirkOptions::with_tableau(tableau)))
-    }));
-    list
+    Method::registered()
+        .into_iter()
+        .map(|method| {
+            let label = match &method {
+                Method::Sdirk(o) => format!("sdirk:{}", o.tableau.name()),
+                other => other.name().to_string(),
+            };
+            (label, method)
+        })
+        .collect()
 }
 
 /// Result of one run.

@@ -12,6 +12,7 @@
 //! | [`ProtheroRobinson`] | 1 | stiff, exact solution | y = sin t |
 //! | [`LinearDecay`] | 2 | linear, exact solution | y = e^{−t}(cos t, −sin t) |
 //! | [`RefuseAfter`] | 1 | fault injection: refuses every state after a time | y = e^{−t} before it |
+//! | [`RefuseFirst`] | 1 | fault injection: refuses its first evaluations after t = 0 | y = e^{−t} |
 //!
 //! Every problem provides its analytic Jacobian; [`WithoutJacobian`] hides it, so that the
 //! coloured finite-difference Jacobian can be exercised on the same problems.
@@ -26,7 +27,7 @@ mod robertson;
 mod van_der_pol;
 mod without_jacobian;
 
-pub use faults::RefuseAfter;
+pub use faults::{RefuseAfter, RefuseFirst};
 pub use hires::Hires;
 pub use linear::{LinearDecay, ProtheroRobinson};
 pub use reference::{scaled_error, ReferenceProblem};

@@ -14,6 +14,7 @@
 //!   formula is used. It avoids the step-size oscillations of the standard controller on stiff
 //!   problems.
 
+use crate::error::invalid;
 use crate::SolverError;
 
 /// Which step-size controller drives a Runge–Kutta method's adaptive mode.
@@ -59,13 +60,6 @@ impl Default for ControllerSettings {
 impl ControllerSettings {
     /// Checks every field; the error names it as `controller_settings.<field>`.
     pub fn validate(&self) -> Result<(), SolverError> {
-        let invalid = |name, value, allowed| {
-            Err(SolverError::InvalidOption {
-                name,
-                value,
-                allowed,
-            })
-        };
         if !(self.safety > 0.0 && self.safety <= 1.0) {
             return invalid("controller_settings.safety", self.safety, "in (0, 1]");
         }

@@ -28,6 +28,7 @@
 //! own budget bounds the run: `Options::wall_clock` (checked before every step attempt) and
 //! `Options::max_steps`.
 
+use crate::error::invalid;
 use crate::{SolverError, Stepper, WallClock};
 use mol_core::OdeSystem;
 
@@ -134,32 +135,16 @@ where
     M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
 {
     if !(period > 0.0 && period.is_finite()) {
-        return Err(SolverError::InvalidOption {
-            name: "period",
-            value: period,
-            allowed: "finite and > 0",
-        });
+        return invalid("period", period, "finite and > 0");
     }
     if phases.is_empty() {
-        return Err(SolverError::InvalidOption {
-            name: "phases",
-            value: 0.0,
-            allowed: "at least one phase in [0, 1]",
-        });
+        return invalid("phases", 0.0, "at least one phase in [0, 1]");
     }
     if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
-        return Err(SolverError::InvalidOption {
-            name: "phase",
-            value: bad,
-            allowed: "in [0, 1]",
-        });
+        return invalid("phase", bad, "in [0, 1]");
     }
     if phases.windows(2).any(|w| w[1] < w[0]) {
-        return Err(SolverError::InvalidOption {
-            name: "phases",
-            value: f64::NAN,
-            allowed: "increasing",
-        });
+        return invalid("phases", f64::NAN, "increasing");
     }
     let (max_cycles, tolerance) = match stop {
         CycleStop::Fixed(n) => (n, None),
@@ -169,11 +154,7 @@ where
         } => (max_cycles, Some(tolerance)),
     };
     if max_cycles == 0 {
-        return Err(SolverError::InvalidOption {
-            name: "cycles",
-            value: 0.0,
-            allowed: ">= 1",
-        });
+        return invalid("cycles", 0.0, ">= 1");
     }
     let n = stepper.y().len();
     let t0 = stepper.t();

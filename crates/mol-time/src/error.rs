@@ -139,3 +139,16 @@ pub enum SolverError {
     #[error(transparent)]
     Structure(#[from] StructureError),
 }
+
+/// `Err(InvalidOption { name, value, allowed })`, the answer of every options check.
+pub(crate) fn invalid<T>(
+    name: &'static str,
+    value: f64,
+    allowed: &'static str,
+) -> Result<T, SolverError> {
+    Err(SolverError::InvalidOption {
+        name,
+        value,
+        allowed,
+    })
+}

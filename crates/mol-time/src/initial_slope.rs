@@ -6,35 +6,32 @@
 //! general `M` one LU factorisation of `M` (the iteration matrix with `c = 1`, `J = 0`), or
 //! `v_0 = 0` if `M` is singular. Only predictors and dense output depend on `v_0`.
 
-use crate::Stats;
+use crate::driver::Core;
 use mol_core::{JacobianStructure, MassMatrix, Matrix};
 use mol_linalg::IterationMatrix;
 
-/// Writes `v_0` with `M v_0 = f0` into `slope`. A general `M` is factorised in `lu` (counted
-/// in `stats`), which then holds no factorisation of the iteration matrix; returns whether
-/// it did.
+/// Writes `v_0` with `M v_0 = f0` into `slope`. A general `M` is factorised in `lu`, the
+/// method's iteration matrix, which then holds no factorisation of `E` (the core is told, and
+/// counts the factorisation).
 pub(crate) fn initial_slope(
     mass: &MassMatrix,
     structure: &JacobianStructure,
     f0: &[f64],
     lu: &mut IterationMatrix<f64>,
-    stats: &mut Stats,
+    core: &mut Core,
     slope: &mut [f64],
-) -> bool {
+) {
     match mass {
-        MassMatrix::Identity => {
-            slope.copy_from_slice(f0);
-            false
-        }
+        MassMatrix::Identity => slope.copy_from_slice(f0),
         MassMatrix::Diagonal(m) => {
             for ((v, &f), &mi) in slope.iter_mut().zip(f0).zip(m) {
                 *v = if mi == 0.0 { 0.0 } else { f / mi };
             }
-            false
         }
         MassMatrix::General(_) => {
             let zero = Matrix::zeros(f0.len(), structure);
-            stats.lu_factorisations += 1;
+            core.stats.lu_factorisations += 1;
+            core.jacobian.factorised(None);
             slope.copy_from_slice(f0);
             let solved = lu
                 .factor(1.0, mass, &zero)
@@ -42,7 +39,6 @@ pub(crate) fn initial_slope(
             if solved.is_err() || slope.iter().any(|v| !v.is_finite()) {
                 slope.fill(0.0);
             }
-            true
         }
     }
 }

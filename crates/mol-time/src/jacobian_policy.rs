@@ -36,6 +36,7 @@
 //! `QUOT1`, `QUOT2`). A restart ([`Stepper::reset`](crate::Stepper::reset)) keeps `J` and its
 //! factorisation, as stale.
 
+use crate::error::invalid;
 use crate::SolverError;
 
 /// The knobs of the Jacobian and factorisation reuse (see the module documentation). Every
@@ -96,13 +97,6 @@ impl JacobianReuse {
 
     /// Checks every field; the error names it as `jacobian.<field>`.
     pub fn validate(&self) -> Result<(), SolverError> {
-        let invalid = |name, value, allowed| {
-            Err(SolverError::InvalidOption {
-                name,
-                value,
-                allowed,
-            })
-        };
         if let Some(rate) = self.max_rate {
             if !(0.0..1.0).contains(&rate) {
                 return invalid("jacobian.max_rate", rate, "None or in [0, 1)");

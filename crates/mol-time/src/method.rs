@@ -56,6 +56,23 @@ impl Method {
         }
     }
 
+    /// Every registered method: each family of [`METHOD_NAMES`] with its default options, and
+    /// SDIRK once per registered tableau ([`all_tableaus`](crate::sdirk::all_tableaus)). The
+    /// one list that tests and benchmarks loop over, so that a new method or tableau is covered
+    /// the moment it is registered.
+    pub fn registered() -> Vec<Method> {
+        let mut methods = vec![
+            Method::Bdf(BdfOptions::default()),
+            Method::Radau5(RadauOptions::default()),
+        ];
+        methods.extend(
+            crate::sdirk::all_tableaus()
+                .into_iter()
+                .map(|tableau| Method::Sdirk(SdirkOptions::with_tableau(tableau))),
+        );
+        methods
+    }
+
     /// The family's name, as [`from_name`](Self::from_name) accepts it: `"bdf"` (NDF
     /// included), `"radau5"` or `"sdirk"` (any tableau). [`Display`](std::fmt::Display) adds
     /// the variant where the family has several.

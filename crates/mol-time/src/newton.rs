@@ -17,6 +17,7 @@
 //! error after the remaining iterations, `θ_k^{k_max − k}/(1 − θ_k) ‖Δ_k‖`, exceeds `κ`. The
 //! first iteration uses `η_0 = max(η_prev, ε)^{0.8}` carried over from the previous stage.
 
+use crate::error::invalid;
 use crate::norm::ErrorWeights;
 use crate::{SolverError, Stats};
 use mol_core::{OdeSystem, StateRefused};
@@ -63,19 +64,11 @@ impl NewtonSettings {
     /// `<prefix>.kappa` through `names`.
     pub(crate) fn validate(&self, names: [&'static str; 2]) -> Result<(), SolverError> {
         if self.max_iterations == 0 {
-            return Err(SolverError::InvalidOption {
-                name: names[0],
-                value: 0.0,
-                allowed: ">= 1",
-            });
+            return invalid(names[0], 0.0, ">= 1");
         }
         if let Some(kappa) = self.kappa {
             if !(kappa > 0.0 && kappa < 1.0) {
-                return Err(SolverError::InvalidOption {
-                    name: names[1],
-                    value: kappa,
-                    allowed: "None or in (0, 1)",
-                });
+                return invalid(names[1], kappa, "None or in (0, 1)");
             }
         }
         Ok(())

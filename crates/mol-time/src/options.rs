@@ -3,6 +3,7 @@
 //! Local errors are measured in the weighted RMS norm of [`crate::norm`] with weights
 //! `w_i = atol_i + rtol·|y_i|`; a step is accepted when that norm is ≤ 1.
 
+use crate::error::invalid;
 use crate::wall_clock::WallClock;
 use crate::SolverError;
 
@@ -100,58 +101,53 @@ impl Options {
 
     /// Checks every field against its allowed range for a system of dimension `n`.
     pub fn validate(&self, n: usize) -> Result<(), SolverError> {
-        let invalid = |name, value, allowed| SolverError::InvalidOption {
-            name,
-            value,
-            allowed,
-        };
         if !(self.rtol > 0.0 && self.rtol < 1.0) {
-            return Err(invalid("rtol", self.rtol, "in (0, 1)"));
+            return invalid("rtol", self.rtol, "in (0, 1)");
         }
         match &self.atol {
             Tolerance::Scalar(a) => {
                 if !(*a >= 0.0 && a.is_finite()) {
-                    return Err(invalid("atol", *a, "finite and >= 0"));
+                    return invalid("atol", *a, "finite and >= 0");
                 }
             }
             Tolerance::Vector(v) => {
                 if v.len() != n {
-                    return Err(invalid(
+                    return invalid(
                         "atol (length)",
                         v.len() as f64,
                         "equal to the system dimension",
-                    ));
+                    );
                 }
                 if let Some(a) = v.iter().find(|a| !(**a >= 0.0 && a.is_finite())) {
-                    return Err(invalid("atol", *a, "finite and >= 0 in every component"));
+                    return invalid("atol", *a, "finite and >= 0 in every component");
                 }
             }
         }
         if let Some(h) = self.initial_step {
             if !(h > 0.0 && h.is_finite()) {
-                return Err(invalid("initial_step", h, "finite and > 0"));
+                return invalid("initial_step", h, "finite and > 0");
             }
         }
         if !(self.max_step > 0.0) {
-            return Err(invalid("max_step", self.max_step, "> 0"));
+            return invalid("max_step", self.max_step, "> 0");
         }
         if !(self.min_step >= 0.0 && self.min_step < self.max_step) {
-            return Err(invalid("min_step", self.min_step, ">= 0 and < max_step"));
+            return invalid("min_step", self.min_step, ">= 0 and < max_step");
         }
         if self.max_steps == 0 {
-            return Err(invalid("max_steps", 0.0, ">= 1"));
+            return invalid("max_steps", 0.0, ">= 1");
         }
         if let Some(h) = self.fixed_step {
             if !(h > 0.0 && h.is_finite()) {
-                return Err(invalid("fixed_step", h, "finite and > 0"));
+                return invalid("fixed_step", h, "finite and > 0");
             }
             if h > self.max_step {
-                return Err(invalid("fixed_step", h, "<= max_step"));
+                return invalid("fixed_step", h, "<= max_step");
             }
         }
         if let Some(w) = &self.wall_clock {
             if !(w.seconds > 0.0 && w.seconds.is_finite()) {
-                return Err(invalid("wall_clock (seconds)", w.seconds, "finite and > 0"));
+                return invalid("wall_clock (seconds)", w.seconds, "finite and > 0");
             }
         }
         Ok(())

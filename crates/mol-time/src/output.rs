@@ -2,6 +2,7 @@
 //! output (the steps are never forced onto them), optionally every accepted step, and an
 //! observer called after each accepted step that may stop the integration.
 
+use crate::error::invalid;
 use crate::{SolverError, Stats, Stepper};
 use mol_core::OdeSystem;
 use std::ops::ControlFlow;
@@ -53,29 +54,17 @@ where
 {
     let t0 = stepper.t();
     if !(t_end > t0) {
-        return Err(SolverError::InvalidOption {
-            name: "t_end",
-            value: t_end,
-            allowed: "greater than the initial time",
-        });
+        return invalid("t_end", t_end, "greater than the initial time");
     }
     if let Some(&bad) = spec
         .times
         .iter()
         .find(|&&t| !(t >= t0 && t <= t_end) || t.is_nan())
     {
-        return Err(SolverError::InvalidOption {
-            name: "output time",
-            value: bad,
-            allowed: "inside [t0, t_end]",
-        });
+        return invalid("output time", bad, "inside [t0, t_end]");
     }
     if spec.times.windows(2).any(|w| w[1] < w[0]) {
-        return Err(SolverError::InvalidOption {
-            name: "output times",
-            value: f64::NAN,
-            allowed: "sorted in increasing order",
-        });
+        return invalid("output times", f64::NAN, "sorted in increasing order");
     }
     let n = stepper.y().len();
     let mut solution = Solution::default();

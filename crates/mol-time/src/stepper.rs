@@ -6,6 +6,7 @@
 //! the last step. Every method's `step` is the one loop of the step driver (`driver/`). The problem is passed to each call, so one system can drive several
 //! steppers and a stepper holds no borrow.
 
+use crate::error::invalid;
 use crate::{SolverError, Stats};
 use mol_core::OdeSystem;
 
@@ -61,10 +62,6 @@ pub(crate) fn check_state(
     if t.is_finite() {
         Ok(())
     } else {
-        Err(SolverError::InvalidOption {
-            name,
-            value: t,
-            allowed: "finite",
-        })
+        invalid(name, t, "finite")
     }
 }

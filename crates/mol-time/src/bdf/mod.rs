@@ -106,6 +106,7 @@ pub use coefficients::MAX_ORDER;
 pub use options::BdfOptions;
 
 use crate::driver::{self, Core};
+use crate::error::invalid;
 use crate::jacobian::JacobianCache;
 use crate::newton::{NewtonLimits, NewtonWork};
 use crate::norm::ErrorWeights;
@@ -181,18 +182,10 @@ impl Bdf {
         bdf: BdfOptions,
     ) -> Result<Self, SolverError> {
         if history.len() < 2 {
-            return Err(SolverError::InvalidOption {
-                name: "history (length)",
-                value: history.len() as f64,
-                allowed: ">= 2 values",
-            });
+            return invalid("history (length)", history.len() as f64, ">= 2 values");
         }
         if !(h > 0.0 && h.is_finite()) {
-            return Err(SolverError::InvalidOption {
-                name: "h",
-                value: h,
-                allowed: "finite and > 0",
-            });
+            return invalid("h", h, "finite and > 0");
         }
         for y in history {
             check_initial_state(sys.dim(), y)?;

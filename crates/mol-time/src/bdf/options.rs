@@ -1,6 +1,7 @@
 //! Method-specific options of the BDF integrator.
 
 use super::coefficients::MAX_ORDER;
+use crate::error::invalid;
 use crate::{ControllerSettings, JacobianReuse, NewtonSettings, SolverError};
 
 /// Knobs of [`Bdf`](super::Bdf). The defaults follow scipy's `BDF` / MATLAB's `ode15s` for the
@@ -68,13 +69,6 @@ impl Default for BdfOptions {
 impl BdfOptions {
     /// Checks every field; the error names the offending field.
     pub fn validate(&self) -> Result<(), SolverError> {
-        let invalid = |name, value, allowed| {
-            Err(SolverError::InvalidOption {
-                name,
-                value,
-                allowed,
-            })
-        };
         if !(1..=MAX_ORDER).contains(&self.max_order) {
             return invalid("max_order", self.max_order as f64, "in 1..=5");
         }

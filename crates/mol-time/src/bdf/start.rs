@@ -24,17 +24,14 @@ impl Bdf {
             span,
         )?;
         self.f_current = true;
-        let factorised = initial_slope(
+        initial_slope(
             sys.mass(),
             self.jac.structure(),
             &self.work.f,
             &mut self.lu,
-            &mut self.core.stats,
+            &mut self.core,
             &mut self.work.d,
         );
-        if factorised {
-            self.core.jacobian.factorised(None);
-        }
         let h = self.core.h;
         self.diffs.restart(h, &self.work.d);
         self.spacing = h;

@@ -42,6 +42,7 @@ mod streaks;
 pub(crate) use self::core::Core;
 pub(crate) use streaks::Streaks;
 
+use crate::error::invalid;
 use crate::SolverError;
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::LinalgError;
@@ -187,11 +188,7 @@ fn check_stop_time(t: f64, t_stop: f64) -> Result<(), SolverError> {
     if t_stop > t {
         Ok(())
     } else {
-        Err(SolverError::InvalidOption {
-            name: "t_stop",
-            value: t_stop,
-            allowed: "greater than the current time",
-        })
+        invalid("t_stop", t_stop, "greater than the current time")
     }
 }
 

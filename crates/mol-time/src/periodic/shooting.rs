@@ -3,6 +3,7 @@
 
 use super::gmres::gmres;
 use super::linearisation::Linearisation;
+use crate::error::invalid;
 use crate::{Options, SolverError, Stepper};
 use mol_core::OdeSystem;
 
@@ -170,45 +171,40 @@ impl<St: Stepper, S: OdeSystem + ?Sized> Runner<'_, St, S> {
 }
 
 fn check_settings(n: usize, phases: &[f64], s: &ShootingSettings) -> Result<(), SolverError> {
-    let invalid = |name, value, allowed| SolverError::InvalidOption {
-        name,
-        value,
-        allowed,
-    };
     if !(s.tolerance > 0.0 && s.tolerance.is_finite()) {
-        return Err(invalid("tolerance", s.tolerance, "finite and > 0"));
+        return invalid("tolerance", s.tolerance, "finite and > 0");
     }
     if !(s.krylov_tolerance > 0.0 && s.krylov_tolerance < 1.0) {
-        return Err(invalid("krylov_tolerance", s.krylov_tolerance, "in (0, 1)"));
+        return invalid("krylov_tolerance", s.krylov_tolerance, "in (0, 1)");
     }
     if s.max_krylov_iterations == 0 {
-        return Err(invalid("max_krylov_iterations", 0.0, ">= 1"));
+        return invalid("max_krylov_iterations", 0.0, ">= 1");
     }
     if s.max_period_integrations < 2 {
-        return Err(invalid(
+        return invalid(
             "max_period_integrations",
             s.max_period_integrations as f64,
             ">= 2 (two cycles are compared)",
-        ));
+        );
     }
     if s.variational_steps == 0 {
-        return Err(invalid("variational_steps", 0.0, ">= 1"));
+        return invalid("variational_steps", 0.0, ">= 1");
     }
     if let Some(l) = s.invariants.iter().find(|l| l.len() != n) {
-        return Err(invalid(
+        return invalid(
             "invariant (length)",
             l.len() as f64,
             "equal to the system dimension",
-        ));
+        );
     }
     if phases.is_empty() {
-        return Err(invalid("phases", 0.0, "at least one phase in [0, 1]"));
+        return invalid("phases", 0.0, "at least one phase in [0, 1]");
     }
     if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
-        return Err(invalid("phase", bad, "in [0, 1]"));
+        return invalid("phase", bad, "in [0, 1]");
     }
     if phases.windows(2).any(|w| w[1] < w[0]) {
-        return Err(invalid("phases", f64::NAN, "increasing"));
+        return invalid("phases", f64::NAN, "increasing");
     }
     Ok(())
 }
@@ -231,11 +227,11 @@ fn orthonormal(invariants: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, SolverError> {
         }
         let norm = dot(&v, &v).sqrt();
         if !(norm > 1e-10 * scale) {
-            return Err(SolverError::InvalidOption {
-                name: "invariants",
-                value: i as f64,
-                allowed: "linearly independent, nonzero vectors (this index depends on the previous ones)",
-            });
+            return invalid(
+                "invariants",
+                i as f64,
+                "linearly independent, nonzero vectors (this index depends on the previous ones)",
+            );
         }
         q.push(v.into_iter().map(|x| x / norm).collect());
     }
@@ -262,11 +258,7 @@ where
     M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
 {
     if !(period > 0.0 && period.is_finite()) {
-        return Err(SolverError::InvalidOption {
-            name: "period",
-            value: period,
-            allowed: "finite and > 0",
-        });
+        return invalid("period", period, "finite and > 0");
     }
     let n = sys.dim();
     check_settings(n, phases, settings)?;

@@ -154,17 +154,14 @@ impl StepMethod for Sdirk {
             span,
         )?;
         self.f_exact_valid = true;
-        let factorised = initial_slope(
+        initial_slope(
             sys.mass(),
             self.jacobian.structure(),
             &self.f_exact,
             &mut self.lu,
-            &mut self.core.stats,
+            &mut self.core,
             &mut self.slope,
         );
-        if factorised {
-            self.core.jacobian.factorised(None);
-        }
         self.slope_prev.copy_from_slice(&self.slope);
         // The explicit first stage sees the constraint residual of the algebraic rows as zero.
         self.fsal.copy_from_slice(&self.f_exact);

@@ -1,15 +1,15 @@
 //! Dense output of every method: inside the last step it interpolates, outside it and into a
 //! slice of the wrong length it is a typed error (never a panic, never a partly filled slice).
 
-use crate::methods::all_methods;
 use mol_problems::{LinearDecay, ReferenceProblem};
-use mol_time::{Options, SolverError, Stepper};
+use mol_time::{Method, Options, SolverError, Stepper};
 
 #[test]
 fn a_wrongly_sized_output_slice_is_a_typed_error() {
     let p = LinearDecay;
     let options = Options::with_tolerances(1e-8, 1e-10);
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let mut stepper = method.build(&p, 0.0, &p.initial_state(), &options).unwrap();
         // Before the first step (the dense output is the initial state) and after one.
         for stepped in [false, true] {

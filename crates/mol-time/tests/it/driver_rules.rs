@@ -2,34 +2,8 @@
 //! attempt, a step lands on the stop time when it lies within 1.0001 planned steps, and a stop
 //! time closer than the step floor is reached rather than refused.
 
-use crate::methods::all_methods;
-use mol_core::{OdeSystem, StateRefused};
-use mol_problems::{LinearDecay, ReferenceProblem};
-use mol_time::{Options, SolverError, Stepper};
-use std::cell::Cell;
-
-/// `y' = −y`, refusing the first `remaining` evaluations at `t > 0`.
-struct RefuseFirst {
-    remaining: Cell<usize>,
-}
-
-impl OdeSystem for RefuseFirst {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        if t > 0.0 && self.remaining.get() > 0 {
-            self.remaining.set(self.remaining.get() - 1);
-            return Err(StateRefused {
-                index: 0,
-                value: y[0],
-                reason: "test: transient refusal",
-            });
-        }
-        f[0] = -y[0];
-        Ok(())
-    }
-}
+use mol_problems::{LinearDecay, ReferenceProblem, RefuseFirst};
+use mol_time::{Method, Options, SolverError, Stepper};
 
 #[test]
 fn the_step_budget_counts_refused_attempts() {
@@ -40,10 +14,9 @@ fn the_step_budget_counts_refused_attempts() {
         max_steps: 3,
         ..Options::default()
     };
-    for (label, method) in all_methods() {
-        let sys = RefuseFirst {
-            remaining: Cell::new(5),
-        };
+    for method in Method::registered() {
+        let label = method.to_string();
+        let sys = RefuseFirst::new(5);
         let mut stepper = method.build(&sys, 0.0, &[1.0], &options).unwrap();
         assert_eq!(
             stepper.step(&sys, 1.0),
@@ -55,9 +28,7 @@ fn the_step_budget_counts_refused_attempts() {
         );
         assert_eq!(stepper.stats().refusals, 3, "{label}");
         // With a budget for all of them the step goes through.
-        let sys = RefuseFirst {
-            remaining: Cell::new(5),
-        };
+        let sys = RefuseFirst::new(5);
         let options = Options {
             max_steps: 6,
             ..options.clone()
@@ -83,7 +54,8 @@ fn a_step_lands_on_the_stop_time_within_one_ten_thousandth_of_a_step() {
         } else {
             Options::with_tolerances(1e-6, 1e-9)
         };
-        for (label, method) in all_methods() {
+        for method in Method::registered() {
+            let label = method.to_string();
             let mut stepper = method.build(&p, 0.0, &p.initial_state(), &options).unwrap();
             stepper.step(&p, 1.0).unwrap();
             stepper.step(&p, 1.0).unwrap();
@@ -104,11 +76,24 @@ fn a_step_lands_on_the_stop_time_within_one_ten_thousandth_of_a_step() {
     }
 }
 
+/// Integrates `LinearDecay` on to `t = 1` and checks the end state against the exact
+/// solution: within 10 tolerances of rtol = 1e-6, atol = 1e-9.
+fn finish_within_tolerance<St: Stepper>(stepper: &mut St, label: &str) {
+    let p = LinearDecay;
+    while stepper.t() < 1.0 {
+        stepper.step(&p, 1.0).unwrap();
+    }
+    let exact = p.exact(1.0).unwrap();
+    let err = mol_problems::scaled_error(stepper.y(), &exact, 1e-6, 1e-9);
+    assert!(err < 10.0, "{label}: scaled error {err}");
+}
+
 #[test]
 fn a_stop_time_within_round_off_is_reached_without_a_step() {
     let p = LinearDecay;
     let options = Options::with_tolerances(1e-6, 1e-9);
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let mut stepper = method.build(&p, 0.0, &p.initial_state(), &options).unwrap();
         stepper.step(&p, 1.0).unwrap();
         // One ulp ahead: far below the round-off 16 ε |t| of the current time.
@@ -121,12 +106,7 @@ fn a_stop_time_within_round_off_is_reached_without_a_step() {
             (y.as_slice(), &stats),
             "{label}"
         );
-        while stepper.t() < 1.0 {
-            stepper.step(&p, 1.0).unwrap();
-        }
-        let exact = p.exact(1.0).unwrap();
-        let err = mol_problems::scaled_error(stepper.y(), &exact, 1e-6, 1e-9);
-        assert!(err < 10.0, "{label}: scaled error {err}");
+        finish_within_tolerance(&mut stepper, &label);
     }
 }
 
@@ -140,19 +120,15 @@ fn a_stop_time_closer_than_min_step_is_reached() {
         min_step,
         ..Options::with_tolerances(1e-6, 1e-9)
     };
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let mut stepper = method.build(&p, 0.0, &p.initial_state(), &options).unwrap();
         while stepper.next_step_size() < 10.0 * min_step {
             stepper.step(&p, 1.0).unwrap();
         }
         let t_stop = stepper.t() + 0.3 * min_step;
         assert!(lands(&mut stepper, t_stop), "{label}");
-        while stepper.t() < 1.0 {
-            stepper.step(&p, 1.0).unwrap();
-        }
-        let exact = p.exact(1.0).unwrap();
-        let err = mol_problems::scaled_error(stepper.y(), &exact, 1e-6, 1e-9);
-        assert!(err < 10.0, "{label}: scaled error {err}");
+        finish_within_tolerance(&mut stepper, &label);
     }
 }
 
@@ -163,7 +139,8 @@ fn a_fixed_step_above_the_step_bound_is_refused() {
         max_step: 0.05,
         ..Options::fixed(0.1)
     };
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         assert!(
             matches!(
                 method.build(&p, 0.0, &p.initial_state(), &options),

@@ -1,7 +1,6 @@
 //! The one Jacobian policy, tuned by `JacobianReuse`, works the same for every method: its
 //! knobs have the effect the rules in `jacobian_policy.rs` state, whatever the method.
 
-use crate::methods::all_methods;
 use mol_problems::{scaled_error, Hires, ReferenceProblem};
 use mol_time::{JacobianReuse, Method, Options, Stats, Stepper};
 
@@ -31,7 +30,8 @@ fn hires(method: &Method) -> (Stats, f64) {
 
 #[test]
 fn an_age_limit_of_one_step_refreshes_the_jacobian_after_every_step() {
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let (stats, err) = hires(&with_reuse(&method, |r| r.max_age = Some(1)));
         // Before the first attempt and after every accepted step but the last: at least as
         // many evaluations as accepted steps.
@@ -45,7 +45,8 @@ fn an_age_limit_of_one_step_refreshes_the_jacobian_after_every_step() {
 
 #[test]
 fn without_rate_and_age_limits_only_failures_refresh_the_jacobian() {
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let (stats, err) = hires(&with_reuse(&method, |r| {
             r.max_rate = None;
             r.max_age = None;
@@ -61,7 +62,8 @@ fn without_rate_and_age_limits_only_failures_refresh_the_jacobian() {
 
 #[test]
 fn a_refresh_ratio_saves_factorisations_of_every_method() {
-    for (label, method) in all_methods() {
+    for method in Method::registered() {
+        let label = method.to_string();
         let (exact, _) = hires(&with_reuse(&method, |r| r.lu_refresh_ratio = 0.0));
         let (loose, err) = hires(&with_reuse(&method, |r| r.lu_refresh_ratio = 0.3));
         println!("{label}: ratio 0: {exact}; ratio 0.3: {loose}, scaled error {err:.2}");

@@ -5,7 +5,6 @@ mod dense_output;
 mod driver_rules;
 mod jacobian_reuse;
 mod method_names;
-mod methods;
 mod periodic_shooting;
 mod radau_adaptive;
 mod radau_convergence;

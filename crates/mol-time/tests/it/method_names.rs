@@ -1,9 +1,8 @@
 //! A method prints as the name `Method::from_name` accepts, with its variant where the family
 //! has several (NDF, the SDIRK tableau).
 
-use crate::methods::all_methods;
 use mol_time::bdf::BdfOptions;
-use mol_time::sdirk::{sdirk4, SdirkOptions};
+use mol_time::sdirk::{all_tableaus, sdirk4, SdirkOptions};
 use mol_time::{Method, METHOD_NAMES};
 
 #[test]
@@ -14,10 +13,26 @@ fn every_family_name_round_trips() {
         let again = Method::from_name(method.name()).unwrap();
         assert_eq!(again.name(), name);
     }
-    for (label, method) in all_methods() {
-        assert!(METHOD_NAMES.contains(&method.name()), "{label}");
-        assert!(method.to_string().starts_with(method.name()), "{label}");
+    for method in Method::registered() {
+        assert!(METHOD_NAMES.contains(&method.name()), "{method}");
+        assert!(method.to_string().starts_with(method.name()), "{method}");
     }
+}
+
+#[test]
+fn every_family_and_every_tableau_is_registered_once() {
+    let labels: Vec<String> = Method::registered().iter().map(|m| m.to_string()).collect();
+    for name in METHOD_NAMES {
+        assert!(
+            labels.iter().any(|l| l.starts_with(name)),
+            "{name}: {labels:?}"
+        );
+    }
+    for tableau in all_tableaus() {
+        let label = format!("sdirk ({})", tableau.name());
+        assert_eq!(labels.iter().filter(|l| **l == label).count(), 1, "{label}");
+    }
+    assert_eq!(labels.len(), 2 + all_tableaus().len());
 }
 
 #[test]

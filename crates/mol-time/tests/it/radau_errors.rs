@@ -2,10 +2,9 @@
 
 use approx::assert_abs_diff_eq;
 use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
-use mol_problems::{ReferenceProblem, RefuseAfter, Robertson};
+use mol_problems::{ReferenceProblem, RefuseAfter, RefuseFirst, Robertson};
 use mol_time::radau::{Radau5, RadauOptions};
 use mol_time::{Options, SolverError, Stepper};
-use std::cell::Cell;
 
 fn integrate<S: OdeSystem>(sys: &S, y0: &[f64], options: &Options, t_end: f64) -> SolverError {
     let mut radau = Radau5::new(sys, 0.0, y0, options, RadauOptions::default()).unwrap();
@@ -41,35 +40,10 @@ fn persistent_refusal_after_halvings() {
     }
 }
 
-/// y' = −y, refusing the first `remaining` evaluations after t = 0.
-struct RefuseFirst {
-    remaining: Cell<usize>,
-}
-
-impl OdeSystem for RefuseFirst {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        if t > 0.0 && self.remaining.get() > 0 {
-            self.remaining.set(self.remaining.get() - 1);
-            return Err(StateRefused {
-                index: 0,
-                value: y[0],
-                reason: "test: transient refusal",
-            });
-        }
-        f[0] = -y[0];
-        Ok(())
-    }
-}
-
 #[test]
 fn transient_refusals_are_retried_and_counted() {
     // Three refusals: the first step is halved three times, then the integration proceeds.
-    let sys = RefuseFirst {
-        remaining: Cell::new(3),
-    };
+    let sys = RefuseFirst::new(3);
     let options = Options {
         initial_step: Some(0.1),
         ..Options::default()
