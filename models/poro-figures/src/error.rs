@@ -13,6 +13,14 @@ pub enum FigureError {
         /// The allowed names, comma-separated.
         allowed: String,
     },
+    /// A figure has no measurement of this name.
+    #[error("figure `{figure}` has no measurement `{name}`")]
+    UnknownMeasurement {
+        /// The figure.
+        figure: &'static str,
+        /// The name asked for.
+        name: String,
+    },
     /// A run of the model failed.
     #[error("figure `{figure}`: the run {case} failed: {source}")]
     Run {
@@ -23,6 +31,16 @@ pub enum FigureError {
         /// The model's error.
         source: poroelastic::PoroError,
     },
+    /// A measure of agreement or a rate could not be computed from a figure's data.
+    #[error("figure `{figure}`: {what}: {source}")]
+    Measure {
+        /// The figure.
+        figure: &'static str,
+        /// The measure, e.g. `RMS relative difference to the reference`.
+        what: &'static str,
+        /// Why the data did not allow it.
+        source: mol_core::metrics::MetricsError,
+    },
     /// Writing an output failed.
     #[error("cannot write {path}: {source}")]
     Io {
@@ -30,6 +48,14 @@ pub enum FigureError {
         path: String,
         /// The cause.
         source: std::io::Error,
+    },
+    /// A CSV file could not be composed (a table row of another length than its header).
+    #[error("cannot write {path}: {source}")]
+    Csv {
+        /// The file.
+        path: String,
+        /// The CSV writer's error.
+        source: csv::Error,
     },
     /// Drawing failed.
     #[error("cannot draw {path}: {reason}")]

@@ -2,9 +2,8 @@
 //! nothing; a numerical failure is an `error` row, not a failed sweep; the example sweep (linear
 //! poroelasticity) gives piston responses proportional to the amplitude.
 
-
-use std::path::Path;
 use crate::sweep_common::*;
+use std::path::Path;
 
 #[test]
 fn a_bad_sweep_file_exits_2_names_key_and_value_and_writes_nothing() {
@@ -130,11 +129,8 @@ fn the_example_sweep_is_linear_in_the_amplitude() {
                 .iter()
                 .map(|r| number(&header, r, name) / number(&header, r, "amplitude").powi(power))
                 .collect();
-            for s in &scaled[1..] {
-                assert!(
-                    (s - scaled[0]).abs() <= 1e-6 * scaled[0].abs(),
-                    "{name} / A^{power} at T = {period}: {scaled:?}"
-                );
+            for &s in &scaled[1..] {
+                approx::assert_relative_eq!(s, scaled[0], max_relative = 1e-6);
             }
         }
     }

@@ -11,17 +11,19 @@
 //! sequences differ between grids, so the latter does not cancel; it is ~rtol). The cycle
 //! count is ⌈2/T⌉ + 1 (the transient e^{−π² t} is then below 3e-9), capped by the quality's
 //! budget (2 cycles at Full): the dense Chebyshev Jacobian at N = 1000 costs O(N³) per
-//! factorisation (5–15 s per cycle in release on two shared cores), and fast loading needs
-//! ~2/T cycles (hundreds at T = 0.001π), so for T ≤ π the comparison is made after 2 cycles,
-//! i.e. on the approach to the periodic state rather than in it. That is not the periodic regime; it measures the same spatial discretisation error
+//! factorisation (the run times are in docs/figures.md), and fast loading needs ~2/T cycles
+//! (hundreds at T = 0.001π), so for T ≤ π the comparison is made after 2 cycles, i.e. on the
+//! approach to the periodic state rather than in it. That is not the periodic regime; it
+//! measures the same spatial discretisation error
 //! because the error is set by the piston layer (width ~√(T/π)), which takes its periodic form
 //! within a few cycles, while what changes afterwards (the mean compression entering the far
 //! field) is smooth and resolved at every N shown. Runs that fail on a coarse grid (the piston
 //! layer under-resolved) are left out of the curve and counted in the measurements.
 
-use super::numerics_support::{parameters, pi_multiple, rms_relative, run_paper, shade};
+use super::numerics_support::{parameters, pi_multiple, run_paper, shade};
 use crate::model::{Axis, Colour, Figure, LineStyle, Measurement, Panel, Quality, Series};
 use crate::FigureError;
+use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use poroelastic::simulation::{Grid, RunSettings};
 use rayon::prelude::*;
@@ -132,7 +134,15 @@ pub fn curve(amplitude: f64, period: f64, plan: &Plan) -> Result<Curve, FigureEr
     let mut failed = Vec::new();
     for (n, run) in runs {
         match run {
-            Some(phi) => points.push((n as f64, rms_relative(&phi, &reference))),
+            Some(phi) => {
+                let difference =
+                    rms_relative(&phi, &reference).map_err(|source| FigureError::Measure {
+                        figure: NAME,
+                        what: "RMS relative difference to the reference degree",
+                        source,
+                    })?;
+                points.push((n as f64, difference));
+            }
             None => failed.push(n),
         }
     }

@@ -1,9 +1,10 @@
-//! Exact identities of the computed model (issue 4, item 1): mass conservation
+//! Exact identities of the computed model: mass conservation
 //! `∫ φ dx = φ0 − a(t)`, the cycle mean of the spatial mean porosity (paper eq. 3.2) and the
 //! energy balance `W = Φ` over a cycle of the periodic regime.
 
-
-use crate::common::{log_log_slope, run_case, Numerics};
+use crate::common::{run_case, Numerics};
+use approx::abs_diff_eq;
+use mol_core::metrics::log_log_slope;
 use poroelastic::simulation::{Formulation, Grid};
 use poroelastic::Parameters;
 
@@ -11,7 +12,7 @@ use poroelastic::Parameters;
 /// simplified Newton iterates preserve up to rounding: each step adds a few ulp of the state
 /// (≈ N·ε ≈ 1e-14) and ~10³ steps accumulate, as a random walk, ≲ 1e-12. The quadrature of
 /// `Profile::porosity_integral` adds another N·ε. Measured 3e-16 (Chebyshev 32) and 6e-16
-/// (200 cells), and for the Lagrangian form (∫ J dX = 1 − a); bound 1e-10 (the issue's).
+/// (200 cells), and for the Lagrangian form (∫ J dX = 1 − a); bound 1e-10.
 #[test]
 fn porosity_integral_is_exact_for_chebyshev_and_finite_volumes() {
     let p = Parameters::figure2();
@@ -56,7 +57,10 @@ fn cycle_mean_of_mean_porosity_is_the_papers_eq_3_2() {
         / distinct.len() as f64;
     let exact = 1.0 - (1.0 - p.phi0()) / (1.0 - p.amplitude()).sqrt();
     eprintln!("cycle mean of ⟨φ⟩ − eq. 3.2: {:e}", mean - exact);
-    assert!((mean - exact).abs() < 1e-11, "⟨φ̄⟩ = {mean}, exact {exact}");
+    assert!(
+        abs_diff_eq!(mean, exact, epsilon = 1e-11),
+        "⟨φ̄⟩ = {mean}, exact {exact}"
+    );
 }
 
 fn energy_mismatch(grid: Grid, rtol: f64) -> (f64, f64) {
@@ -81,7 +85,7 @@ fn energy_mismatch(grid: Grid, rtol: f64) -> (f64, f64) {
 /// (spectral); the Chebyshev solution at degree 48 is resolved to round-off for figure 2, and
 /// the state is periodic to the tolerance, so W − Φ is the integration error of the samples,
 /// ~ rtol times the sensitivity of the integrands (the gradient in the dissipation amplifies
-/// a state error by at most ~10²): ≲ 1e-7 at rtol 1e-9. Measured 1.6e-11; the issue's bound
+/// a state error by at most ~10²): ≲ 1e-7 at rtol 1e-9. Measured 1.6e-11; the bound
 /// 1e-6.
 #[test]
 fn piston_work_equals_dissipation_chebyshev() {
@@ -106,10 +110,10 @@ fn piston_work_minus_dissipation_converges_at_second_order_for_finite_volumes() 
                 .abs()
         })
         .collect();
-    let order = -log_log_slope(&cells, &mismatch);
+    let order = -log_log_slope(&cells, &mismatch).unwrap();
     eprintln!("FV (W − Φ)/Φ {mismatch:?}, order {order}");
     assert!(
-        (order - 2.0).abs() < 0.3,
+        abs_diff_eq!(order, 2.0, epsilon = 0.3),
         "mismatch {mismatch:?}, order {order}"
     );
 }
