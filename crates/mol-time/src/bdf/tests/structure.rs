@@ -61,7 +61,7 @@ fn banded_heat_equation_with_coloured_jacobian() {
     // f(t0, y0) is at hand: 60 columns in 3 evaluations instead of 60.
     assert_eq!(stats.jacobian_rhs_evals, 4 * stats.jacobian_evals - 1);
     // A linear problem: the Jacobian never goes stale, so it is evaluated on the first step
-    // and then only every `max_jacobian_age` = 50 steps.
+    // and then only every `jacobian.max_age` = 50 steps.
     assert!(
         stats.jacobian_evals <= 1 + stats.accepted_steps / 50,
         "{stats}"
