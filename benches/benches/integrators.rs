@@ -5,7 +5,7 @@
 //!
 //! `cargo bench -p mol-benches --bench integrators`
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_main, BenchmarkId, Criterion};
 use mol_benches::{
     methods, options_for, run_reference, AtolRule, HIRES_ATOL, ROBERTSON_ATOL, VAN_DER_POL_ATOL,
 };
@@ -33,5 +33,9 @@ fn integrators(c: &mut Criterion) {
     bench_problem(c, "van_der_pol", &VanDerPol::new(1e-6), VAN_DER_POL_ATOL);
 }
 
-criterion_group!(benches, integrators);
+/// Runs every bench of this file with criterion's command-line configuration.
+pub fn benches() {
+    let mut criterion = Criterion::default().configure_from_args();
+    integrators(&mut criterion);
+}
 criterion_main!(benches);

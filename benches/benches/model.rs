@@ -10,7 +10,7 @@
 //!
 //! `cargo bench -p mol-benches --bench model`
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_main, BenchmarkId, Criterion};
 use mol_benches::poro_wp::cases::CASES;
 use mol_benches::poro_wp::configurations::{
     Configuration, Discretisation, JacobianKind, ATOL_FACTOR,
@@ -103,5 +103,10 @@ fn runs(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, operators, runs);
+/// Runs every bench of this file with criterion's command-line configuration.
+pub fn benches() {
+    let mut criterion = Criterion::default().configure_from_args();
+    operators(&mut criterion);
+    runs(&mut criterion);
+}
 criterion_main!(benches);

@@ -3,7 +3,7 @@
 //!
 //! Run: `cargo bench -p mol-linalg --bench band_vs_sparse -- --warm-up-time 1 --measurement-time 2`.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_main, BenchmarkId, Criterion};
 use faer::c64;
 use mol_core::{JacobianStructure, MassMatrix, Matrix, SparsityPattern};
 use mol_linalg::{IterationMatrix, LuScalar};
@@ -92,5 +92,9 @@ fn benches(crit: &mut Criterion) {
     bench_scalar::<c64>(crit, "complex", c64::new(0.6, 0.8));
 }
 
-criterion_group!(band_lu, benches);
+/// Runs every bench of this file with criterion's command-line configuration.
+pub fn band_lu() {
+    let mut criterion = Criterion::default().configure_from_args();
+    benches(&mut criterion);
+}
 criterion_main!(band_lu);

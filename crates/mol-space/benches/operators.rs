@@ -3,7 +3,7 @@
 //!
 //! `cargo bench -p mol-space --bench operators`
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_main, BenchmarkId, Criterion};
 use mol_core::{Matrix, OdeSystem, StateRefused};
 use mol_space::{
     AnyDiscretisation, BoundaryKind, Chebyshev, ConservationLaw, Domain, Dual, FiniteVolume,
@@ -77,5 +77,9 @@ fn bench(c: &mut Criterion) {
     jac.finish();
 }
 
-criterion_group!(benches, bench);
+/// Runs every bench of this file with criterion's command-line configuration.
+pub fn benches() {
+    let mut criterion = Criterion::default().configure_from_args();
+    bench(&mut criterion);
+}
 criterion_main!(benches);
