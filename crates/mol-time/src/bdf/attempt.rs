@@ -153,6 +153,29 @@ impl StepMethod for Bdf {
             refusal: settings.refusal_factor,
         }
     }
+
+    fn state(&self) -> &[f64] {
+        self.diffs.row(0)
+    }
+
+    fn dense_output(&self, t: f64, out: &mut [f64]) {
+        self.dense.evaluate(t, out);
+    }
+
+    fn install(&mut self, y: &[f64]) {
+        let t = self.core.t;
+        self.diffs.start(y, 0.0, y);
+        self.dense.set_constant(t, y);
+        self.f_current = false;
+    }
+
+    fn method_name(&self) -> &'static str {
+        if self.bdf.ndf {
+            "ndf"
+        } else {
+            "bdf"
+        }
+    }
 }
 
 impl Bdf {

@@ -111,7 +111,7 @@ use crate::jacobian::JacobianCache;
 use crate::newton::{NewtonLimits, NewtonWork};
 use crate::norm::ErrorWeights;
 use crate::stepper::{check_initial_state, check_state};
-use crate::{Options, SolverError, Stats, Stepper};
+use crate::{Options, SolverError};
 use coefficients::Coefficients;
 use differences::{DenseOutput, Differences};
 use mol_core::OdeSystem;
@@ -246,46 +246,5 @@ impl Bdf {
     /// Highest order this run may use.
     fn order_cap(&self) -> usize {
         self.bdf.fixed_order.unwrap_or(self.bdf.max_order)
-    }
-}
-
-impl Stepper for Bdf {
-    fn t(&self) -> f64 {
-        self.core.t
-    }
-    fn y(&self) -> &[f64] {
-        self.diffs.row(0)
-    }
-    fn t_previous(&self) -> f64 {
-        self.core.t_previous
-    }
-    fn next_step_size(&self) -> f64 {
-        self.core.next_step_size()
-    }
-    fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        driver::step(self, sys, t_stop)
-    }
-    fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        self.core.check_dense_output(t, out)?;
-        self.dense.evaluate(t, out);
-        Ok(())
-    }
-    fn stats(&self) -> &Stats {
-        &self.core.stats
-    }
-    fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
-        check_state("t", self.work.z.len(), t, y)?;
-        self.core.restart(t);
-        self.diffs.start(y, 0.0, y);
-        self.dense.set_constant(t, y);
-        self.f_current = false;
-        Ok(())
-    }
-    fn name(&self) -> &'static str {
-        if self.bdf.ndf {
-            "ndf"
-        } else {
-            "bdf"
-        }
     }
 }

@@ -43,7 +43,8 @@ pub(crate) use self::core::Core;
 pub(crate) use streaks::Streaks;
 
 use crate::error::invalid;
-use crate::SolverError;
+use crate::stepper::check_state;
+use crate::{SolverError, Stats, Stepper};
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::LinalgError;
 
@@ -164,6 +165,56 @@ pub(crate) trait StepMethod {
 
     /// Step ratios after failed attempts.
     fn failure_ratios(&self) -> FailureRatios;
+
+    /// The accepted state `y_n`.
+    fn state(&self) -> &[f64];
+
+    /// The dense output at `t` into `out`, both already checked by
+    /// [`Core::check_dense_output`].
+    fn dense_output(&self, t: f64, out: &mut [f64]);
+
+    /// Installs the state `y` after the driver's [`Core::restart`]: the step history is
+    /// discarded, workspace and (as stale) the Jacobian are kept.
+    fn install(&mut self, y: &[f64]);
+
+    /// The method's name, e.g. `"bdf"`, `"radau5"`, `"esdirk436l2sa"`.
+    fn method_name(&self) -> &'static str;
+}
+
+/// Every method is a [`Stepper`] through the driver: the interface is written once.
+impl<M: StepMethod> Stepper for M {
+    fn t(&self) -> f64 {
+        self.core().t
+    }
+    fn y(&self) -> &[f64] {
+        self.state()
+    }
+    fn t_previous(&self) -> f64 {
+        self.core().t_previous
+    }
+    fn next_step_size(&self) -> f64 {
+        self.core().next_step_size()
+    }
+    fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
+        step(self, sys, t_stop)
+    }
+    fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
+        self.core().check_dense_output(t, out)?;
+        self.dense_output(t, out);
+        Ok(())
+    }
+    fn stats(&self) -> &Stats {
+        &self.core().stats
+    }
+    fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
+        check_state("t", self.state().len(), t, y)?;
+        self.core_mut().restart(t);
+        self.install(y);
+        Ok(())
+    }
+    fn name(&self) -> &'static str {
+        self.method_name()
+    }
 }
 
 /// The next step size of a one-step method (Radau IIA, SDIRK) after the accepted attempt

@@ -6,11 +6,11 @@ use super::dense::Collocation;
 use super::estimate::Estimator;
 use super::newton::{Factorisations, Workspace};
 use super::RadauOptions;
-use crate::driver::{self, Core, StepMethod};
+use crate::driver::{Core, StepMethod};
 use crate::jacobian::JacobianCache;
 use crate::norm::ErrorWeights;
 use crate::stepper::check_state;
-use crate::{Options, SolverError, Stats, Stepper};
+use crate::{Options, SolverError};
 use mol_core::OdeSystem;
 
 /// Radau IIA of order 5 (see the [module documentation](super)).
@@ -117,58 +117,5 @@ impl Radau5 {
     /// The Radau-specific options.
     pub fn radau_options(&self) -> &RadauOptions {
         &self.radau
-    }
-}
-
-impl Stepper for Radau5 {
-    fn t(&self) -> f64 {
-        self.core.t
-    }
-
-    fn y(&self) -> &[f64] {
-        &self.y
-    }
-
-    fn t_previous(&self) -> f64 {
-        self.core.t_previous
-    }
-
-    fn next_step_size(&self) -> f64 {
-        self.core.next_step_size()
-    }
-
-    fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        driver::step(self, sys, t_stop)
-    }
-
-    fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        self.core.check_dense_output(t, out)?;
-        if self.has_step {
-            let s = (t - self.core.t) / self.h_last;
-            self.dense.evaluate(&self.y, s, out);
-        } else {
-            out.copy_from_slice(&self.y);
-        }
-        Ok(())
-    }
-
-    fn stats(&self) -> &Stats {
-        &self.core.stats
-    }
-
-    /// Installs `(t, y)`; `f(t, y)` and the first step size are evaluated at the next `step`
-    /// (the system is not at hand here). The Jacobian is kept, as stale.
-    fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
-        check_state("t", self.y.len(), t, y)?;
-        self.core.restart(t);
-        self.y.copy_from_slice(y);
-        self.has_step = false;
-        self.newton.eta = 1.0;
-        self.controller.reset();
-        Ok(())
-    }
-
-    fn name(&self) -> &'static str {
-        "radau5"
     }
 }

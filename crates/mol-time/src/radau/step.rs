@@ -206,4 +206,30 @@ impl StepMethod for Radau5 {
             refusal: settings.refusal_factor,
         }
     }
+
+    fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn dense_output(&self, t: f64, out: &mut [f64]) {
+        if self.has_step {
+            let s = (t - self.core.t) / self.h_last;
+            self.dense.evaluate(&self.y, s, out);
+        } else {
+            out.copy_from_slice(&self.y);
+        }
+    }
+
+    /// `f(t, y)` and the first step size are evaluated at the next step (the system is not
+    /// at hand here); the Jacobian is kept, as stale.
+    fn install(&mut self, y: &[f64]) {
+        self.y.copy_from_slice(y);
+        self.has_step = false;
+        self.newton.eta = 1.0;
+        self.controller.reset();
+    }
+
+    fn method_name(&self) -> &'static str {
+        "radau5"
+    }
 }

@@ -28,7 +28,7 @@ use crate::jacobian::JacobianCache;
 use crate::newton::{NewtonLimits, NewtonWork};
 use crate::norm::ErrorWeights;
 use crate::stepper::check_state;
-use crate::{ControllerKind, Options, SolverError, Stats, Stepper};
+use crate::{ControllerKind, Options, SolverError};
 use mol_core::{OdeSystem, StateRefused};
 use mol_linalg::{IterationMatrix, LinalgError};
 
@@ -309,36 +309,17 @@ impl StepMethod for Sdirk {
             refusal: settings.refusal_factor,
         }
     }
-}
 
-impl Stepper for Sdirk {
-    fn t(&self) -> f64 {
-        self.core.t
-    }
-
-    fn y(&self) -> &[f64] {
+    fn state(&self) -> &[f64] {
         &self.y
     }
 
-    fn t_previous(&self) -> f64 {
-        self.core.t_previous
-    }
-
-    fn next_step_size(&self) -> f64 {
-        self.core.next_step_size()
-    }
-
-    fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        driver::step(self, sys, t_stop)
-    }
-
-    fn interpolate(&self, t: f64, out: &mut [f64]) -> Result<(), SolverError> {
-        self.core.check_dense_output(t, out)?;
+    fn dense_output(&self, t: f64, out: &mut [f64]) {
         let (t_prev, t_end) = (self.core.t_previous, self.core.t);
         let h = t_end - t_prev;
         if h == 0.0 {
             out.copy_from_slice(&self.y);
-            return Ok(());
+            return;
         }
         hermite(
             (t - t_prev) / h,
@@ -347,26 +328,18 @@ impl Stepper for Sdirk {
             (&self.y, &self.slope),
             out,
         );
-        Ok(())
     }
 
-    fn stats(&self) -> &Stats {
-        &self.core.stats
-    }
-
-    /// Installs `(t, y)`; `f`, the slope and the first step are evaluated at the next step.
-    /// The Jacobian and its factorisation are kept, as stale.
-    fn reset(&mut self, t: f64, y: &[f64]) -> Result<(), SolverError> {
-        check_state("t", self.y.len(), t, y)?;
-        self.core.restart(t);
+    /// `f`, the slope and the first step are evaluated at the next step; the Jacobian and its
+    /// factorisation are kept, as stale.
+    fn install(&mut self, y: &[f64]) {
         self.y.copy_from_slice(y);
         self.y_prev.copy_from_slice(y);
         self.f_exact_valid = false;
         self.controller.reset();
-        Ok(())
     }
 
-    fn name(&self) -> &'static str {
+    fn method_name(&self) -> &'static str {
         self.settings.tableau.name()
     }
 }
