@@ -30,6 +30,7 @@
 
 use crate::error::invalid;
 use crate::{SolverError, Stepper, WallClock};
+use mol_core::metrics::rms_relative;
 use mol_core::OdeSystem;
 
 /// Cycles over which a difference that stopped falling counts as the noise floor.
@@ -81,23 +82,13 @@ pub struct CycleReport {
     pub states: Vec<Vec<f64>>,
 }
 
-/// RMS relative difference between two lists of states (see the module documentation).
-/// Components whose reference is zero are compared absolutely.
+/// RMS relative difference between two lists of states (see the module documentation):
+/// [`mol_core::metrics::rms_relative`] of the concatenated states, components whose reference
+/// is zero compared absolutely. Lists that cannot be compared (different lengths, no value, a
+/// value that is not finite) are infinitely far apart: never periodic.
 pub fn rms_relative_difference(current: &[Vec<f64>], previous: &[Vec<f64>]) -> f64 {
-    let mut sum = 0.0;
-    let mut count = 0usize;
-    for (a, b) in current.iter().zip(previous) {
-        for (&ai, &bi) in a.iter().zip(b) {
-            let d = if bi != 0.0 { (ai - bi) / bi } else { ai - bi };
-            sum += d * d;
-            count += 1;
-        }
-    }
-    if count == 0 {
-        0.0
-    } else {
-        (sum / count as f64).sqrt()
-    }
+    let flatten = |states: &[Vec<f64>]| states.iter().flatten().copied().collect::<Vec<f64>>();
+    rms_relative(&flatten(current), &flatten(previous)).unwrap_or(f64::INFINITY)
 }
 
 /// Integrates cycle after cycle from the stepper's current time, sampling at `phases`
