@@ -2,9 +2,9 @@
 //! the run stops before its next step attempt with [`SolverError::Cancelled`], naming the time
 //! reached, exactly where a spent wall-clock budget stops it ([`crate::wall_clock`]).
 //!
-//! Carried in [`crate::Options::cancel`] and checked with the budget
-//! ([`crate::Options::check_wall_clock`]): before every step attempt of every integrator, and
-//! so in everything built on the steppers (the cycle runner, the shooting method's period
+//! Carried in [`crate::Options::cancel`] and checked by the step driver (`driver/core.rs`)
+//! next to the wall-clock budget: before every step attempt of every integrator, and so in
+//! everything built on the steppers (the cycle runner, the shooting method's period
 //! integrations and its GMRES products). A check is one relaxed atomic load. The flag is
 //! shared: clones are the same flag.
 

@@ -1,6 +1,10 @@
 //! Integration tests of this crate, one binary (one link) with a module per topic.
 
 mod cycles;
+mod dense_output;
+mod driver_rules;
+mod jacobian_reuse;
+mod method_names;
 mod periodic_shooting;
 mod radau_adaptive;
 mod radau_convergence;

@@ -1,10 +1,10 @@
 //! Every failure of Radau5 ends in its typed error, with the time (and step) where it happened.
 
+use approx::assert_abs_diff_eq;
 use mol_core::{MassMatrix, Matrix, OdeSystem, StateRefused};
-use mol_problems::{ReferenceProblem, RefuseAfter, Robertson};
+use mol_problems::{ReferenceProblem, RefuseAfter, RefuseFirst, Robertson};
 use mol_time::radau::{Radau5, RadauOptions};
 use mol_time::{Options, SolverError, Stepper};
-use std::cell::Cell;
 
 fn integrate<S: OdeSystem>(sys: &S, y0: &[f64], options: &Options, t_end: f64) -> SolverError {
     let mut radau = Radau5::new(sys, 0.0, y0, options, RadauOptions::default()).unwrap();
@@ -40,35 +40,10 @@ fn persistent_refusal_after_halvings() {
     }
 }
 
-/// y' = −y, refusing the first `remaining` evaluations after t = 0.
-struct RefuseFirst {
-    remaining: Cell<usize>,
-}
-
-impl OdeSystem for RefuseFirst {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), StateRefused> {
-        if t > 0.0 && self.remaining.get() > 0 {
-            self.remaining.set(self.remaining.get() - 1);
-            return Err(StateRefused {
-                index: 0,
-                value: y[0],
-                reason: "test: transient refusal",
-            });
-        }
-        f[0] = -y[0];
-        Ok(())
-    }
-}
-
 #[test]
 fn transient_refusals_are_retried_and_counted() {
     // Three refusals: the first step is halved three times, then the integration proceeds.
-    let sys = RefuseFirst {
-        remaining: Cell::new(3),
-    };
+    let sys = RefuseFirst::new(3);
     let options = Options {
         initial_step: Some(0.1),
         ..Options::default()
@@ -81,7 +56,11 @@ fn transient_refusals_are_retried_and_counted() {
         radau.step(&sys, 1.0).unwrap();
     }
     // The exact solution e^{−t}: within 10 tolerances (rtol = 1e-6, atol = 1e-8).
-    assert!((radau.y()[0] - (-1f64).exp()).abs() < 10.0 * (1e-8 + 1e-6 * 0.37));
+    assert_abs_diff_eq!(
+        radau.y()[0],
+        (-1f64).exp(),
+        epsilon = 10.0 * (1e-8 + 1e-6 * 0.37)
+    );
 }
 
 /// y' = 1e10 sin(1e10 y) with a (wrong) zero Jacobian: simplified Newton is a fixed-point
@@ -205,18 +184,16 @@ fn step_budget() {
 fn invalid_inputs_are_rejected() {
     let options = Options::default();
     // Radau options out of range name the field.
-    let bad = RadauOptions {
-        keep_step_upper: 0.5,
-        ..RadauOptions::default()
-    };
+    let mut bad = RadauOptions::default();
+    bad.jacobian.hold_upper = 0.5;
     assert!(matches!(
         Radau5::new(&BlowUp, 0.0, &[1.0], &options, bad),
         Err(SolverError::InvalidOption {
-            name: "keep_step_upper",
+            name: "jacobian.hold_upper",
             ..
         })
     ));
-    // A refused initial state.
+    // A refused initial state: the refusal, as for every method.
     assert!(matches!(
         Radau5::new(
             &RefuseAfter { t_refuse: -1.0 },
@@ -225,7 +202,11 @@ fn invalid_inputs_are_rejected() {
             &options,
             RadauOptions::default()
         ),
-        Err(SolverError::InvalidInitialState { index: 0, .. })
+        Err(SolverError::PersistentRefusal {
+            t: 0.0,
+            refusals: 1,
+            refusal: StateRefused { index: 0, .. }
+        })
     ));
     // Wrong length.
     assert!(matches!(

@@ -33,11 +33,9 @@ use crate::analytic::Scales;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::PoroError;
-use mol_time::cycles::{
-    rms_relative_difference, run_cycles_within, CycleReport, CycleStop, WallClock,
-};
+use mol_time::cycles::{rms_relative_difference, run_cycles_within, CycleReport, CycleStop};
 use mol_time::periodic::{shoot, ShootingSettings};
-use mol_time::{Stats, Stepper};
+use mol_time::{Stats, Stepper, WallClock};
 use std::time::Instant;
 
 /// One sample of the last cycle.
