@@ -59,7 +59,10 @@ fn the_array_tasks_merge_into_the_unsharded_sweep() {
     let again = array_task(2, 1, &[&file, "results", "3"], dir.path());
     assert!(again.status.success());
     let stdout = String::from_utf8_lossy(&again.stdout);
-    assert!(stdout.contains("in shard 2/3") && stdout.contains("0 run now"), "{stdout}");
+    assert!(
+        stdout.contains("in shard 2/3") && stdout.contains("0 run now"),
+        "{stdout}"
+    );
 }
 
 #[test]
