@@ -20,7 +20,6 @@
 //!
 //! The scalar is `f64` or `faer::c64` ([`LuScalar`]).
 
-#![warn(missing_docs)]
 
 mod assemble;
 mod band_lu;

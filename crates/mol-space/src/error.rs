@@ -13,22 +13,37 @@ pub enum SpaceError {
     TooFew {
         /// What was counted, e.g. `"Chebyshev degree"` or `"cells"`.
         what: &'static str,
+        /// How many were given.
         found: usize,
+        /// The fewest the method accepts.
         minimum: usize,
     },
     /// A parameter outside its allowed range.
     #[error("invalid {name} = {value}: must be {allowed}")]
     InvalidParameter {
+        /// The parameter's name.
         name: &'static str,
+        /// The value given.
         value: f64,
+        /// The allowed range, in words.
         allowed: &'static str,
     },
     /// Grid faces that are not strictly increasing from 0 to 1.
     #[error("grid face {index} = {value}: faces must increase strictly from 0 to 1")]
-    InvalidGrid { index: usize, value: f64 },
+    InvalidGrid {
+        /// Index of the first face out of order.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
     /// A vector of the wrong length.
     #[error("length mismatch: expected {expected}, found {found}")]
-    DimensionMismatch { expected: usize, found: usize },
+    DimensionMismatch {
+        /// The length the system needs.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
     /// The law refused the initial state, or the algebraic boundary rows could not be made
     /// consistent with it.
     #[error("initial state: {0}")]
@@ -37,5 +52,10 @@ pub enum SpaceError {
     #[error(
         "consistent boundary values not found: residual {residual} after {iterations} iterations"
     )]
-    Inconsistent { residual: f64, iterations: usize },
+    Inconsistent {
+        /// Largest absolute residual of the algebraic rows at the last iterate.
+        residual: f64,
+        /// Newton iterations taken.
+        iterations: usize,
+    },
 }
