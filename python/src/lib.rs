@@ -8,8 +8,6 @@
 //! The Python side (`poro/__init__.py` and its modules) only gathers keyword arguments and
 //! wraps the results (NumPy arrays, pandas frames, plots, Dask tasks).
 
-#![warn(missing_docs)]
-
 pub mod commands;
 pub mod console;
 pub mod convert;
