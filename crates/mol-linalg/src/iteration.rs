@@ -6,6 +6,7 @@
 //! | `Dense` | `n × n` matrix, faer's blocked LU with partial pivoting, in place | `2n³/3` flops |
 //! | `Banded { lower, upper }` | compact band LU with partial pivoting, `lower` extra rows for the fill-in of `U` (LAPACK `dgbtrf` storage) | `O(n·lower·(lower + upper))` |
 //! | `Sparse(pattern)` | pattern ∪ diagonal, faer's simplicial sparse LU after a COLAMD column ordering computed once per pattern | depends on the fill |
+//! | `Sparse(pattern)` of a band plus a dense border of width `b` (found by [`crate::border`]) | band LU of the leading block, dense LU of its Schur complement ([`crate::bordered`]) | `O(n·kl·(kl + ku) + b²·n + b³)` |
 //!
 //! For a band the compact band LU was measured against faer's sparse LU (on the band's pattern)
 //! and the dense LU, for tridiagonal and pentadiagonal `E` at `n = 64, 300, 1000`, real and
@@ -16,6 +17,7 @@
 //! always selects the band LU.
 
 use crate::banded::BandedLu;
+use crate::bordered::BorderedLu;
 use crate::dense::DenseLu;
 use crate::sparse::SparseLu;
 use crate::{LinalgError, LuScalar};
@@ -32,6 +34,7 @@ enum Backend<T: LuScalar> {
     Dense(DenseLu<T>),
     Banded(BandedLu<T>),
     Sparse(Box<SparseLu<T>>),
+    Bordered(Box<BorderedLu<T>>),
 }
 
 impl<T: LuScalar> IterationMatrix<T> {
@@ -45,7 +48,12 @@ impl<T: LuScalar> IterationMatrix<T> {
             JacobianStructure::Banded { lower, upper } => {
                 Backend::Banded(BandedLu::new(n, *lower, *upper))
             }
-            JacobianStructure::Sparse(p) => Backend::Sparse(Box::new(SparseLu::new(n, p))),
+            JacobianStructure::Sparse(p) => match crate::border::detect(p) {
+                Some(shape) if p.dim() == n => {
+                    Backend::Bordered(Box::new(BorderedLu::new(p, shape)))
+                }
+                _ => Backend::Sparse(Box::new(SparseLu::new(n, p))),
+            },
         };
         Self {
             n,
@@ -59,12 +67,14 @@ impl<T: LuScalar> IterationMatrix<T> {
         self.n
     }
 
-    /// Which storage `E` is factorised in: `"dense"`, `"banded"` or `"sparse"`.
+    /// Which storage `E` is factorised in: `"dense"`, `"banded"`, `"sparse"` or
+    /// `"bordered-band"`.
     pub fn storage_name(&self) -> &'static str {
         match self.backend {
             Backend::Dense(_) => "dense",
             Backend::Banded(_) => "banded",
             Backend::Sparse(_) => "sparse",
+            Backend::Bordered(_) => "bordered-band",
         }
     }
 
@@ -78,6 +88,7 @@ impl<T: LuScalar> IterationMatrix<T> {
             Backend::Dense(lu) => lu.factor(c, mass, jac)?,
             Backend::Banded(lu) => lu.factor(c, mass, jac)?,
             Backend::Sparse(lu) => lu.factor(c, mass, jac)?,
+            Backend::Bordered(lu) => lu.factor(c, mass, jac)?,
         }
         self.factorised = true;
         Ok(())
@@ -99,6 +110,7 @@ impl<T: LuScalar> IterationMatrix<T> {
             Backend::Dense(lu) => lu.solve_in_place(b),
             Backend::Banded(lu) => lu.solve_in_place(b),
             Backend::Sparse(lu) => lu.solve_in_place(b),
+            Backend::Bordered(lu) => lu.solve_in_place(b),
         }
         Ok(())
     }

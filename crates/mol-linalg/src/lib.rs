@@ -14,7 +14,9 @@
 //! *Matrix Computations*, 4th ed., §3.4): dense (faer's blocked LU, LAPACK `dgetrf`), banded
 //! (a compact band LU in LAPACK `dgbtrf` storage, whose `U` gains `kl` extra super-diagonals of
 //! fill-in, Golub & Van Loan §4.3) and sparse (faer's sparse LU after a fill-reducing column
-//! ordering). A zero or non-finite pivot is reported as [`LinalgError::Singular`]. A diagonal
+//! ordering; a sparse pattern that is a narrow band plus a dense border of a few rows and
+//! columns, as global unknowns or periodic ends make it, is factorised as a *bordered band* by
+//! block elimination instead). A zero or non-finite pivot is reported as [`LinalgError::Singular`]. A diagonal
 //! mass matrix with zeros (algebraic rows of an index-1 DAE) needs nothing special: those rows
 //! of `E` are the rows of `−J`.
 //!
@@ -23,6 +25,8 @@
 mod assemble;
 mod band_lu;
 mod banded;
+mod border;
+mod bordered;
 mod dense;
 mod error;
 mod iteration;
