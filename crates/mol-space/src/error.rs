@@ -33,6 +33,13 @@ pub enum SpaceError {
     /// consistent with it.
     #[error("initial state: {0}")]
     InitialState(#[from] mol_core::StateRefused),
+    /// A boundary condition that the system or the discretisation cannot take.
+    #[error("condition on field {field} at the {side:?} end: {reason}")]
+    InvalidCondition {
+        side: crate::Side,
+        field: usize,
+        reason: &'static str,
+    },
     /// Newton's method for consistent algebraic boundary values did not converge.
     #[error(
         "consistent boundary values not found: residual {residual} after {iterations} iterations"

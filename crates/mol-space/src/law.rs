@@ -1,4 +1,5 @@
-//! Scalar 1D conservation laws on a moving interval, mapped to the fixed domain ξ ∈ [0, 1].
+//! Scalar 1D conservation laws with hand-written derivatives, the special case `M = 1` of a
+//! [`PdeSystem`] (every `ConservationLaw` is one, through a blanket implementation).
 //!
 //! A [`ConservationLaw`] is stated in the physical coordinate `x` on `a(t) ≤ x ≤ b(t)`:
 //!
@@ -24,13 +25,17 @@
 //!     ∂G/∂u = −D_u u_ξ / h + A_u − v,        ∂G/∂u_ξ = −D / h.
 //! ```
 //!
+//! The blanket [`PdeSystem<1>`] implementation passes `D` and `A` with their derivatives to the
+//! general machinery through [`lift`], so the Jacobian uses exactly the law's `D_u`, `A_u`.
+//!
 //! For the poroelastic model (Formulation E of the model specification), `u = φ`,
 //! `D = D(φ)`, `A = 0`, `a(t)` the piston and `b ≡ 1`, with `G(0) = −ȧ` and `G(1) = 0`.
-//!
-//! Fluxes of a more general form `F(x, t, u, u_x)` nonlinear in `u_x` are not covered: the
-//! finite-volume face diffusivity (arithmetic or harmonic mean) needs the split into `D` and `A`.
 
+use crate::{lift, Condition, PdeSystem, Point, Scalar};
 use mol_core::StateRefused;
+use nalgebra::{SMatrix, SVector};
+
+pub use crate::domain::{Domain, Side};
 
 /// A value and its derivative with respect to `u`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -59,15 +64,6 @@ impl Dual {
     }
 }
 
-/// One end of the domain.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
-    /// `ξ = 0`, `x = a(t)`.
-    Left,
-    /// `ξ = 1`, `x = b(t)`.
-    Right,
-}
-
 /// The kind of boundary condition at one end; its value comes from
 /// [`ConservationLaw::boundary_value`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -76,69 +72,6 @@ pub enum BoundaryKind {
     Flux,
     /// Prescribed value of `u`.
     Dirichlet,
-}
-
-/// Positions and velocities of the two ends of the physical domain at one time.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Domain {
-    /// `a(t)`.
-    pub left: f64,
-    /// `ȧ(t)`.
-    pub left_velocity: f64,
-    /// `b(t)`.
-    pub right: f64,
-    /// `ḃ(t)`.
-    pub right_velocity: f64,
-}
-
-impl Domain {
-    /// The fixed unit interval: `x = ξ`, `h = 1`.
-    pub const UNIT: Domain = Domain {
-        left: 0.0,
-        left_velocity: 0.0,
-        right: 1.0,
-        right_velocity: 0.0,
-    };
-
-    /// A fixed interval `[a, b]`.
-    pub fn fixed(left: f64, right: f64) -> Self {
-        Self {
-            left,
-            left_velocity: 0.0,
-            right,
-            right_velocity: 0.0,
-        }
-    }
-
-    /// The interval `[a, 1]` with a moving left end (the piston of the poroelastic model).
-    pub fn piston(a: f64, a_dot: f64) -> Self {
-        Self {
-            left: a,
-            left_velocity: a_dot,
-            right: 1.0,
-            right_velocity: 0.0,
-        }
-    }
-
-    /// `h = b − a`.
-    pub fn width(&self) -> f64 {
-        self.right - self.left
-    }
-
-    /// `ḣ = ḃ − ȧ`.
-    pub fn width_rate(&self) -> f64 {
-        self.right_velocity - self.left_velocity
-    }
-
-    /// `x(ξ) = a + h ξ`.
-    pub fn x(&self, xi: f64) -> f64 {
-        self.left + self.width() * xi
-    }
-
-    /// Velocity of the map, `v(ξ) = ȧ (1 − ξ) + ḃ ξ`.
-    pub fn map_velocity(&self, xi: f64) -> f64 {
-        self.left_velocity * (1.0 - xi) + self.right_velocity * xi
-    }
 }
 
 /// A scalar conservation law `∂u/∂t + ∂/∂x(−D u_x + A) = 0` on `a(t) ≤ x ≤ b(t)`; see the module
@@ -208,19 +141,31 @@ pub(crate) fn at(refused: StateRefused, index: usize) -> StateRefused {
     StateRefused { index, ..refused }
 }
 
-/// The domain at `t`, refused if its width is not positive.
-pub(crate) fn checked_domain<L: ConservationLaw + ?Sized>(
-    law: &L,
-    t: f64,
-) -> Result<Domain, StateRefused> {
-    let domain = law.domain(t);
-    let h = domain.width();
-    if !(h > 0.0) || !h.is_finite() {
-        return Err(StateRefused {
-            index: 0,
-            value: h,
-            reason: "domain width b(t) − a(t) must be positive",
-        });
+impl<L: ConservationLaw> PdeSystem<1> for L {
+    fn diffusion<T: Scalar>(&self, p: &Point<'_, T, 1>) -> Result<SMatrix<T, 1, 1>, StateRefused> {
+        let u = p.u[0];
+        let d = self.diffusivity(p.x.re(), p.t, u.re())?;
+        Ok(SMatrix::from_element(lift(u, d.value, d.du)))
     }
-    Ok(domain)
+
+    fn advection<T: Scalar>(&self, p: &Point<'_, T, 1>) -> Result<SVector<T, 1>, StateRefused> {
+        let u = p.u[0];
+        let a = self.advective_flux(p.x.re(), p.t, u.re())?;
+        Ok(SVector::from_element(lift(u, a.value, a.du)))
+    }
+
+    fn condition(&self, side: Side, _field: usize) -> Condition {
+        match self.boundary_kind(side) {
+            BoundaryKind::Flux => Condition::Flux,
+            BoundaryKind::Dirichlet => Condition::Dirichlet,
+        }
+    }
+
+    fn boundary_data<T: Scalar>(&self, side: Side, _field: usize, t: f64, _z: &[T]) -> T {
+        T::from(self.boundary_value(side, t))
+    }
+
+    fn interval<T: Scalar>(&self, t: f64, _z: &[T]) -> Domain<T> {
+        self.domain(t).lift()
+    }
 }

@@ -1,19 +1,27 @@
-//! # mol-space: spatial discretisations and 1D PDE problems
+//! # mol-space: spatial discretisations and 1D PDE systems
 //!
-//! The spatial layer of the `mol` method-of-lines framework. It turns a scalar conservation law
-//! on a (possibly moving) interval into the time layer's [`OdeSystem`](mol_core::OdeSystem):
+//! The spatial layer of the `mol` method-of-lines framework. It turns a system of 1D PDEs on a
+//! (possibly moving) interval into the time layer's [`OdeSystem`](mol_core::OdeSystem):
 //!
-//! * [`ConservationLaw`] ([`law`]): `∂u/∂t + ∂/∂x(−D(x, t, u) u_x + A(x, t, u)) = 0` on
-//!   `a(t) ≤ x ≤ b(t)`, mapped to `∂(h u)/∂t + ∂G/∂ξ = 0` on `ξ ∈ [0, 1]` (the paper's appendix D
-//!   map), flux or Dirichlet conditions at either end, fallible constitutive functions;
+//! * [`PdeSystem<M>`] ([`pde`]): `M` fields with
+//!   `∂u/∂t + x^{−k} ∂(x^k F)/∂x = S(x, t, u, u_x)`, `F = −D(x, t, u) u_x + A(x, t, u)`, a full
+//!   diffusion matrix, slab, cylinder or sphere, Dirichlet, flux, Robin, periodic or symmetry
+//!   conditions per field and end, algebraic fields, and global unknowns `z(t)` with their own
+//!   equations in terms of boundary values, fluxes and integrals, on which coefficients,
+//!   boundary data and the domain's ends may depend; written once over a [`Scalar`], so that
+//!   the Jacobian comes from automatic differentiation (hand derivatives through [`lift`]);
+//! * [`ConservationLaw`] ([`law`]): the scalar law `∂u/∂t + ∂/∂x(−D u_x + A) = 0` with
+//!   hand-written `u`-derivatives, a `PdeSystem<1>` through a blanket implementation;
 //! * two discretisations behind one trait, [`Discretisation`]: [`Chebyshev`] collocation on
 //!   Gauss–Lobatto points (dense Jacobian) and cell-centred [`FiniteVolume`]s on uniform or
-//!   clustered grids (tridiagonal Jacobian), plus [`AnyDiscretisation`] to choose at run time;
-//! * [`MethodOfLines`]: law + discretisation as an `OdeSystem` with analytic Jacobian, mass
-//!   matrix and Jacobian structure declared automatically.
+//!   clustered grids (block-tridiagonal Jacobian), plus [`AnyDiscretisation`] to choose at run
+//!   time;
+//! * [`MethodOfLines`]: system + discretisation as an `OdeSystem` with analytic Jacobian, mass
+//!   matrix and Jacobian structure declared automatically (bordered by the global unknowns),
+//!   and [`check_jacobian`] to test any analytic Jacobian against finite differences.
 //!
-//! `docs/discretisations.md` gives the mathematics, how to choose, how to add a PDE and how to
-//! swap discretisations.
+//! `docs/discretisations.md` gives the mathematics, how to choose, how to write a system and
+//! how to swap discretisations.
 //!
 //! ```
 //! use mol_space::{BoundaryKind, ConservationLaw, Dual, FiniteVolume, MethodOfLines, Side};
@@ -37,16 +45,31 @@
 //! ```
 
 pub mod chebyshev;
+mod check;
 mod discretisation;
+mod domain;
 mod error;
 pub mod finite_volume;
+mod frame;
 pub mod law;
+pub mod pde;
+pub mod problems;
+mod scalar;
 mod scratch;
 mod system;
 
 pub use chebyshev::{Chebyshev, ChebyshevBoundary};
+pub use check::{check_jacobian, JacobianCheck};
 pub use discretisation::{AnyDiscretisation, Discretisation};
+pub use domain::{Domain, Side};
 pub use error::SpaceError;
 pub use finite_volume::{FaceMean, FiniteVolume, Grid};
-pub use law::{total_flux, BoundaryKind, ConservationLaw, Domain, Dual, Side, TotalFlux};
-pub use system::{JacobianSource, MethodOfLines, StateForm};
+pub use law::{total_flux, BoundaryKind, ConservationLaw, Dual, TotalFlux};
+pub use pde::{Condition, Geometry, PdeSystem, Point, ProbeKind, Probes};
+pub use scalar::{lift, Scalar};
+pub use system::{FieldValues, JacobianSource, MethodOfLines, StateForm, JACOBIAN_WARNING};
+
+/// Fixed-size vectors and matrices of the fields (from `nalgebra`).
+pub use nalgebra::{SMatrix, SVector};
+/// The dual number the Jacobians are computed with (from `num-dual`).
+pub use num_dual::Dual64;

@@ -22,9 +22,3 @@ pub(crate) fn with_scratch<T: Default + 'static, R>(
         Err(_) => f(&mut T::default()),
     })
 }
-
-/// `buffer` resized to `n` entries (contents unspecified), without shrinking its capacity.
-pub(crate) fn sized<T: Clone + Default>(buffer: &mut Vec<T>, n: usize) -> &mut [T] {
-    buffer.resize(n, T::default());
-    &mut buffer[..n]
-}

@@ -8,11 +8,13 @@
 //! * [`diffmat`]: first and second differentiation matrices (Weideman & Reddy 2000);
 //! * [`quadrature`]: Clenshaw–Curtis weights;
 //! * [`barycentric`]: interpolation to arbitrary points (Berrut & Trefethen 2004);
-//! * the [`Discretisation`](crate::Discretisation) implementation, with the two treatments of
-//!   flux boundary conditions of [`ChebyshevBoundary`].
+//! * the [`Discretisation`](crate::Discretisation) implementation (`operator`), with the two
+//!   treatments of flux boundary conditions of [`ChebyshevBoundary`], and its dense Jacobian
+//!   (`jacobian`).
 
 pub mod barycentric;
 pub mod diffmat;
+mod jacobian;
 mod operator;
 pub mod quadrature;
 
@@ -20,8 +22,9 @@ use crate::SpaceError;
 use faer::{Mat, MatRef};
 use std::f64::consts::PI;
 
-/// How a [`BoundaryKind::Flux`](crate::BoundaryKind::Flux) condition enters the collocation
-/// equations (Dirichlet conditions are always algebraic rows `0 = u_b − g(t)`).
+/// How a flux, Robin or symmetry condition enters the collocation equations (Dirichlet and
+/// periodic conditions are always algebraic rows, `0 = u_b − g(t)`, `0 = u_0 − u_N`,
+/// `0 = G_0 − G_N`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ChebyshevBoundary {
     /// The prescribed flux replaces the computed one at the boundary node *before*
@@ -33,7 +36,8 @@ pub enum ChebyshevBoundary {
     #[default]
     Substituted,
     /// Collocation of the PDE at interior nodes only, with algebraic boundary rows
-    /// `0 = G(ξ_b, t, u_b, (D_ξ u)_b) − g(t)` and a singular diagonal mass matrix (an index-1
+    /// `0 = G(ξ_b, t, u_b, (D_ξ u)_b) − g(t)` (Robin: `α u_b + β F_b − g`) and a singular
+    /// diagonal mass matrix (an index-1
     /// DAE; the initial state must satisfy the rows, see
     /// [`MethodOfLines::consistent_state`](crate::MethodOfLines::consistent_state)).
     Algebraic,

@@ -1,173 +1,241 @@
-//! The collocation residual of a [`ConservationLaw`] and its dense Jacobian.
+//! The collocation residual of a [`PdeSystem`] and the [`Discretisation`] implementation.
 //!
-//! With `u_ξ = D u` (`D` the first differentiation matrix on `[0, 1]`) and `G_k` the mapped flux
-//! at point `k`, the balance rows are `r = −D G̃` where `G̃ = G` except at flux boundaries
-//! treated as [`ChebyshevBoundary::Substituted`], where `G̃_b` is the prescribed flux. Hence
+//! With `u_ξ = D u` (`D` the first differentiation matrix on `[0, 1]`, applied field by field)
+//! and `F_k`, `G_k` the fluxes at point `k`, dividing the mapped balance
+//! `∂_t(w h u) + ∂_ξ(w G) = w h S` (`w = x^k`) by `w` gives at every point
 //!
 //! ```text
-//!     ∂r_i/∂u_k = −D_ik G_u,k − Σ_j D_ij G_{u_ξ},j D_jk,
+//!     d(h u_k)/dt = −(D G̃)_k − k h F̃_k / x_k + h S_k,
 //! ```
 //!
-//! with the partials of substituted boundary fluxes set to zero: `−D diag(G_u) − D diag(G_{u_ξ}) D`,
-//! one dense matrix product (faer's `matmul`, `2N³` flops). Algebraic rows replace the balance
-//! rows at the ends: `r_b = G_b − g` (flux, [`ChebyshevBoundary::Algebraic`]) with
-//! `∂r_b/∂u_k = G_u,b δ_bk + G_{u_ξ},b D_bk`, or `r_b = u_b − g` (Dirichlet).
+//! since `∂_t w / w = k v / x`, `∂_ξ w / w = k h / x` and `G + v u = F`. At the axis `x = 0`
+//! (a [`Condition::Symmetry`] end) `F̃ = 0` and `h F̃/x → ∂_ξ F̃`, so the geometric term there is
+//! `k (D F̃)_0`. `G̃ = G` and `F̃ = F` except at ends whose flux is *substituted*
+//! ([`ChebyshevBoundary::Substituted`]): a flux condition puts the prescribed `G`, a Robin
+//! condition `F̃ = (g − α u_b)/β`, the axis zero. Algebraic rows replace the balance rows at the
+//! ends: `u_b − g` (Dirichlet), `u_0 − u_N` and `G_0 − G_N` (periodic, left and right), and in the
+//! [`ChebyshevBoundary::Algebraic`] treatment `G_b − g` (flux), `α u_b + β F_b − g` (Robin),
+//! `G_b` (axis).
 
-use super::{mat_vec, Chebyshev, ChebyshevBoundary};
-use crate::law::{checked_domain, total_flux, TotalFlux};
-use crate::scratch::{sized, with_scratch};
-use crate::{BoundaryKind, ConservationLaw, Discretisation, Side};
-use faer::linalg::matmul::matmul;
-use faer::{Accum, Mat, Par};
+use super::{Chebyshev, ChebyshevBoundary};
+use crate::frame::Frame;
+use crate::law::at;
+use crate::{
+    Condition, Discretisation, Domain, Geometry, PdeSystem, ProbeKind, Probes, Scalar, Side,
+};
 use mol_core::{JacobianStructure, Matrix, StateRefused};
-use std::cell::RefCell;
+use nalgebra::SVector;
+use std::ops::Range;
 
-/// The intermediate arrays of one evaluation (reused; see [`crate::scratch`]).
-#[derive(Debug)]
-struct Buffers {
-    /// `u_ξ = D u`.
-    grad: Vec<f64>,
-    /// `G` and its partials at every point.
-    fluxes: Vec<TotalFlux>,
-    /// `G̃` (residual) or `G̃_u` (Jacobian).
-    values: Vec<f64>,
-    /// `G̃_{u_ξ}` (Jacobian).
-    dgrad: Vec<f64>,
-    /// `diag(G̃_{u_ξ}) D` (Jacobian).
-    scaled: Mat<f64>,
-}
-
-impl Default for Buffers {
-    fn default() -> Self {
-        Self {
-            grad: Vec::new(),
-            fluxes: Vec::new(),
-            values: Vec::new(),
-            dgrad: Vec::new(),
-            scaled: Mat::new(),
-        }
-    }
-}
-
-thread_local! {
-    static BUFFERS: RefCell<Buffers> = RefCell::new(Buffers::default());
+/// The fluxes and source at one point.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeValues<T, const M: usize> {
+    /// `G` as computed.
+    pub(crate) g: SVector<T, M>,
+    /// `F` as computed.
+    pub(crate) f: SVector<T, M>,
+    /// `G̃`, substituted at the ends.
+    pub(crate) g_sub: SVector<T, M>,
+    /// `F̃`, substituted at the ends.
+    pub(crate) f_sub: SVector<T, M>,
+    /// `S`.
+    pub(crate) s: SVector<T, M>,
 }
 
 impl Chebyshev {
-    fn boundary_index(&self, side: Side) -> usize {
+    pub(crate) fn boundary_index(&self, side: Side) -> usize {
         match side {
             Side::Left => 0,
             Side::Right => self.degree,
         }
     }
 
-    /// Whether the balance row at the end `side` is replaced by an algebraic row.
-    fn is_algebraic(&self, kind: BoundaryKind) -> bool {
-        kind == BoundaryKind::Dirichlet || self.boundary == ChebyshevBoundary::Algebraic
-    }
-
-    /// The mapped flux and its partials at every point, into `buffers.fluxes`.
-    fn fluxes<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        buffers: &mut Buffers,
-    ) -> Result<(), StateRefused> {
-        let domain = checked_domain(law, t)?;
-        let grad = sized(&mut buffers.grad, u.len());
-        mat_vec(&self.d1, u, grad);
-        buffers.fluxes.clear();
-        for k in 0..u.len() {
-            let flux = total_flux(law, &domain, t, self.nodes[k], u[k], grad[k], k)?;
-            buffers.fluxes.push(flux);
+    /// The end at node `k`, if it is one.
+    pub(crate) fn end_of(&self, k: usize) -> Option<Side> {
+        if k == 0 {
+            Some(Side::Left)
+        } else if k == self.degree {
+            Some(Side::Right)
+        } else {
+            None
         }
-        Ok(())
     }
-}
 
-impl Chebyshev {
-    /// The dense Jacobian `∂r/∂u`; see the module documentation.
-    fn dense_jacobian<L: ConservationLaw + ?Sized>(
+    /// Whether the balance row of a field with `condition` at an end is replaced by an
+    /// algebraic row.
+    pub(crate) fn is_algebraic(&self, condition: Condition) -> bool {
+        match condition {
+            Condition::Dirichlet | Condition::Periodic => true,
+            Condition::Flux | Condition::Robin { .. } | Condition::Symmetry => {
+                self.boundary == ChebyshevBoundary::Algebraic
+            }
+        }
+    }
+
+    /// Whether node `k` is the axis of a radial geometry.
+    pub(crate) fn is_axis<T: Scalar, S: PdeSystem<M>, const M: usize>(
         &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        dense: &mut Mat<f64>,
-        buffers: &mut Buffers,
+        frame: &Frame<'_, T, S, M>,
+        k: usize,
+    ) -> bool {
+        k == 0
+            && frame.geometry != Geometry::Cartesian
+            && frame.condition(Side::Left, 0) == Condition::Symmetry
+    }
+
+    /// The fluxes and source at node `k` from `u_k` and `(u_ξ)_k`.
+    pub(crate) fn node_values<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        k: usize,
+        u: &SVector<T, M>,
+        grad: &SVector<T, M>,
+    ) -> Result<NodeValues<T, M>, StateRefused> {
+        let xi = self.nodes[k];
+        let p = frame.point(frame.domain.x(xi), *u);
+        let d = frame.sys.diffusion(&p).map_err(|e| at(e, k * M))?;
+        let a = frame.sys.advection(&p).map_err(|e| at(e, k * M))?;
+        let v = frame.domain.map_velocity(xi);
+        let (f, g) = frame.fluxes(&d, grad, &a, v, u);
+        let ux = SVector::<T, M>::from_fn(|i, _| grad[i].quotient(frame.h));
+        let s = frame.sys.source(&p, &ux).map_err(|e| at(e, k * M))?;
+        let (mut g_sub, mut f_sub) = (g, f);
+        if let Some(side) = self.end_of(k) {
+            for i in 0..M {
+                let condition = frame.condition(side, i);
+                if self.is_algebraic(condition) {
+                    continue;
+                }
+                let moving = if frame.algebraic[i] {
+                    T::zero()
+                } else {
+                    v * u[i]
+                };
+                match condition {
+                    Condition::Flux => {
+                        g_sub[i] = frame.data(side, i);
+                        f_sub[i] = g_sub[i] + moving;
+                    }
+                    Condition::Robin { alpha, beta } => {
+                        f_sub[i] = (frame.data(side, i) - u[i] * alpha) / beta;
+                        g_sub[i] = f_sub[i] - moving;
+                    }
+                    _ => {
+                        g_sub[i] = T::zero();
+                        f_sub[i] = T::zero();
+                    }
+                }
+            }
+        }
+        Ok(NodeValues {
+            g,
+            f,
+            g_sub,
+            f_sub,
+            s,
+        })
+    }
+
+    /// `out = D u` field by field (node-major, `M` fields).
+    pub(crate) fn differentiate_fields<T: Scalar, const M: usize>(&self, u: &[T], out: &mut [T]) {
+        out.iter_mut().for_each(|o| *o = T::zero());
+        for (l, ul) in u.chunks_exact(M).enumerate() {
+            for (k, o) in out.chunks_exact_mut(M).zip(self.d1.col_as_slice(l)) {
+                for a in 0..M {
+                    k[a] += ul[a] * *o;
+                }
+            }
+        }
+    }
+
+    /// The algebraic row of `field` at `side` (for an end whose row is algebraic).
+    #[allow(clippy::too_many_arguments)]
+    fn boundary_row<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        side: Side,
+        field: usize,
+        u: &[T],
+        ends: &[NodeValues<T, M>; 2],
+    ) -> T {
+        let b = self.boundary_index(side);
+        let ub = u[b * M + field];
+        let values = &ends[side.index()];
+        match frame.condition(side, field) {
+            Condition::Dirichlet => ub - frame.data(side, field),
+            Condition::Periodic => match side {
+                Side::Left => u[field] - u[self.degree * M + field],
+                Side::Right => ends[0].g[field] - ends[1].g[field],
+            },
+            Condition::Flux => values.g[field] - frame.data(side, field),
+            Condition::Robin { alpha, beta } => {
+                ub * alpha + values.f[field] * beta - frame.data(side, field)
+            }
+            Condition::Symmetry => values.g[field],
+        }
+    }
+
+    /// The residual; see the module documentation.
+    fn residual_in<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        u: &[T],
+        out: &mut [T],
     ) -> Result<(), StateRefused> {
         let n = self.len();
-        self.fluxes(law, t, u, buffers)?;
-        let Buffers {
-            fluxes,
-            values: du,
-            dgrad,
-            scaled,
-            ..
-        } = buffers;
-        du.clear();
-        du.extend(fluxes.iter().map(|f| f.du));
-        dgrad.clear();
-        dgrad.extend(fluxes.iter().map(|f| f.dgrad));
-        for side in [Side::Left, Side::Right] {
-            if law.boundary_kind(side) == BoundaryKind::Flux
-                && self.boundary == ChebyshevBoundary::Substituted
-            {
-                let b = self.boundary_index(side);
-                du[b] = 0.0;
-                dgrad[b] = 0.0;
+        T::with_work_pool(|pool| {
+            let [grad, g_sub, f_sub, dg] = &mut pool.vectors;
+            for v in [&mut *grad, &mut *g_sub, &mut *f_sub, &mut *dg] {
+                v.resize(n * M, T::zero());
             }
-        }
-        if scaled.nrows() != n || scaled.ncols() != n {
-            *scaled = Mat::zeros(n, n);
-        }
-        for k in 0..n {
-            for (j, (o, &d)) in scaled
-                .col_as_slice_mut(k)
-                .iter_mut()
-                .zip(self.d1.col_as_slice(k))
-                .enumerate()
-            {
-                *o = dgrad[j] * d;
-            }
-        }
-        matmul(
-            dense.as_mut(),
-            Accum::Replace,
-            self.d1.as_ref(),
-            scaled.as_ref(),
-            -1.0,
-            Par::Seq,
-        );
-        for k in 0..n {
-            let c = du[k];
-            if c != 0.0 {
-                for (o, &d) in dense
-                    .col_as_slice_mut(k)
-                    .iter_mut()
-                    .zip(self.d1.col_as_slice(k))
-                {
-                    *o -= d * c;
+            self.differentiate_fields::<T, M>(u, grad);
+            let mut ends = [None, None];
+            for k in 0..n {
+                let uk = SVector::<T, M>::from_fn(|a, _| u[k * M + a]);
+                let gk = SVector::<T, M>::from_fn(|a, _| grad[k * M + a]);
+                let values = self.node_values(frame, k, &uk, &gk)?;
+                for a in 0..M {
+                    g_sub[k * M + a] = values.g_sub[a];
+                    f_sub[k * M + a] = values.f_sub[a];
+                    out[k * M + a] = values.s[a] * frame.h;
+                }
+                if let Some(side) = self.end_of(k) {
+                    ends[side.index()] = Some(values);
                 }
             }
-        }
-        for side in [Side::Left, Side::Right] {
-            let kind = law.boundary_kind(side);
-            if self.is_algebraic(kind) {
-                let b = self.boundary_index(side);
-                for k in 0..n {
-                    dense[(b, k)] = match kind {
-                        BoundaryKind::Dirichlet => 0.0,
-                        BoundaryKind::Flux => fluxes[b].dgrad * self.d1[(b, k)],
-                    };
+            self.differentiate_fields::<T, M>(g_sub, dg);
+            let kg = f64::from(frame.geometry.exponent());
+            let axis = self.is_axis(frame, 0);
+            for k in 0..n {
+                for a in 0..M {
+                    let mut r = -dg[k * M + a];
+                    if kg > 0.0 {
+                        r -= if axis && k == 0 {
+                            let dfa = (0..n)
+                                .fold(T::zero(), |s, l| s + f_sub[l * M + a] * self.d1[(0, l)]);
+                            dfa * kg
+                        } else {
+                            (frame.h * f_sub[k * M + a] * kg)
+                                .quotient(frame.domain.x(self.nodes[k]))
+                        };
+                    }
+                    out[k * M + a] = r + out[k * M + a];
                 }
-                dense[(b, b)] += match kind {
-                    BoundaryKind::Dirichlet => 1.0,
-                    BoundaryKind::Flux => fluxes[b].du,
-                };
             }
-        }
-        Ok(())
+            let [Some(left), Some(right)] = ends else {
+                return Ok(());
+            };
+            let ends = [left, right];
+            for side in Side::BOTH {
+                let b = self.boundary_index(side);
+                for a in 0..M {
+                    if self.is_algebraic(frame.condition(side, a)) {
+                        out[b * M + a] = self.boundary_row(frame, side, a, u, &ends);
+                    }
+                }
+            }
+            Ok(())
+        })
     }
 }
 
@@ -201,86 +269,96 @@ impl Discretisation for Chebyshev {
         (0..values.len()).map(|k| self.d1[(b, k)] * values[k]).sum()
     }
 
-    fn jacobian_structure(&self) -> JacobianStructure {
+    fn field_structure(&self, _fields: usize, _periodic: bool) -> JacobianStructure {
         JacobianStructure::Dense
     }
 
-    fn algebraic_rows<L: ConservationLaw + ?Sized>(&self, law: &L) -> Vec<usize> {
-        [Side::Left, Side::Right]
-            .into_iter()
-            .filter(|&s| self.is_algebraic(law.boundary_kind(s)))
-            .map(|s| self.boundary_index(s))
-            .collect()
-    }
-
-    fn residual<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), StateRefused> {
-        with_scratch(&BUFFERS, |buffers| {
-            self.fluxes(law, t, u, buffers)?;
-            let Buffers {
-                fluxes, values: g, ..
-            } = buffers;
-            g.clear();
-            g.extend(fluxes.iter().map(|f| f.value));
-            for side in [Side::Left, Side::Right] {
-                if law.boundary_kind(side) == BoundaryKind::Flux
-                    && self.boundary == ChebyshevBoundary::Substituted
-                {
-                    g[self.boundary_index(side)] = law.boundary_value(side, t);
+    fn algebraic_rows<S: PdeSystem<M>, const M: usize>(&self, sys: &S) -> Vec<usize> {
+        let mut rows = Vec::new();
+        for side in Side::BOTH {
+            for a in 0..M {
+                if self.is_algebraic(sys.condition(side, a)) {
+                    rows.push(self.boundary_index(side) * M + a);
                 }
-            }
-            mat_vec(&self.d1, g, out);
-            out.iter_mut().for_each(|o| *o = -*o);
-            for side in [Side::Left, Side::Right] {
-                let kind = law.boundary_kind(side);
-                if self.is_algebraic(kind) {
-                    let b = self.boundary_index(side);
-                    let target = law.boundary_value(side, t);
-                    out[b] = match kind {
-                        BoundaryKind::Dirichlet => u[b] - target,
-                        BoundaryKind::Flux => fluxes[b].value - target,
-                    };
-                }
-            }
-            Ok(())
-        })
-    }
-
-    fn residual_jacobian<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        jac: &mut Matrix,
-    ) -> Result<(), StateRefused> {
-        let n = self.len();
-        match jac {
-            Matrix::Dense(m) if m.nrows() == n && m.ncols() == n => {
-                with_scratch(&BUFFERS, |buffers| {
-                    self.dense_jacobian(law, t, u, m, buffers)
-                })
-            }
-            other => {
-                let mut m = Mat::zeros(n, n);
-                with_scratch(&BUFFERS, |buffers| {
-                    self.dense_jacobian(law, t, u, &mut m, buffers)
-                })?;
-                let structure = other.structure();
-                for j in 0..n {
-                    for i in 0..n {
-                        if structure.contains(i, j) {
-                            // Inside the structure, so `set` cannot fail.
-                            let _ = other.set(i, j, m[(i, j)]);
-                        }
-                    }
-                }
-                Ok(())
             }
         }
+        rows.sort_unstable();
+        rows
+    }
+
+    fn metric<T: Scalar>(&self, _geometry: Geometry, domain: &Domain<T>, _k: usize) -> (T, T) {
+        (domain.width(), domain.width_rate())
+    }
+
+    fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T {
+        geometry.weight(domain.x(self.nodes[k])) * domain.width() * self.weights[k]
+    }
+
+    fn initial_values<const M: usize>(
+        &self,
+        _geometry: Geometry,
+        domain: &Domain,
+        u0: &dyn Fn(f64) -> [f64; M],
+    ) -> Vec<f64> {
+        self.nodes.iter().flat_map(|&xi| u0(domain.x(xi))).collect()
+    }
+
+    fn field_residual<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[T],
+        z: &[T],
+        out: &mut [T],
+    ) -> Result<(), StateRefused> {
+        let frame = Frame::new(sys, t, z)?;
+        self.residual_in(&frame, u, out)
+    }
+
+    fn field_jacobian<S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[f64],
+        z: &[f64],
+        jac: &mut Matrix,
+    ) -> Result<(), StateRefused> {
+        super::jacobian::assemble(self, sys, t, u, z, jac)
+    }
+
+    fn probes<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[T],
+        z: &[T],
+    ) -> Result<Probes<T, M>, StateRefused> {
+        let frame = Frame::new(sys, t, z)?;
+        let n = self.len();
+        let mut probes = Probes::zero();
+        for side in Side::BOTH {
+            let b = self.boundary_index(side);
+            let ub = SVector::<T, M>::from_fn(|a, _| u[b * M + a]);
+            let grad = SVector::<T, M>::from_fn(|a, _| {
+                (0..n).fold(T::zero(), |s, l| s + u[l * M + a] * self.d1[(b, l)])
+            });
+            let values = self.node_values(&frame, b, &ub, &grad)?;
+            for a in 0..M {
+                probes.set(ProbeKind::Value, side, a, ub[a]);
+                probes.set(ProbeKind::Gradient, side, a, grad[a].quotient(frame.h));
+                probes.set(ProbeKind::Flux, side, a, values.f[a]);
+            }
+        }
+        for a in 0..M {
+            let total = (0..n).fold(T::zero(), |s, k| {
+                s + u[k * M + a] * self.integration_weight(frame.geometry, &frame.domain, k)
+            });
+            probes.set_integral(a, total);
+        }
+        Ok(probes)
+    }
+
+    fn probe_support(&self) -> [Range<usize>; 2] {
+        [0..self.len(), 0..self.len()]
     }
 }

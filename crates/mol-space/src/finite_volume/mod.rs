@@ -1,30 +1,46 @@
 //! Cell-centred finite volumes on `ξ ∈ [0, 1]`.
 //!
-//! The unknowns are the cell averages `ū_i`; the balance of cell `i` is
+//! The unknowns are the cell averages `ū_i` of each field (weighted by `x^k` in radial
+//! geometry). With `V_i(t) = ∫ x^k dx` over the cell's physical extent, `w = x^k` at the faces
+//! and `G` the flux through a face moving with the map, the balance of cell `i` is
 //!
 //! ```text
-//!     d(h ū_i)/dt = −(G_{i+1/2} − G_{i−1/2}) / V_i,
+//!     d(V_i ū_i)/dt = −(w_{i+1/2} G_{i+1/2} − w_{i−1/2} G_{i−1/2}) + V_i S_i,
 //! ```
 //!
-//! so `Σ V_i h ū_i` changes only by the boundary fluxes, to round-off (the face fluxes cancel in
-//! pairs). At an interior face between cells `L` and `R`, at distances `d_L`, `d_R` from it
+//! (divided by the cell's ξ-width, so that the metric is `μ_i = h` on a slab), and
+//! `Σ V_i ū_i` changes only by the boundary fluxes and the sources, to round-off: the face
+//! fluxes cancel in pairs; at the axis `x = 0` the face weight vanishes (the symmetry
+//! condition). At an interior face between cells `L` and `R`, at distances `d_L`, `d_R` from it
 //! (`Δ = d_L + d_R`),
 //!
 //! ```text
 //!     G_f = −D_f (ū_R − ū_L) / (h Δ) + A(x_f, t, u_f) − v_f u_f,   u_f = (d_R ū_L + d_L ū_R)/Δ,
 //! ```
 //!
-//! with the face diffusivity `D_f` the arithmetic mean `(d_R D_L + d_L D_R)/Δ` or the harmonic
-//! mean `Δ/(d_L/D_L + d_R/D_R)` of the cell diffusivities `D_i = D(x_i, t, ū_i)` ([`FaceMean`];
-//! Patankar, *Numerical Heat Transfer and Fluid Flow* (1980) §4.2-3). Advection is central
-//! (second order; it needs a cell Péclet number `|A_u − v| h Δ / D` below about 2 to stay
-//! oscillation-free, which diffusion-dominated problems such as the poroelastic one satisfy).
-//! Boundary faces carry the prescribed flux exactly; at a Dirichlet end the flux uses the
-//! boundary value and the gradient of the quadratic through `(ξ_b, g)` and the two nearest
-//! centres, second-order accurate and still tridiagonal. Every face flux depends on at most two
-//! neighbouring cells, so `∂r/∂u` is tridiagonal: `JacobianStructure::Banded { lower: 1, upper: 1 }`.
+//! with the face diffusion matrix `D_f` the arithmetic mean `(d_R D_L + d_L D_R)/Δ` or, on its
+//! diagonal, the harmonic mean `Δ/(d_L/D_L + d_R/D_R)` of the cell matrices
+//! `D_i = D(x_i, t, ū_i)` ([`FaceMean`]; Patankar, *Numerical Heat Transfer and Fluid Flow*
+//! (1980) §4.2-3). Advection is central (second order; it needs a cell Péclet number
+//! `|A_u − v| h Δ / D` below about 2 to stay oscillation-free, which diffusion-dominated
+//! problems such as the poroelastic one satisfy). The source is evaluated at the centre with the
+//! mean of the two face gradients. Boundary faces:
+//!
+//! * flux: the prescribed `G` exactly;
+//! * Dirichlet: `G` from the boundary value and the gradient of the quadratic through
+//!   `(ξ_b, g)` and the two nearest centres, second-order accurate and still in the stencil;
+//! * Robin `α u + β F = g`: the same quadratic, with the boundary value solved from the
+//!   condition by Newton's method (the `faces` module);
+//! * periodic: an interior face between the last and the first cell.
+//!
+//! A field without a boundary value of its own at an end (flux condition) enters another
+//! field's boundary flux with the linear extrapolation of its two nearest centres. Every face
+//! depends on two neighbouring cells, so `∂r/∂u` is block-tridiagonal (bandwidth `2M − 1`
+//! for `M` fields numbered cell by cell), with corner blocks when periodic.
 
+pub(crate) mod faces;
 mod grid;
+mod jacobian;
 mod operator;
 pub mod reconstruct;
 
@@ -52,14 +68,21 @@ pub enum FaceMean {
 pub struct FiniteVolume {
     grid: Grid,
     mean: FaceMean,
+    /// The boundary reconstruction of each end as weights ([`reconstruct::boundary_weights`]).
+    end_weights: [([usize; 3], [f64; 3], [f64; 3]); 2],
 }
 
 impl FiniteVolume {
     /// Finite volumes on `grid`, arithmetic face mean.
     pub fn new(grid: Grid) -> Self {
+        let end_weights = [
+            reconstruct::boundary_weights(&grid, Side::Left),
+            reconstruct::boundary_weights(&grid, Side::Right),
+        ];
         Self {
             grid,
             mean: FaceMean::default(),
+            end_weights,
         }
     }
 

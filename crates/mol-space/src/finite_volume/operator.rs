@@ -1,141 +1,141 @@
-//! The finite-volume residual of a [`ConservationLaw`] and its tridiagonal Jacobian; the
+//! The finite-volume residual of a [`PdeSystem`] and the [`Discretisation`] implementation; the
 //! formulas are in the [module documentation](super).
 //!
-//! Each face flux is returned with its derivatives with respect to the (at most two) cells it
-//! depends on; cell `i`'s residual `r_i = −(G_{i+1/2} − G_{i−1/2})/V_i` then gives
-//! `∂r_i/∂ū_j = −(∂G_{i+1/2}/∂ū_j − ∂G_{i−1/2}/∂ū_j)/V_i`.
+//! The residual streams over the cells from left to right: the face between cells `i` and
+//! `i + 1` is computed once, used as the right face of `i` and kept as the left face of
+//! `i + 1`, and each cell's diffusion matrix is evaluated once. Nothing is allocated.
 
-use super::{reconstruct, FaceMean, FiniteVolume};
-use crate::law::{at, checked_domain, total_flux};
-use crate::scratch::with_scratch;
-use crate::{BoundaryKind, ConservationLaw, Discretisation, Domain, Dual, Side};
-use mol_core::{JacobianStructure, Matrix, StateRefused};
-use std::cell::RefCell;
+use super::faces::Face;
+use super::{jacobian, reconstruct, FiniteVolume};
+use crate::frame::Frame;
+use crate::law::at;
+use crate::{
+    Condition, Discretisation, Domain, Geometry, PdeSystem, ProbeKind, Probes, Scalar, Side,
+};
+use mol_core::{JacobianStructure, Matrix, SparsityPattern, StateRefused};
+use nalgebra::{SMatrix, SVector};
+use std::ops::Range;
 
-/// A face flux and its derivatives `(cell, ∂G/∂ū_cell)`.
-#[derive(Debug, Clone, Copy)]
-struct FaceFlux {
-    value: f64,
-    deps: [(usize, f64); 2],
+/// Where the cells' diffusion matrices come from: the system itself, or (for the Jacobian's
+/// dual-number passes) values computed once per evaluation.
+pub(crate) trait CellDiffusion<T: Scalar, const M: usize> {
+    /// `D` of cell `i` at `(x, u)`.
+    fn at<S: PdeSystem<M>>(
+        &mut self,
+        frame: &Frame<'_, T, S, M>,
+        i: usize,
+        x: T,
+        u: &SVector<T, M>,
+    ) -> Result<SMatrix<T, M, M>, StateRefused>;
 }
 
-/// The cell diffusivities and face fluxes of one evaluation (reused; see [`crate::scratch`]).
-#[derive(Debug, Default)]
-struct FaceBuffers {
-    diff: Vec<Dual>,
-    faces: Vec<FaceFlux>,
+/// `D` from the system.
+pub(crate) struct Direct;
+
+impl<T: Scalar, const M: usize> CellDiffusion<T, M> for Direct {
+    fn at<S: PdeSystem<M>>(
+        &mut self,
+        frame: &Frame<'_, T, S, M>,
+        i: usize,
+        x: T,
+        u: &SVector<T, M>,
+    ) -> Result<SMatrix<T, M, M>, StateRefused> {
+        frame
+            .sys
+            .diffusion(&frame.point(x, *u))
+            .map_err(|e| at(e, i * M))
+    }
 }
 
-thread_local! {
-    static FACES: RefCell<FaceBuffers> = RefCell::new(FaceBuffers::default());
-}
+/// The three-point Gauss–Legendre rule on `[−1, 1]`, nodes `0, ±√(3/5)`, weights `8/9, 5/9`
+/// (exact for degree 5; Abramowitz & Stegun, *Handbook of Mathematical Functions*, 25.4.29).
+const GAUSS3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
 
 impl FiniteVolume {
-    /// `(D_f, ∂D_f/∂ū_L, ∂D_f/∂ū_R)` from the cell diffusivities at distances `dl`, `dr`.
-    fn face_diffusivity(&self, dl: f64, dr: f64, left: Dual, right: Dual) -> (f64, f64, f64) {
-        let del = dl + dr;
-        match self.mean {
-            FaceMean::Arithmetic => (
-                (dr * left.value + dl * right.value) / del,
-                dr * left.du / del,
-                dl * right.du / del,
-            ),
-            FaceMean::Harmonic => {
-                let den = dl * right.value + dr * left.value;
-                if den == 0.0 {
-                    return (0.0, 0.0, 0.0);
-                }
-                let den2 = den * den;
-                (
-                    del * left.value * right.value / den,
-                    del * dl * right.value * right.value * left.du / den2,
-                    del * dr * left.value * left.value * right.du / den2,
-                )
-            }
-        }
-    }
-
-    /// The flux through the boundary face at `side`.
-    fn boundary_face<L: ConservationLaw + ?Sized>(
+    /// The residual with the cells' `D` from `diffusion`.
+    pub(crate) fn residual_with<
+        T: Scalar,
+        S: PdeSystem<M>,
+        C: CellDiffusion<T, M>,
+        const M: usize,
+    >(
         &self,
-        law: &L,
-        domain: &Domain,
-        t: f64,
-        u: &[f64],
-        side: Side,
-    ) -> Result<FaceFlux, StateRefused> {
-        let n = self.grid.cells();
-        let c = self.grid.centres();
-        let (near, far, s1, s2, xi, sign) = match side {
-            Side::Left => (0, 1, c[0], c[1], 0.0, 1.0),
-            Side::Right => (n - 1, n - 2, 1.0 - c[n - 1], 1.0 - c[n - 2], 1.0, -1.0),
-        };
-        let g = law.boundary_value(side, t);
-        match law.boundary_kind(side) {
-            BoundaryKind::Flux => Ok(FaceFlux {
-                value: g,
-                deps: [(near, 0.0), (far, 0.0)],
-            }),
-            BoundaryKind::Dirichlet => {
-                // Derivative at s = 0 of the quadratic through (0, g), (s1, ū_near), (s2, ū_far).
-                let a1 = s2 / (s1 * (s2 - s1));
-                let a2 = -s1 / (s2 * (s2 - s1));
-                let ab = -(a1 + a2);
-                let grad = sign * (ab * g + a1 * u[near] + a2 * u[far]);
-                let f = total_flux(law, domain, t, xi, g, grad, near)?;
-                Ok(FaceFlux {
-                    value: f.value,
-                    deps: [(near, f.dgrad * sign * a1), (far, f.dgrad * sign * a2)],
-                })
-            }
-        }
-    }
-
-    /// All `cells + 1` face fluxes with their derivatives, into `buffers.faces`.
-    fn face_fluxes<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        buffers: &mut FaceBuffers,
+        frame: &Frame<'_, T, S, M>,
+        u: &[T],
+        diffusion: &mut C,
+        out: &mut [T],
     ) -> Result<(), StateRefused> {
-        let domain = checked_domain(law, t)?;
-        let h = domain.width();
         let n = self.grid.cells();
         let c = self.grid.centres();
         let f = self.grid.faces();
-        let FaceBuffers { diff, faces: out } = buffers;
-        diff.clear();
+        let vol = self.grid.volumes();
+        let cell = |i: usize| SVector::<T, M>::from_fn(|a, _| u[i * M + a]);
+        let x = |xi: f64| frame.domain.x(xi);
+        let mut ui = cell(0);
+        let mut di = diffusion.at(frame, 0, x(c[0]), &ui)?;
+        let periodic = if frame.periodic() {
+            let ul = cell(n - 1);
+            let dl = diffusion.at(frame, n - 1, x(c[n - 1]), &ul)?;
+            let gaps = (1.0 - c[n - 1], c[0]);
+            Some(self.interior_face(frame, 0.0, gaps, (&ul, &ui), (&dl, &di), (n - 1) * M)?)
+        } else {
+            None
+        };
+        let mut left = match periodic {
+            Some(face) => face,
+            None => self.boundary_face(frame, u, Side::Left)?,
+        };
+        let weight = |xi: f64| frame.geometry.weight(x(xi));
+        let mut wl = weight(0.0);
         for i in 0..n {
-            diff.push(
-                law.diffusivity(domain.x(c[i]), t, u[i])
-                    .map_err(|e| at(e, i))?,
-            );
-        }
-        out.clear();
-        out.push(self.boundary_face(law, &domain, t, u, Side::Left)?);
-        for k in 1..n {
-            let (l, r) = (k - 1, k);
-            let (dl, dr) = (f[k] - c[l], c[r] - f[k]);
-            let del = dl + dr;
-            let (df, dfl, dfr) = self.face_diffusivity(dl, dr, diff[l], diff[r]);
-            let grad = (u[r] - u[l]) / del;
-            let uf = (dr * u[l] + dl * u[r]) / del;
-            let a = law
-                .advective_flux(domain.x(f[k]), t, uf)
-                .map_err(|e| at(e, l))?;
-            let v = domain.map_velocity(f[k]);
-            let adv = a.du - v;
-            out.push(FaceFlux {
-                value: -df * grad / h + a.value - v * uf,
-                deps: [
-                    (l, -dfl * grad / h + df / (h * del) + adv * dr / del),
-                    (r, -dfr * grad / h - df / (h * del) + adv * dl / del),
-                ],
+            let (right, next): (Face<T, M>, _) = if i + 1 < n {
+                let un = cell(i + 1);
+                let dn = diffusion.at(frame, i + 1, x(c[i + 1]), &un)?;
+                let gaps = (f[i + 1] - c[i], c[i + 1] - f[i + 1]);
+                let face =
+                    self.interior_face(frame, f[i + 1], gaps, (&ui, &un), (&di, &dn), i * M)?;
+                (face, Some((un, dn)))
+            } else {
+                match periodic {
+                    Some(face) => (face, None),
+                    None => (self.boundary_face(frame, u, Side::Right)?, None),
+                }
+            };
+            let wr = weight(f[i + 1]);
+            let grad = SVector::<T, M>::from_fn(|a, _| {
+                ((left.grad[a] + right.grad[a]) * 0.5).quotient(frame.h)
             });
+            let s = frame
+                .sys
+                .source(&frame.point(x(c[i]), ui), &grad)
+                .map_err(|e| at(e, i * M))?;
+            let (mu, _) = self.metric(frame.geometry, &frame.domain, i);
+            for a in 0..M {
+                let div = if frame.geometry == Geometry::Cartesian {
+                    right.flux[a] - left.flux[a]
+                } else {
+                    right.flux[a] * wr - left.flux[a] * wl
+                };
+                out[i * M + a] = -div / vol[i] + mu * s[a];
+            }
+            left = right;
+            wl = wr;
+            if let Some((un, dn)) = next {
+                ui = un;
+                di = dn;
+            }
         }
-        out.push(self.boundary_face(law, &domain, t, u, Side::Right)?);
         Ok(())
+    }
+
+    /// The physical end positions `x_{i∓1/2}` of cell `i`.
+    fn cell_ends<T: Scalar>(&self, domain: &Domain<T>, i: usize) -> (T, T) {
+        let f = self.grid.faces();
+        (domain.x(f[i]), domain.x(f[i + 1]))
     }
 }
 
@@ -168,58 +168,169 @@ impl Discretisation for FiniteVolume {
         reconstruct::boundary_value_and_gradient(&self.grid, values, side).1
     }
 
-    fn jacobian_structure(&self) -> JacobianStructure {
-        JacobianStructure::Banded { lower: 1, upper: 1 }
-    }
-
-    fn algebraic_rows<L: ConservationLaw + ?Sized>(&self, _law: &L) -> Vec<usize> {
-        Vec::new()
-    }
-
-    fn residual<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), StateRefused> {
-        with_scratch(&FACES, |buffers| {
-            self.face_fluxes(law, t, u, buffers)?;
-            let g = &buffers.faces;
-            let v = self.grid.volumes();
-            for (i, o) in out.iter_mut().enumerate() {
-                *o = -(g[i + 1].value - g[i].value) / v[i];
-            }
-            Ok(())
-        })
-    }
-
-    fn residual_jacobian<L: ConservationLaw + ?Sized>(
-        &self,
-        law: &L,
-        t: f64,
-        u: &[f64],
-        jac: &mut Matrix,
-    ) -> Result<(), StateRefused> {
-        with_scratch(&FACES, |buffers| {
-            self.face_fluxes(law, t, u, buffers)?;
-            let v = self.grid.volumes();
-            let n = self.grid.cells();
-            jac.set_zero();
-            for (k, face) in buffers.faces.iter().enumerate() {
-                for &(col, d) in &face.deps {
-                    // Face k is the right face of cell k − 1 and the left face of cell k. The
-                    // entries lie in the tridiagonal band, so `add` cannot fail on the declared
-                    // storage.
-                    if k >= 1 {
-                        let _ = jac.add(k - 1, col, -d / v[k - 1]);
-                    }
-                    if k < n {
-                        let _ = jac.add(k, col, d / v[k]);
+    fn field_structure(&self, fields: usize, periodic: bool) -> JacobianStructure {
+        let m = fields;
+        let n = self.grid.cells();
+        if !periodic {
+            return JacobianStructure::Banded {
+                lower: 2 * m - 1,
+                upper: 2 * m - 1,
+            };
+        }
+        let mut entries = Vec::with_capacity(3 * n * m * m);
+        for i in 0..n {
+            for j in [(i + n - 1) % n, i, (i + 1) % n] {
+                for a in 0..m {
+                    for b in 0..m {
+                        entries.push((i * m + a, j * m + b));
                     }
                 }
             }
-            Ok(())
-        })
+        }
+        // The positions are in range by construction.
+        match SparsityPattern::from_entries(n * m, &entries) {
+            Ok(p) => JacobianStructure::Sparse(p),
+            Err(_) => JacobianStructure::Dense,
+        }
+    }
+
+    fn algebraic_rows<S: PdeSystem<M>, const M: usize>(&self, _sys: &S) -> Vec<usize> {
+        Vec::new()
+    }
+
+    fn metric<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> (T, T) {
+        if geometry == Geometry::Cartesian {
+            return (domain.width(), domain.width_rate());
+        }
+        let f = self.grid.faces();
+        let (lo, hi) = self.cell_ends(domain, k);
+        let v = self.grid.volumes()[k];
+        let rate = geometry.weight(hi) * domain.map_velocity(f[k + 1])
+            - geometry.weight(lo) * domain.map_velocity(f[k]);
+        (geometry.volume(lo, hi) / v, rate / v)
+    }
+
+    fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T {
+        if geometry == Geometry::Cartesian {
+            return domain.width() * self.grid.volumes()[k];
+        }
+        let (lo, hi) = self.cell_ends(domain, k);
+        geometry.volume(lo, hi)
+    }
+
+    fn initial_values<const M: usize>(
+        &self,
+        geometry: Geometry,
+        domain: &Domain,
+        u0: &dyn Fn(f64) -> [f64; M],
+    ) -> Vec<f64> {
+        let n = self.grid.cells();
+        let mut out = Vec::with_capacity(n * M);
+        for i in 0..n {
+            // Cell average ∫ x^k u0 dx / ∫ x^k dx by three-point Gauss–Legendre.
+            let (lo, hi) = self.cell_ends(domain, i);
+            let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+            let mut sum = [0.0; M];
+            let mut weight = 0.0;
+            for (s, w) in GAUSS3 {
+                let x = mid + half * s;
+                let wk = w * geometry.weight(x);
+                let v = u0(x);
+                for a in 0..M {
+                    sum[a] += wk * v[a];
+                }
+                weight += wk;
+            }
+            out.extend(sum.iter().map(|s| s / weight));
+        }
+        out
+    }
+
+    fn field_residual<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[T],
+        z: &[T],
+        out: &mut [T],
+    ) -> Result<(), StateRefused> {
+        let frame = Frame::new(sys, t, z)?;
+        self.residual_with(&frame, u, &mut Direct, out)
+    }
+
+    fn field_jacobian<S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[f64],
+        z: &[f64],
+        jac: &mut Matrix,
+    ) -> Result<(), StateRefused> {
+        jacobian::coloured(self, sys, t, u, z, jac)
+    }
+
+    fn probes<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        sys: &S,
+        t: f64,
+        u: &[T],
+        z: &[T],
+    ) -> Result<Probes<T, M>, StateRefused> {
+        let frame = Frame::new(sys, t, z)?;
+        let n = self.grid.cells();
+        let mut probes = Probes::zero();
+        let periodic = if frame.periodic() {
+            let c = self.grid.centres();
+            let cell = |i: usize| SVector::<T, M>::from_fn(|a, _| u[i * M + a]);
+            let (ul, ur) = (cell(n - 1), cell(0));
+            let x = |i: usize| frame.domain.x(c[i]);
+            let dl = Direct.at(&frame, n - 1, x(n - 1), &ul)?;
+            let dr = Direct.at(&frame, 0, x(0), &ur)?;
+            let gaps = (1.0 - c[n - 1], c[0]);
+            Some(self.interior_face(&frame, 0.0, gaps, (&ul, &ur), (&dl, &dr), (n - 1) * M)?)
+        } else {
+            None
+        };
+        for side in Side::BOTH {
+            let face = match periodic {
+                Some(face) => face,
+                None => self.boundary_face(&frame, u, side)?,
+            };
+            let (cells, vw, gw) = self.end_weights[side.index()];
+            let v = frame.domain.map_velocity(side.index() as f64);
+            for a in 0..M {
+                let reconstructed = matches!(
+                    sys.condition(side, a),
+                    Condition::Flux | Condition::Symmetry
+                );
+                let (value, grad, flux) = if reconstructed {
+                    let value = (0..3).fold(T::zero(), |s, k| s + u[cells[k] * M + a] * vw[k]);
+                    let grad = (0..3).fold(T::zero(), |s, k| s + u[cells[k] * M + a] * gw[k]);
+                    let flux = if frame.algebraic[a] {
+                        face.flux[a]
+                    } else {
+                        face.flux[a] + v * value
+                    };
+                    (value, grad, flux)
+                } else {
+                    (face.value[a], face.grad[a], face.physical[a])
+                };
+                probes.set(ProbeKind::Value, side, a, value);
+                probes.set(ProbeKind::Gradient, side, a, grad.quotient(frame.h));
+                probes.set(ProbeKind::Flux, side, a, flux);
+            }
+        }
+        for a in 0..M {
+            let total = (0..n).fold(T::zero(), |s, i| {
+                s + u[i * M + a] * self.integration_weight(frame.geometry, &frame.domain, i)
+            });
+            probes.set_integral(a, total);
+        }
+        Ok(probes)
+    }
+
+    fn probe_support(&self) -> [Range<usize>; 2] {
+        let n = self.grid.cells();
+        [0..3, n - 3..n]
     }
 }

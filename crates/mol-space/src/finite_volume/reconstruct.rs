@@ -36,6 +36,25 @@ pub fn boundary_value_and_gradient(grid: &Grid, values: &[f64], side: Side) -> (
     (c[0], sign * c[1])
 }
 
+/// The reconstruction of [`boundary_value_and_gradient`] as weights: `p(ξ_b) = Σ_k v_k ū_{c_k}`,
+/// `p'(ξ_b) = Σ_k g_k ū_{c_k}` over the cells `c` next to `side` (nearest first).
+pub fn boundary_weights(grid: &Grid, side: Side) -> ([usize; 3], [f64; 3], [f64; 3]) {
+    let n = grid.cells();
+    let cells = match side {
+        Side::Left => [0, 1, 2],
+        Side::Right => [n - 1, n - 2, n - 3],
+    };
+    let mut value = [0.0; 3];
+    let mut gradient = [0.0; 3];
+    let mut unit = vec![0.0; n];
+    for k in 0..3 {
+        unit[cells[k]] = 1.0;
+        (value[k], gradient[k]) = boundary_value_and_gradient(grid, &unit, side);
+        unit[cells[k]] = 0.0;
+    }
+    (cells, value, gradient)
+}
+
 /// Solves a 3×3 system by Cramer's rule (well conditioned here: the rows are averages over
 /// adjacent cells, scaled by powers of the cell width).
 fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {

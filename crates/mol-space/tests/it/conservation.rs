@@ -1,7 +1,6 @@
 //! Discrete conservation over long runs, and the two Chebyshev boundary treatments compared on
 //! the poroelastic problem (the figures quoted in docs/discretisations.md).
 
-
 use crate::common::{radau, HeatFlux, Poro};
 use mol_core::OdeSystem;
 use mol_space::{

@@ -6,7 +6,6 @@
 //! Finite-volume errors are checked through their second-order behaviour (the error ratio
 //! between n and 2n cells), and the two discretisations must agree to within the FV error.
 
-
 use crate::common::{
     max_diff, radau, Barenblatt, Burgers, CompressedLayer, Heat, HeatFlux, MovingHeat, Stokes,
 };

@@ -2,7 +2,6 @@
 //! and the declared structure used by the time layer (a coloured finite-difference Jacobian of
 //! a finite-volume system costs 3 evaluations of f, not n).
 
-
 use crate::common::{max_diff, Burgers};
 use mol_core::OdeSystem;
 use mol_space::{

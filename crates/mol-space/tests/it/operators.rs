@@ -3,7 +3,6 @@
 //! conservation, analytic Jacobians against finite differences, declared structure and mass,
 //! refusals.
 
-
 use crate::common::{Everything, Poro};
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
