@@ -15,6 +15,19 @@ pub fn radau<S: OdeSystem>(sys: &S, y0: &[f64], times: &[f64], tol: f64) -> Solu
     solve(&mut stepper, sys, t_end, &OutputSpec::at(times.to_vec())).unwrap()
 }
 
+/// Integrates `sys` from `(t0, y0)` with Radau5 at `rtol = atol = tol`, output at `times`.
+pub fn radau_from<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], times: &[f64], tol: f64) -> Solution {
+    let options = Options::with_tolerances(tol, tol);
+    let mut stepper = Radau5::new(sys, t0, y0, &options, RadauOptions::default()).unwrap();
+    let t_end = *times.last().unwrap();
+    solve(&mut stepper, sys, t_end, &OutputSpec::at(times.to_vec())).unwrap()
+}
+
+/// `log2(e_k / e_{k+1})` of errors at successive doublings.
+pub fn orders(errors: &[f64]) -> Vec<f64> {
+    errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
+}
+
 /// Max-norm of a − b.
 pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
