@@ -67,6 +67,9 @@ pub trait Discretisation {
     /// The metric `(μ_k, dμ_k/dt)` of node `k` in `geometry` on `domain`.
     fn metric<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> (T, T);
 
+    /// Whether every node has the same metric in `geometry` (then `μ_k = h`).
+    fn uniform_metric(&self, geometry: Geometry) -> bool;
+
     /// The weight `W_k` of node `k` in `∫_a^b x^k u dx ≈ Σ_k W_k u_k`.
     fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T;
 
@@ -197,6 +200,9 @@ impl Discretisation for AnyDiscretisation {
     }
     fn metric<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> (T, T) {
         dispatch!(self, d => d.metric(geometry, domain, k))
+    }
+    fn uniform_metric(&self, geometry: Geometry) -> bool {
+        dispatch!(self, d => d.uniform_metric(geometry))
     }
     fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T {
         dispatch!(self, d => d.integration_weight(geometry, domain, k))

@@ -28,6 +28,38 @@
 //! `w = x^k`, the balance is `∂_t(w h u)|_ξ + ∂_ξ(w G) = w h S` with the flux through a point
 //! moving with the map `G = F − v u` (algebraic fields: `G = F`). At the ends `G` is the flux
 //! through the moving boundary, which a [`Condition::Flux`] prescribes.
+//!
+//! A two-field reaction–diffusion system (the Brusselator of Hairer & Wanner II, §IV.1), on
+//! finite volumes; changing `FiniteVolume::uniform(200)` to `Chebyshev::new(48)` swaps the
+//! discretisation:
+//!
+//! ```
+//! use mol_core::{OdeSystem, StateRefused};
+//! use mol_space::{Condition, FiniteVolume, MethodOfLines, PdeSystem, Point, Scalar, Side};
+//! use mol_space::{SMatrix, SVector};
+//!
+//! struct Brusselator;
+//! impl PdeSystem<2> for Brusselator {
+//!     fn diffusion<T: Scalar>(&self, _p: &Point<'_, T, 2>) -> Result<SMatrix<T, 2, 2>, StateRefused> {
+//!         Ok(SMatrix::from_diagonal_element(T::from(0.02)))
+//!     }
+//!     fn source<T: Scalar>(&self, p: &Point<'_, T, 2>, _ux: &SVector<T, 2>)
+//!         -> Result<SVector<T, 2>, StateRefused> {
+//!         let (u, v) = (p.u[0], p.u[1]);
+//!         Ok(SVector::from([u * u * v - u * 4.0 + 1.0, u * 3.0 - u * u * v]))
+//!     }
+//!     fn condition(&self, _side: Side, _field: usize) -> Condition { Condition::Dirichlet }
+//!     fn boundary_data<T: Scalar>(&self, _side: Side, field: usize, _t: f64, _z: &[T]) -> T {
+//!         T::from([1.0, 3.0][field])
+//!     }
+//! }
+//! let sys = MethodOfLines::new(Brusselator, FiniteVolume::uniform(200).unwrap());
+//! let y0 = sys.initial_state(0.0, |x| [1.0 + (2.0 * std::f64::consts::PI * x).sin(), 3.0]).unwrap();
+//! let report = mol_space::check_jacobian(&sys, 0.0, &y0).unwrap().unwrap();
+//! assert!(report.relative_error < 1e-6); // the Jacobian came from automatic differentiation
+//! # let mut f = vec![0.0; sys.dim()];
+//! # sys.rhs(0.0, &y0, &mut f).unwrap();
+//! ```
 
 use crate::{Domain, Scalar, Side};
 use mol_core::StateRefused;

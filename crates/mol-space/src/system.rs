@@ -118,6 +118,8 @@ pub struct MethodOfLines<S, D, const M: usize = 1> {
     mass: MassMatrix,
     /// Whether each state component's row is algebraic.
     algebraic: Vec<bool>,
+    /// Whether each field is algebraic.
+    algebraic_field: [bool; M],
     check: FirstJacobianCheck,
 }
 
@@ -147,6 +149,7 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
         } else {
             MassMatrix::Identity
         };
+        let algebraic_field = std::array::from_fn(|a| sys.algebraic(a));
         Self {
             sys,
             disc,
@@ -154,6 +157,7 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
             jacobian: JacobianSource::default(),
             mass,
             algebraic,
+            algebraic_field,
             check: FirstJacobianCheck::default(),
         }
     }
@@ -218,7 +222,20 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
 
     /// Whether the conserved form scales component `i` by its node's metric.
     fn scaled(&self, i: usize) -> bool {
-        self.form == StateForm::Conserved && !self.sys.algebraic(i % M)
+        self.form == StateForm::Conserved && !self.algebraic_field[i % M]
+    }
+
+    /// `(μ_k, μ̇_k)` of the node of state component `i`, evaluated once when uniform.
+    fn metrics<'a, T: Scalar>(
+        &'a self,
+        domain: &'a crate::Domain<T>,
+    ) -> impl Fn(usize) -> (T, T) + 'a {
+        let geometry = self.sys.geometry();
+        let uniform = self
+            .disc
+            .uniform_metric(geometry)
+            .then(|| self.disc.metric(geometry, domain, 0));
+        move |i| uniform.unwrap_or_else(|| self.disc.metric(geometry, domain, i / M))
     }
 
     /// The field `u` (node by node) from the state `y` at time `t`.
@@ -482,8 +499,7 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
         let nf = self.field_len();
         let (yf, z) = y.split_at(nf);
         let domain = self.sys.interval(t, z).checked()?;
-        let geometry = self.sys.geometry();
-        let metric = |i: usize| self.disc.metric(geometry, &domain, i / M);
+        let metric = self.metrics(&domain);
         let finish = |u: &[T], f: &mut [T]| -> Result<(), StateRefused> {
             self.disc.field_residual(&self.sys, t, u, z, &mut f[..nf])?;
             if self.form == StateForm::Primitive {
@@ -525,8 +541,7 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
         let nf = self.field_len();
         let z = self.globals(y);
         let domain = self.sys.interval(t, z).checked()?;
-        let geometry = self.sys.geometry();
-        let metric = |i: usize| self.disc.metric(geometry, &domain, i / M);
+        let metric = self.metrics(&domain);
         f64::with_state_pool(|pool| {
             let u = &mut pool.vectors[0];
             u.clear();
@@ -675,11 +690,14 @@ fn scale_entries(jac: &mut Matrix, n: usize, scale: impl Fn(usize, usize) -> f64
             }
         }
         Matrix::Banded(b) => {
-            for j in 0..n.min(b.dim()) {
-                for i in b.column_rows(j).filter(|&i| i < n) {
-                    let v = b.get(i, j) * scale(i, j);
-                    // (i, j) is inside the band by construction of `column_rows`.
-                    let _ = b.set(i, j, v);
+            // Entry (i, j) of the band is data[j·ld + upper + i − j] (mol_core::BandMatrix).
+            let (ld, upper) = (b.leading_dim(), b.upper());
+            let columns = n.min(b.dim());
+            for j in 0..columns {
+                let range = b.column_rows(j);
+                let data = b.data_mut();
+                for i in range.filter(|&i| i < n) {
+                    data[j * ld + upper + i - j] *= scale(i, j);
                 }
             }
         }

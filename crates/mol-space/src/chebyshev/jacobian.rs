@@ -135,7 +135,12 @@ fn assemble_in<Sys: PdeSystem<M>, const M: usize>(
     let h = frame.h.re;
     let kg = f64::from(frame.geometry.exponent());
     let axis = cheb.is_axis(frame, 0);
-    jac.set_zero();
+    // One field in dense storage of its own size: the block is the Jacobian and is swapped in
+    // whole; otherwise the blocks are scattered into storage cleared first.
+    let whole = M == 1 && matches!(jac, Matrix::Dense(m) if m.nrows() == n && m.ncols() == n);
+    if !whole {
+        jac.set_zero();
+    }
     for a in 0..M {
         for b in 0..M {
             // block = −D diag(Q^G̃) D − D diag(P^G̃).
@@ -193,10 +198,15 @@ fn assemble_in<Sys: PdeSystem<M>, const M: usize>(
                     }
                 }
             }
-            for i in 0..n {
-                for l in 0..n {
-                    // Inside the dense storage by construction.
-                    let _ = jac.set(i * M + a, l * M + b, block[(i, l)]);
+            match jac {
+                Matrix::Dense(m) if whole => std::mem::swap(m, block),
+                _ => {
+                    for i in 0..n {
+                        for l in 0..n {
+                            // Inside the dense storage by construction.
+                            let _ = jac.set(i * M + a, l * M + b, block[(i, l)]);
+                        }
+                    }
                 }
             }
         }

@@ -139,6 +139,15 @@ impl Chebyshev {
     /// `out = D u` field by field (node-major, `M` fields).
     pub(crate) fn differentiate_fields<T: Scalar, const M: usize>(&self, u: &[T], out: &mut [T]) {
         out.iter_mut().for_each(|o| *o = T::zero());
+        if M == 1 {
+            // Contiguous columns: the loop vectorises.
+            for (l, &ul) in u.iter().enumerate() {
+                for (o, &d) in out.iter_mut().zip(self.d1.col_as_slice(l)) {
+                    *o += ul * d;
+                }
+            }
+            return;
+        }
         for (l, ul) in u.chunks_exact(M).enumerate() {
             for (k, o) in out.chunks_exact_mut(M).zip(self.d1.col_as_slice(l)) {
                 for a in 0..M {
@@ -288,6 +297,10 @@ impl Discretisation for Chebyshev {
 
     fn metric<T: Scalar>(&self, _geometry: Geometry, domain: &Domain<T>, _k: usize) -> (T, T) {
         (domain.width(), domain.width_rate())
+    }
+
+    fn uniform_metric(&self, _geometry: Geometry) -> bool {
+        true
     }
 
     fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T {

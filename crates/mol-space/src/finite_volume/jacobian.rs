@@ -157,8 +157,7 @@ pub(crate) fn coloured<S: PdeSystem<M>, const M: usize>(
                                 continue;
                             }
                             for a in 0..M {
-                                // Inside the declared structure by construction.
-                                let _ = jac.set(i * M + a, j * M + b, out[i * M + a].eps);
+                                store(jac, i * M + a, j * M + b, out[i * M + a].eps);
                             }
                         }
                     }
@@ -167,4 +166,19 @@ pub(crate) fn coloured<S: PdeSystem<M>, const M: usize>(
             Ok(())
         })
     })
+}
+
+/// Writes entry `(i, j)`, which lies inside the declared structure (directly into the band's
+/// storage, `data[j·ld + upper + i − j]`, when banded).
+fn store(jac: &mut Matrix, i: usize, j: usize, v: f64) {
+    match jac {
+        Matrix::Banded(b) if b.in_band(i, j) => {
+            let k = j * b.leading_dim() + b.upper() + i - j;
+            b.data_mut()[k] = v;
+        }
+        other => {
+            // Inside the declared structure by construction.
+            let _ = other.set(i, j, v);
+        }
+    }
 }

@@ -210,6 +210,10 @@ impl Discretisation for FiniteVolume {
         (geometry.volume(lo, hi) / v, rate / v)
     }
 
+    fn uniform_metric(&self, geometry: Geometry) -> bool {
+        geometry == Geometry::Cartesian
+    }
+
     fn integration_weight<T: Scalar>(&self, geometry: Geometry, domain: &Domain<T>, k: usize) -> T {
         if geometry == Geometry::Cartesian {
             return domain.width() * self.grid.volumes()[k];
