@@ -126,5 +126,6 @@ pub fn run_reference<P: ReferenceProblem>(
     })
 }
 
+pub mod brusselator;
 pub mod poro_wp;
 pub mod wp_csv;
