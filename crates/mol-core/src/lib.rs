@@ -20,11 +20,14 @@
 //! Everything is `f64`: the integrators need `f64` and `Complex<f64>` only, and a concrete scalar
 //! keeps the hot loops free of conversions (see `docs/integrators.md`).
 
+#![warn(missing_docs)]
+
 mod band;
 mod csc;
 mod error;
 mod mass;
 mod matrix;
+pub mod metrics;
 mod structure;
 mod system;
 

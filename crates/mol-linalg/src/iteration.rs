@@ -8,13 +8,9 @@
 //! | `Sparse(pattern)` | pattern ∪ diagonal, faer's simplicial sparse LU after a COLAMD column ordering computed once per pattern | depends on the fill |
 //! | `Sparse(pattern)` of a band plus a dense border of width `b` (found by [`crate::border`]) | band LU of the leading block, dense LU of its Schur complement ([`crate::bordered`]) | `O(n·kl·(kl + ku) + b²·n + b³)` |
 //!
-//! For a band the compact band LU was measured against faer's sparse LU (on the band's pattern)
-//! and the dense LU, for tridiagonal and pentadiagonal `E` at `n = 64, 300, 1000`, real and
-//! complex (`benches/band_vs_sparse.rs`, figures in `docs/benchmarks.md`): its factorisation
-//! (assembly included) is 2–4× faster than the sparse one and 8–1500× faster than the dense
-//! one; its solves are 2–2.8× faster than the sparse ones in complex arithmetic and level with
-//! them (within ±20 %, the noise of the measurement) in real arithmetic. `Banded` therefore
-//! always selects the band LU.
+//! On a band the compact band LU factorises and solves faster than faer's sparse LU on the
+//! band's pattern and far faster than the dense LU (`benches/band_vs_sparse.rs`; the figures
+//! are in `docs/benchmarks.md`), so `Banded` always selects it.
 
 use crate::banded::BandedLu;
 use crate::bordered::BorderedLu;

@@ -14,15 +14,35 @@
 //!   formula is used. It avoids the step-size oscillations of the standard controller on stiff
 //!   problems.
 
-/// Safety factor and clamps shared by both controllers.
+use crate::error::invalid;
+use crate::SolverError;
+
+/// Which step-size controller drives a Runge–Kutta method's adaptive mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ControllerKind {
+    /// The elementary controller `h·safety·err^{−1/(q+1)}`.
+    Standard,
+    /// Gustafsson's predictive controller, as in RADAU5; it damps the step-size oscillations
+    /// the standard controller shows on stiff problems. The default.
+    #[default]
+    Predictive,
+}
+
+/// The step-size ratios every method uses: the safety factor and the clamps of its proposals,
+/// and the ratios after failed attempts. Defaults: safety 0.9, `h_new/h ∈ [0.2, 8]`, 0.5 after
+/// a Newton failure, 0.25 after a refused state; each method documents its own.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControllerSettings {
-    /// Safety factor (default 0.9).
+    /// Safety factor of the proposals, in `(0, 1]` (default 0.9).
     pub safety: f64,
-    /// Smallest ratio `h_new / h` (default 0.2).
+    /// Smallest ratio `h_new / h` after a failed error test, in `(0, 1)` (default 0.2).
     pub fac_min: f64,
-    /// Largest ratio `h_new / h` (default 8, as in RADAU5).
+    /// Largest ratio `h_new / h`, finite and `> 1` (default 8, as in RADAU5).
     pub fac_max: f64,
+    /// Ratio after a Newton failure that shrinks the step, in `(0, 1)` (default 0.5).
+    pub newton_failure_factor: f64,
+    /// Ratio after a state refused by the right-hand side, in `(0, 1)` (default 0.25).
+    pub refusal_factor: f64,
 }
 
 impl Default for ControllerSettings {
@@ -31,7 +51,38 @@ impl Default for ControllerSettings {
             safety: 0.9,
             fac_min: 0.2,
             fac_max: 8.0,
+            newton_failure_factor: 0.5,
+            refusal_factor: 0.25,
         }
+    }
+}
+
+impl ControllerSettings {
+    /// Checks every field; the error names it as `controller_settings.<field>`.
+    pub fn validate(&self) -> Result<(), SolverError> {
+        if !(self.safety > 0.0 && self.safety <= 1.0) {
+            return invalid("controller_settings.safety", self.safety, "in (0, 1]");
+        }
+        if !(self.fac_max > 1.0 && self.fac_max.is_finite()) {
+            return invalid(
+                "controller_settings.fac_max",
+                self.fac_max,
+                "finite and > 1",
+            );
+        }
+        for (name, value) in [
+            ("controller_settings.fac_min", self.fac_min),
+            (
+                "controller_settings.newton_failure_factor",
+                self.newton_failure_factor,
+            ),
+            ("controller_settings.refusal_factor", self.refusal_factor),
+        ] {
+            if !(value > 0.0 && value < 1.0) {
+                return invalid(name, value, "in (0, 1)");
+            }
+        }
+        Ok(())
     }
 }
 
@@ -129,15 +180,16 @@ impl StepController for GustafssonController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::assert_abs_diff_eq;
 
     #[test]
     fn standard_controller_follows_the_formula() {
         let mut c = StandardController::new(4, ControllerSettings::default());
         // err = 0.9^5 · 2^-5 gives factor exactly 2.
         let err = (0.9f64 / 2.0).powi(5);
-        assert!((c.propose(1.0, err) - 2.0).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, err), 2.0, epsilon = 1e-12);
         // Huge error clamps at fac_min; a rejection never grows the step.
-        assert!((c.propose(1.0, 1e12) - 0.2).abs() < 1e-12);
+        assert_abs_diff_eq!(c.propose(1.0, 1e12), 0.2, epsilon = 1e-12);
         assert!(c.propose(1.0, 1.0001) <= 1.0);
     }
 
@@ -148,11 +200,14 @@ mod tests {
         let mut s = StandardController::new(3, settings);
         let h1 = g.propose(1.0, 0.1);
         assert_eq!(h1, StandardController::new(3, settings).propose(1.0, 0.1));
-        // The error grew tenfold: the predictive controller is more cautious.
         // Same step size, error grew fivefold: the predictive factor
         // 0.9 · (0.1/0.5)^{1/4} · 0.5^{-1/4} = 0.716 undercuts the standard 0.9 · 0.5^{-1/4} = 1.07.
         let h2 = g.propose(1.0, 0.5);
-        assert!((h2 - 0.9 * 0.2f64.powf(0.25) * 0.5f64.powf(-0.25)).abs() < 1e-12);
+        assert_abs_diff_eq!(
+            h2,
+            0.9 * 0.2f64.powf(0.25) * 0.5f64.powf(-0.25),
+            epsilon = 1e-12
+        );
         assert!(h2 < s.propose(1.0, 0.5));
     }
 }

@@ -13,10 +13,9 @@
 //! memory does not grow with the number of cycles. A user-supplied measure can replace the
 //! plain relative difference (e.g. to compare derived fields instead of the raw state).
 //!
-//! **Noise floor.** An adaptive integrator's step sequence differs from cycle to cycle, so
-//! `δ_c` does not fall below the level of the local error the tolerances allow (measured: SDIRK
-//! at rtol 1e-8 stalls at `δ ≈ 3e-8` at `T = 100π`, where the transient is gone after one
-//! cycle). A transient decays geometrically, `δ_c ≈ δ_{c−1} e^{−λT}`, so `δ` never fails to fall
+//! **Noise floor.** An adaptive integrator's step sequence may differ from cycle to cycle, so
+//! `δ_c` need not fall below the level of the local error the tolerances allow (measured in
+//! `docs/stability.md`, "Noise floor"). A transient decays geometrically, `δ_c ≈ δ_{c−1} e^{−λT}`, so `δ` never fails to fall
 //! over [`NOISE_WINDOW`] cycles while a transient remains; noise does. The run therefore also
 //! stops when the last [`NOISE_WINDOW`] + 1 differences all lie below
 //! [`NOISE_FACTOR`] × tolerance and the last is not below the one [`NOISE_WINDOW`] cycles
@@ -29,8 +28,9 @@
 //! own budget bounds the run: `Options::wall_clock` (checked before every step attempt) and
 //! `Options::max_steps`.
 
-pub use crate::wall_clock::WallClock;
-use crate::{SolverError, Stepper};
+use crate::error::invalid;
+use crate::{SolverError, Stepper, WallClock};
+use mol_core::metrics::rms_relative;
 use mol_core::OdeSystem;
 
 /// Cycles over which a difference that stopped falling counts as the noise floor.
@@ -53,8 +53,13 @@ pub fn at_noise_floor(history: &[f64], tolerance: f64) -> bool {
 pub enum CycleStop {
     /// Exactly this many cycles.
     Fixed(usize),
-    /// Until `δ_c < tolerance`, at most `max_cycles`.
-    Periodic { tolerance: f64, max_cycles: usize },
+    /// Until `δ_c < tolerance` (or the noise floor), at most `max_cycles`.
+    Periodic {
+        /// The periodic tolerance on `δ_c`.
+        tolerance: f64,
+        /// The cycle budget.
+        max_cycles: usize,
+    },
 }
 
 /// What [`run_cycles`] reports.
@@ -77,23 +82,13 @@ pub struct CycleReport {
     pub states: Vec<Vec<f64>>,
 }
 
-/// RMS relative difference between two lists of states (see the module documentation).
-/// Components whose reference is zero are compared absolutely.
+/// RMS relative difference between two lists of states (see the module documentation):
+/// [`mol_core::metrics::rms_relative`] of the concatenated states, components whose reference
+/// is zero compared absolutely. Lists that cannot be compared (different lengths, no value, a
+/// value that is not finite) are infinitely far apart: never periodic.
 pub fn rms_relative_difference(current: &[Vec<f64>], previous: &[Vec<f64>]) -> f64 {
-    let mut sum = 0.0;
-    let mut count = 0usize;
-    for (a, b) in current.iter().zip(previous) {
-        for (&ai, &bi) in a.iter().zip(b) {
-            let d = if bi != 0.0 { (ai - bi) / bi } else { ai - bi };
-            sum += d * d;
-            count += 1;
-        }
-    }
-    if count == 0 {
-        0.0
-    } else {
-        (sum / count as f64).sqrt()
-    }
+    let flatten = |states: &[Vec<f64>]| states.iter().flatten().copied().collect::<Vec<f64>>();
+    rms_relative(&flatten(current), &flatten(previous)).unwrap_or(f64::INFINITY)
 }
 
 /// Integrates cycle after cycle from the stepper's current time, sampling at `phases`
@@ -131,32 +126,16 @@ where
     M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
 {
     if !(period > 0.0 && period.is_finite()) {
-        return Err(SolverError::InvalidOption {
-            name: "period",
-            value: period,
-            allowed: "finite and > 0",
-        });
+        return invalid("period", period, "finite and > 0");
     }
     if phases.is_empty() {
-        return Err(SolverError::InvalidOption {
-            name: "phases",
-            value: 0.0,
-            allowed: "at least one phase in [0, 1]",
-        });
+        return invalid("phases", 0.0, "at least one phase in [0, 1]");
     }
     if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
-        return Err(SolverError::InvalidOption {
-            name: "phase",
-            value: bad,
-            allowed: "in [0, 1]",
-        });
+        return invalid("phase", bad, "in [0, 1]");
     }
     if phases.windows(2).any(|w| w[1] < w[0]) {
-        return Err(SolverError::InvalidOption {
-            name: "phases",
-            value: f64::NAN,
-            allowed: "increasing",
-        });
+        return invalid("phases", f64::NAN, "increasing");
     }
     let (max_cycles, tolerance) = match stop {
         CycleStop::Fixed(n) => (n, None),
@@ -166,11 +145,7 @@ where
         } => (max_cycles, Some(tolerance)),
     };
     if max_cycles == 0 {
-        return Err(SolverError::InvalidOption {
-            name: "cycles",
-            value: 0.0,
-            allowed: ">= 1",
-        });
+        return invalid("cycles", 0.0, ">= 1");
     }
     let n = stepper.y().len();
     let t0 = stepper.t();
@@ -260,7 +235,7 @@ mod tests {
 
     #[test]
     fn a_stalled_difference_below_ten_tolerances_is_a_noise_floor() {
-        // SDIRK at T = 100π (stability map quick case 20): δ ≈ 3e-8, fluctuating, tol 1e-8.
+        // A difference fluctuating about 3e-8 at tolerance 1e-8.
         let noise = [3.1e-8, 2.9e-8, 3.0e-8, 3.2e-8, 2.8e-8, 3.1e-8];
         assert!(at_noise_floor(&noise, 1e-8));
         // Too few cycles to tell, or above 10 × tolerance: not accepted.

@@ -1,10 +1,10 @@
 //! Every typed failure of the SDIRK integrator, provoked on purpose, for every tableau.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use mol_core::{OdeSystem, StateRefused};
 use mol_problems::{ReferenceProblem, VanDerPol};
-use mol_time::newton::NewtonSettings;
 use mol_time::sdirk::{all_tableaus, Sdirk, SdirkOptions, SdirkTableau, TableauData};
-use mol_time::{solve, Options, OutputSpec, SolverError, Stepper};
+use mol_time::{solve, NewtonSettings, Options, OutputSpec, SolverError, Stepper};
 
 /// `y' = −y`, refusing every state once `t > t_refuse`, and returning NaN once `t > t_nan`.
 struct Decay {
@@ -84,7 +84,7 @@ fn newton_failure_is_reported_with_t_and_h() {
         let sdirk = SdirkOptions {
             newton: NewtonSettings {
                 max_iterations: 1,
-                kappa: 1e-300,
+                kappa: Some(1e-300),
             },
             ..SdirkOptions::with_tableau(t.clone())
         };
@@ -183,14 +183,12 @@ fn invalid_input_is_rejected() {
         stepper(&PLAIN, &[1.0], &Options::with_tolerances(2.0, 1e-8), &t),
         Err(SolverError::InvalidOption { name: "rtol", .. })
     ));
-    let bad = SdirkOptions {
-        jacobian_rate: 1.5,
-        ..SdirkOptions::default()
-    };
+    let mut bad = SdirkOptions::default();
+    bad.jacobian.max_rate = Some(1.5);
     assert!(matches!(
         Sdirk::new(&PLAIN, 0.0, &[1.0], &Options::default(), bad),
         Err(SolverError::InvalidOption {
-            name: "jacobian_rate",
+            name: "jacobian.max_rate",
             ..
         })
     ));
@@ -210,13 +208,17 @@ fn invalid_input_is_rejected() {
         l_stable: false,
     })
     .unwrap();
+    // The error names the tableau (its stage count, 2, is no name).
+    let refused = stepper(&PLAIN, &[1.0], &Options::default(), &crouzeix);
     assert!(matches!(
-        stepper(&PLAIN, &[1.0], &Options::default(), &crouzeix),
-        Err(SolverError::InvalidOption {
-            name: "tableau",
-            ..
+        refused,
+        Err(SolverError::TableauNotStifflyAccurate {
+            tableau: "crouzeix3"
         })
     ));
+    assert!(refused
+        .err()
+        .is_some_and(|e| e.to_string().contains("`crouzeix3`")));
     let mut s = stepper(&PLAIN, &[1.0], &Options::default(), &t).unwrap();
     assert!(matches!(
         s.step(&PLAIN, 0.0),
@@ -241,7 +243,7 @@ fn reset_restarts_from_a_new_state_and_counts_statistics() {
         solve(&mut s, &PLAIN, 2.0, &OutputSpec::default()).unwrap();
         // Global error ≈ a few local tolerances (1e-8 relative): 1e-7 bounds it.
         assert!(
-            (s.y()[0] - 2.0 * (-1f64).exp()).abs() < 1e-7,
+            abs_diff_eq!(s.y()[0], 2.0 * (-1f64).exp(), epsilon = 1e-7),
             "{}",
             t.name()
         );
@@ -267,7 +269,7 @@ fn fixed_step_mode_takes_exactly_the_given_steps() {
         // 0.3, 0.6, 0.9 and the last step clipped to 1.0.
         assert_eq!(sol.t.len(), 4);
         for (k, &tk) in sol.t.iter().take(3).enumerate() {
-            assert!((tk - 0.3 * (k + 1) as f64).abs() < 1e-15);
+            assert_abs_diff_eq!(tk, 0.3 * (k + 1) as f64, epsilon = 1e-15);
         }
         assert_eq!(sol.t[3], 1.0);
         assert_eq!((s.stats().accepted_steps, s.stats().rejected_steps), (4, 0));

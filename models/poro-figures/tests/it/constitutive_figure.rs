@@ -1,9 +1,10 @@
 //! Figure 12 (`constitutive`): every plotted law is normalised at φ0 (σ'(φ0) = 0, k(φ0) = 1,
-//! D(φ0) = 1 for all eight pairs; spec "constitutive laws"), stress and permeability increase
+//! D(φ0) = 1 for all eight pairs; docs/theory.md), stress and permeability increase
 //! with φ (σ'_φ > 0 and k_φ > 0 for every law in compression), and D is positive and vanishes as
 //! φ → 0 (appendix A: "vanishing smoothly"). D itself need not be monotone: Hencky with the
 //! power law has D(0.5) = 1.003 > D(φ0), its stiffening outweighing the permeability loss.
 
+use approx::abs_diff_eq;
 use poro_figures::figures::build;
 use poro_figures::Quality;
 
@@ -18,10 +19,13 @@ fn laws_are_normalised_and_monotone() {
         for s in &panel.series {
             let label = s.label.as_deref().unwrap_or("");
             let &(phi, y) = s.points.last().unwrap();
-            assert!((phi - 0.75).abs() < 1e-15, "{label}: last φ = {phi}");
+            assert!(
+                abs_diff_eq!(phi, 0.75, epsilon = 1e-15),
+                "{label}: last φ = {phi}"
+            );
             // The laws are evaluated in closed form: the normalisation holds to round-off.
             assert!(
-                (y - at_phi0).abs() < 1e-12,
+                abs_diff_eq!(y, at_phi0, epsilon = 1e-12),
                 "{}: {label}({phi}) = {y}",
                 panel.title
             );

@@ -1,9 +1,10 @@
 //! The computed model against the early-time (semi-infinite) solution for very fast loading
-//! (issue 4, item 5): A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
+//!: A = 0.02, T = 0.001π, t < 0.05. The values of I(y) themselves (I_max,
 //! I_min) are checked in `fresnel.rs`; here the model's piston strain reproduces them.
 
-
-use crate::common::{log_log_slope, piston_porosity, rms_relative, run_case, Numerics, PI};
+use crate::common::{piston_porosity, run_case, Numerics, PI};
+use approx::{abs_diff_eq, assert_abs_diff_eq};
+use mol_core::metrics::{log_log_slope, rms_relative};
 use poroelastic::analytic::{piston_extrema, EarlyTime};
 use poroelastic::simulation::{Formulation, RunResult};
 use poroelastic::Parameters;
@@ -32,7 +33,7 @@ fn against_early_time(amplitude: f64, r: &RunResult) -> f64 {
         .iter()
         .map(|s| et.piston_porosity(s.t).unwrap())
         .collect();
-    rms_relative(&piston_porosity(r), &exact)
+    rms_relative(&piston_porosity(r), &exact).unwrap()
 }
 
 /// The linearised model on [0, 1] differs from the semi-infinite one by the wall's image
@@ -65,9 +66,12 @@ fn nonlinear_model_departs_from_early_time_at_second_order_in_the_piston_strain(
         .iter()
         .map(|&a| against_early_time(a, &cycle(Formulation::Eulerian, 1, 101, a)))
         .collect();
-    let slope = log_log_slope(&amps, &small);
+    let slope = log_log_slope(&amps, &small).unwrap();
     eprintln!("nonlinear, cycle 1, A = {amps:?}: {small:?}, slope {slope}");
-    assert!((slope - 2.0).abs() < 0.2, "{small:?}, slope {slope}");
+    assert!(
+        abs_diff_eq!(slope, 2.0, epsilon = 0.2),
+        "{small:?}, slope {slope}"
+    );
     for cycles in [1, 5, 15] {
         let d = against_early_time(A, &cycle(Formulation::Eulerian, cycles, 101, A));
         eprintln!("nonlinear, A = {A}, cycle {cycles}: RMS relative difference {d:e}");
@@ -107,7 +111,8 @@ fn linearised_piston_strain_reaches_the_papers_extrema() {
         "I_max {i_max} (exact {}), I_min {i_min} (exact {})",
         exact.i_max, exact.i_min
     );
-    assert!((i_max - 0.9491).abs() < 5e-5 && (i_min + 0.5406).abs() < 5e-5);
-    assert!((i_max - exact.i_max).abs() < 1e-5, "{i_max}");
-    assert!((i_min - exact.i_min).abs() < 1e-5, "{i_min}");
+    assert_abs_diff_eq!(i_max, 0.9491, epsilon = 5e-5);
+    assert_abs_diff_eq!(i_min, -0.5406, epsilon = 5e-5);
+    assert!(abs_diff_eq!(i_max, exact.i_max, epsilon = 1e-5), "{i_max}");
+    assert!(abs_diff_eq!(i_min, exact.i_min, epsilon = 1e-5), "{i_min}");
 }

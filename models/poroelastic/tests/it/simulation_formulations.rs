@@ -1,9 +1,10 @@
-//! Independent discretisations of the same model agree (issue 4, item 4): the Eulerian and
+//! Independent discretisations of the same model agree: the Eulerian and
 //! Lagrangian formulations at matched material points X, and Chebyshev collocation against
 //! finite volumes, whose second-order error is estimated from two resolutions.
 
-
-use crate::common::{piston_porosity, rms_relative, run_case, Numerics};
+use crate::common::{piston_porosity, run_case, Numerics};
+use approx::abs_diff_eq;
+use mol_core::metrics::rms_relative;
 use poroelastic::simulation::{Formulation, Grid, RunResult};
 use poroelastic::Parameters;
 
@@ -17,7 +18,7 @@ fn figure2(numerics: Numerics) -> RunResult {
 /// in docs/model-defaults.md) at rtol 1e-9. The profiles sample φ at 101 evenly spaced X at
 /// 11 phases of the second cycle; the Eulerian X(ξ) map is a Simpson table with error
 /// ~1e-12. What remains is the two integrations' error, a few rtol: measured 5.4e-11 (max
-/// over the 1111 points); bound 1e-6 (the issue's).
+/// over the 1111 points); bound 1e-6.
 #[test]
 fn eulerian_and_lagrangian_agree_at_matched_material_points() {
     let base = Numerics {
@@ -54,21 +55,24 @@ fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
         ))
     };
     let (fv400, fv800) = (fv(400), fv(800));
-    let e400 = rms_relative(&fv400, &cheb);
-    let e800 = rms_relative(&fv800, &cheb);
+    let e400 = rms_relative(&fv400, &cheb).unwrap();
+    let e800 = rms_relative(&fv800, &cheb).unwrap();
     let richardson: Vec<f64> = fv800
         .iter()
         .zip(&fv400)
         .map(|(f2, f1)| f2 + (f2 - f1) / 3.0)
         .collect();
-    let estimate = rms_relative(&fv800, &richardson);
+    let estimate = rms_relative(&fv800, &richardson).unwrap();
     eprintln!(
         "FV vs Chebyshev: e400 {e400:e}, e800 {e800:e}, ratio {}, Richardson estimate of e800 {estimate:e}",
         e400 / e800
     );
-    assert!((e400 / e800 - 4.0).abs() < 0.5, "{e400:e} {e800:e}");
     assert!(
-        (estimate / e800 - 1.0).abs() < 0.1,
+        abs_diff_eq!(e400 / e800, 4.0, epsilon = 0.5),
+        "{e400:e} {e800:e}"
+    );
+    assert!(
+        abs_diff_eq!(estimate / e800, 1.0, epsilon = 0.1),
         "{estimate:e} vs {e800:e}"
     );
 }
