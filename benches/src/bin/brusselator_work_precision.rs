@@ -195,7 +195,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let path = args.out.join("brusselator_mol.csv");
-    mol_io::write_atomic(&path, to_csv(&records).as_bytes())?;
+    mol_io::write_atomic(&path, &to_csv(&records)?)?;
     eprintln!("wrote {}", path.display());
     Ok(())
 }

@@ -13,22 +13,37 @@ pub enum SpaceError {
     TooFew {
         /// What was counted, e.g. `"Chebyshev degree"` or `"cells"`.
         what: &'static str,
+        /// How many were given.
         found: usize,
+        /// The least number the method works with.
         minimum: usize,
     },
     /// A parameter outside its allowed range.
     #[error("invalid {name} = {value}: must be {allowed}")]
     InvalidParameter {
+        /// The parameter's name.
         name: &'static str,
+        /// The value given.
         value: f64,
+        /// The allowed range, in words.
         allowed: &'static str,
     },
     /// Grid faces that are not strictly increasing from 0 to 1.
     #[error("grid face {index} = {value}: faces must increase strictly from 0 to 1")]
-    InvalidGrid { index: usize, value: f64 },
+    InvalidGrid {
+        /// The index of the offending face.
+        index: usize,
+        /// Its position.
+        value: f64,
+    },
     /// A vector of the wrong length.
     #[error("length mismatch: expected {expected}, found {found}")]
-    DimensionMismatch { expected: usize, found: usize },
+    DimensionMismatch {
+        /// The length required.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
     /// The law refused the initial state, or the algebraic boundary rows could not be made
     /// consistent with it.
     #[error("initial state: {0}")]
@@ -36,13 +51,21 @@ pub enum SpaceError {
     /// A boundary condition that the system or the discretisation cannot take.
     #[error("condition on field {field} at the {side:?} end: {reason}")]
     InvalidCondition {
+        /// The end of the interval.
         side: crate::Side,
+        /// The field, counted from 0.
         field: usize,
+        /// Why the condition cannot be taken.
         reason: &'static str,
     },
     /// Newton's method for consistent algebraic boundary values did not converge.
     #[error(
         "consistent boundary values not found: residual {residual} after {iterations} iterations"
     )]
-    Inconsistent { residual: f64, iterations: usize },
+    Inconsistent {
+        /// The largest residual of the algebraic rows at the last iterate.
+        residual: f64,
+        /// The Newton iterations taken.
+        iterations: usize,
+    },
 }

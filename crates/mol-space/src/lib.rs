@@ -44,6 +44,8 @@
 //! assert!((f[25] + std::f64::consts::PI.powi(2) * y0[25]).abs() < 1e-2);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod chebyshev;
 mod check;
 mod discretisation;
