@@ -1,5 +1,6 @@
-//! Discrete conservation over long runs, and the two Chebyshev boundary treatments compared on
-//! the poroelastic problem (the figures quoted in docs/discretisations.md).
+//! Discrete conservation over long runs, the two Chebyshev boundary treatments compared on
+//! the poroelastic problem (the figures quoted in docs/discretisations.md), and the mass of
+//! finite-volume initial states (cell averages by quadrature).
 
 use crate::common::{radau, HeatFlux, Poro};
 use mol_core::OdeSystem;
@@ -149,4 +150,36 @@ fn chebyshev_boundary_treatments_on_the_poroelastic_problem() {
     );
     // FV 200 cells, clustered: second-order error with a boundary-layer scale √T ≈ 1: ≤ 1e-4.
     assert!(err <= 1e-4, "{err}");
+}
+
+/// `Σ V_i ū_i` of the finite-volume initial state of `u0` on `cells` clustered cells.
+fn initial_mass(geometry: mol_space::Geometry, cells: usize, u0: fn(f64) -> f64) -> f64 {
+    let disc = FiniteVolume::clustered(cells, Side::Right, 1.5).unwrap();
+    let sys = MethodOfLines::new(mol_space::problems::RadialHeat { geometry }, disc);
+    let y0 = sys.initial_state(0.0, u0).unwrap();
+    sys.integral(0.0, &y0, 0)
+}
+
+#[test]
+fn finite_volume_initial_states_are_cell_averages() {
+    use mol_space::Geometry::{Cylindrical, Spherical};
+    // Three-point Gauss–Legendre is exact for degree 5, so for a cubic u0 on a sphere
+    // (x²·u0 of degree 5) the discrete mass is the exact integral to rounding:
+    // ∫₀¹ x²(1 + x − 2x² + x³/2) dx = 1/3 + 1/4 − 2/5 + 1/12 = 4/15.
+    let cubic = |x: f64| 1.0 + x - 2.0 * x * x + 0.5 * x * x * x;
+    let m = initial_mass(Spherical, 17, cubic);
+    approx::assert_relative_eq!(m, 4.0 / 15.0, max_relative = 4.0 * f64::EPSILON);
+    // A smooth non-polynomial u0 = cos(πx/2) in a cylinder, ∫₀¹ x cos(πx/2) dx = 2/π − 4/π²:
+    // the error of the quadrature falls as h⁶ (the rule's order), where point values at the
+    // centres would give the midpoint rule's h².
+    let exact = 2.0 / std::f64::consts::PI - 4.0 / std::f64::consts::PI.powi(2);
+    let e: Vec<f64> = [10, 20, 40]
+        .iter()
+        .map(|&n| {
+            (initial_mass(Cylindrical, n, |x| (0.5 * std::f64::consts::PI * x).cos()) - exact).abs()
+        })
+        .collect();
+    let orders = crate::common::orders(&e);
+    println!("cell-average mass errors {e:?}, orders {orders:.2?}");
+    assert!(orders.iter().all(|o| (5.7..=6.3).contains(o)), "{e:?}");
 }
