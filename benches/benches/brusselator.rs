@@ -4,7 +4,7 @@
 //!
 //! `cargo bench -p mol-benches --bench brusselator`
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_main, BenchmarkId, Criterion};
 use mol_benches::brusselator::{run, system, Setting};
 use mol_benches::methods;
 use mol_core::{Matrix, OdeSystem};
@@ -66,5 +66,10 @@ fn runs(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, operators, runs);
+/// Runs every bench of this file with criterion's command-line configuration.
+pub fn benches() {
+    let mut criterion = Criterion::default().configure_from_args();
+    operators(&mut criterion);
+    runs(&mut criterion);
+}
 criterion_main!(benches);

@@ -15,7 +15,7 @@ pub enum SpaceError {
         what: &'static str,
         /// How many were given.
         found: usize,
-        /// The least number the method works with.
+        /// The fewest the method accepts.
         minimum: usize,
     },
     /// A parameter outside its allowed range.
@@ -31,15 +31,15 @@ pub enum SpaceError {
     /// Grid faces that are not strictly increasing from 0 to 1.
     #[error("grid face {index} = {value}: faces must increase strictly from 0 to 1")]
     InvalidGrid {
-        /// The index of the offending face.
+        /// Index of the first face out of order.
         index: usize,
-        /// Its position.
+        /// Its value.
         value: f64,
     },
     /// A vector of the wrong length.
     #[error("length mismatch: expected {expected}, found {found}")]
     DimensionMismatch {
-        /// The length required.
+        /// The length the system needs.
         expected: usize,
         /// The length given.
         found: usize,
@@ -63,9 +63,9 @@ pub enum SpaceError {
         "consistent boundary values not found: residual {residual} after {iterations} iterations"
     )]
     Inconsistent {
-        /// The largest residual of the algebraic rows at the last iterate.
+        /// Largest absolute residual of the algebraic rows at the last iterate.
         residual: f64,
-        /// The Newton iterations taken.
+        /// Newton iterations taken.
         iterations: usize,
     },
 }
