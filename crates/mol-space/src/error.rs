@@ -48,6 +48,16 @@ pub enum SpaceError {
     /// consistent with it.
     #[error("initial state: {0}")]
     InitialState(#[from] mol_core::StateRefused),
+    /// A boundary condition that the system or the discretisation cannot take.
+    #[error("condition on field {field} at the {side:?} end: {reason}")]
+    InvalidCondition {
+        /// The end of the interval.
+        side: crate::Side,
+        /// The field, counted from 0.
+        field: usize,
+        /// Why the condition cannot be taken.
+        reason: &'static str,
+    },
     /// Newton's method for consistent algebraic boundary values did not converge.
     #[error(
         "consistent boundary values not found: residual {residual} after {iterations} iterations"
