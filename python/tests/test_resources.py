@@ -37,12 +37,17 @@ def test_a_thousand_runs_do_not_grow_resident_memory_by_10_mb():
 
 
 def test_the_gil_is_released_while_the_model_runs():
-    # A run of ~0.5 s on another thread; this thread keeps running Python meanwhile. With the
-    # GIL held by the run it would stall for the whole run.
+    # Runs of the model on another thread for 0.5 s (back to back, each ~0.1 s); this thread
+    # keeps running Python meanwhile. With the GIL held by a run it would stall for that run.
     finished = threading.Event()
-    runner = threading.Thread(
-        target=lambda: (poro.run(**{**CHEAP, "cycles": 200, "n": 24}), finished.set())
-    )
+
+    def runs():
+        end = time.perf_counter() + 0.5
+        while time.perf_counter() < end:
+            poro.run(**{**CHEAP, "cycles": 200, "n": 24})
+        finished.set()
+
+    runner = threading.Thread(target=runs)
     started = time.perf_counter()
     runner.start()
     longest, last = 0.0, time.perf_counter()
@@ -52,7 +57,6 @@ def test_the_gil_is_released_while_the_model_runs():
         sum(range(1000))
     runner.join()
     duration = time.perf_counter() - started
-    assert duration > 0.2, f"the run took only {duration:.3f} s: too short to tell"
     assert longest < 0.1 * duration, f"this thread stalled {longest:.3f} s of {duration:.3f} s"
 
 
