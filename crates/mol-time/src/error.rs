@@ -135,6 +135,12 @@ pub enum SolverError {
         /// The budget.
         seconds: f64,
     },
+    /// The run was cancelled (`Options::cancel`, raised by another thread).
+    #[error("cancelled at t = {t}")]
+    Cancelled {
+        /// Time reached.
+        t: f64,
+    },
     /// The problem's structure or mass matrix is inconsistent.
     #[error(transparent)]
     Structure(#[from] StructureError),

@@ -19,6 +19,7 @@
 //! their periodic state by shooting.
 
 pub mod bdf;
+mod cancel;
 mod colouring;
 mod controller;
 pub mod cycles;
@@ -40,6 +41,7 @@ mod stats;
 mod stepper;
 mod wall_clock;
 
+pub use cancel::Cancel;
 pub use controller::{ControllerKind, ControllerSettings};
 pub use error::SolverError;
 pub use jacobian_policy::JacobianReuse;

@@ -3,6 +3,7 @@
 //! Local errors are measured in the weighted RMS norm of [`crate::norm`] with weights
 //! `w_i = atol_i + rtol·|y_i|`; a step is accepted when that norm is ≤ 1.
 
+use crate::cancel::Cancel;
 use crate::error::invalid;
 use crate::wall_clock::WallClock;
 use crate::SolverError;
@@ -60,6 +61,9 @@ pub struct Options {
     /// Wall-clock budget, checked before every step attempt; past it the step ends with
     /// [`SolverError::WallClock`]. Default `None` (unlimited).
     pub wall_clock: Option<WallClock>,
+    /// Cancellation flag, checked with the wall-clock budget before every step attempt; once
+    /// another thread raises it the step ends with [`SolverError::Cancelled`]. Default `None`.
+    pub cancel: Option<Cancel>,
 }
 
 impl Default for Options {
@@ -75,6 +79,7 @@ impl Default for Options {
             max_newton_failures: 20,
             fixed_step: None,
             wall_clock: None,
+            cancel: None,
         }
     }
 }
@@ -157,6 +162,12 @@ impl Options {
     /// [`Options::wall_clock`] has run out.
     pub(crate) fn check_wall_clock(&self, t: f64) -> Result<(), SolverError> {
         crate::wall_clock::check_budget(self.wall_clock.as_ref(), t)
+    }
+
+    /// The cancellation check of a step attempt at time `t`: [`SolverError::Cancelled`] once
+    /// [`Options::cancel`] is raised.
+    pub(crate) fn check_cancel(&self, t: f64) -> Result<(), SolverError> {
+        self.cancel.as_ref().map_or(Ok(()), |c| c.check(t))
     }
 }
 

@@ -90,7 +90,8 @@ impl Core {
         }
     }
 
-    /// Plans the next attempt towards `t_stop`: checks the wall clock and the step budget,
+    /// Plans the next attempt towards `t_stop`: checks the wall clock, the cancellation flag
+    /// and the step budget,
     /// clips the planned step to land on `t_stop` (see [`LANDING_STRETCH`]) and checks the
     /// floor `max(min_step, 16 ε |t|)`, from which only an attempt landing on `t_stop` is
     /// exempt (`min_step` bounds the step-size control, not the distance to a stop time, which
@@ -99,6 +100,7 @@ impl Core {
     pub(crate) fn plan(&mut self, t_stop: f64, streaks: &Streaks) -> Result<Plan, SolverError> {
         let t = self.t;
         self.options.check_wall_clock(t)?;
+        self.options.check_cancel(t)?;
         if self.attempts >= self.options.max_steps {
             return Err(SolverError::TooManySteps {
                 t,

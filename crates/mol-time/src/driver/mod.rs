@@ -8,8 +8,8 @@
 //! `perform_step!` and its integrator loop, and argmin between a solver's `next_iter` and its
 //! executor):
 //!
-//! 1. **Budgets**, checked before every attempt: the wall clock (`Options::wall_clock`) and the
-//!    step budget, `Options::max_steps` counting *every* attempt (accepted, rejected, failed;
+//! 1. **Budgets**, checked before every attempt: the wall clock (`Options::wall_clock`), the
+//!    cancellation flag another thread may raise (`Options::cancel`) and the step budget, `Options::max_steps` counting *every* attempt (accepted, rejected, failed;
 //!    RADAU5's `NSTEP`).
 //! 2. **Stop time.** The attempt lands exactly on `t_stop` when the remaining interval is at most
 //!    `1.0001` times the planned step (RADAU5's rule: a step is stretched by at most 0.01 %, and

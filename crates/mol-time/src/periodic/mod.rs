@@ -58,9 +58,11 @@
 //! size collapse) is retried with the step halved, up to six times.
 //!
 //! **Budgets.** The period integrations are bounded by `max_period_integrations`, each step by
-//! the stepper's `Options::max_steps` and `Options::wall_clock`; the wall clock is also checked
-//! before every GMRES product (with the `options` passed to [`shoot`]), and a
-//! [`SolverError::WallClock`](crate::SolverError::WallClock) is never retried by halving.
+//! the stepper's `Options::max_steps` and `Options::wall_clock`; the wall clock and the
+//! cancellation flag (`Options::cancel`) are also checked before every GMRES product (with the
+//! `options` passed to [`shoot`]), and a
+//! [`SolverError::WallClock`](crate::SolverError::WallClock) or
+//! [`SolverError::Cancelled`](crate::SolverError::Cancelled) is never retried by halving.
 
 mod gmres;
 mod linearisation;

@@ -340,6 +340,7 @@ where
             &r,
             |v: &[f64], out: &mut [f64]| -> Result<(), SolverError> {
                 options.check_wall_clock(t_reached)?;
+                options.check_cancel(t_reached)?;
                 lin.apply(v, &mut mv)?;
                 for i in 0..n {
                     out[i] = v[i] - mv[i];
@@ -368,7 +369,11 @@ where
             match runner.cycle(Some(&x), None) {
                 Ok(cycle) => break cycle,
                 Err(e)
-                    if halvings == MAX_HALVINGS || matches!(e, SolverError::WallClock { .. }) =>
+                    if halvings == MAX_HALVINGS
+                        || matches!(
+                            e,
+                            SolverError::WallClock { .. } | SolverError::Cancelled { .. }
+                        ) =>
                 {
                     return Err(e)
                 }
