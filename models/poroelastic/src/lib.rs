@@ -16,7 +16,7 @@
 //!   [`Permeability`]), the built-in laws, their run-time choice by name
 //!   ([`ElasticityLaw`], [`PermeabilityLaw`]) and the pair [`Constitutive`] that the model
 //!   code is generic over, with D(φ), D'(φ) and the Lagrangian D_L(J).
-//! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`]).
+//! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`], [`Ramped`]).
 //! - [`parameters`]: validated (φ0, A, T).
 //! - [`defaults`]: the measured default numerics (resolution, tolerances).
 //! - [`diagnosis`]: what to change after a failed run, with a second integrator's opinion on
@@ -43,5 +43,5 @@ pub use constitutive::{
     PermeabilityLaw, StandardConstitutive,
 };
 pub use error::PoroError;
-pub use loading::{CosineLoading, Loading, RampHold};
+pub use loading::{CosineLoading, Loading, RampHold, Ramped};
 pub use parameters::Parameters;

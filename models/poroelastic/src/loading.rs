@@ -6,6 +6,15 @@
 //!   [0, 1] and s = 1 after, so a, ȧ and ä are continuous (ȧ = ä = 0 at both ends of the
 //!   ramp); no period. A monotonic compression, then a hold during which the layer relaxes
 //!   to the uniform state φ = (φ0 − A)/(1 − A).
+//! - [`Ramped`]: any loading a(t) with its amplitude grown smoothly from 0 over a ramp time
+//!   τ, a_r(t) = s(t/τ) a(t), ȧ_r = s'(t/τ) a(t)/τ + s(t/τ) ȧ(t), with the same smooth step
+//!   s (a_r, ȧ_r and ä_r continuous). With τ = N T the cosine loading reaches its full
+//!   amplitude after N cycles, as a dynamic testing machine does, and is exactly periodic
+//!   from t = N T on ([`Loading::settled_time`]). Linear poroelasticity shows why this
+//!   matters: started from rest at full amplitude, the first compression strains the piston
+//!   by 0.949 A √(π/T) (the early-time solution's I_max), more than the periodic regime's
+//!   (½ + 0.707 √(π/T)) A, so a periodic state may exist where a start from rest closes the
+//!   pores (`docs/figures.md`, figures 3 and 4).
 
 use crate::error::{check_open, check_positive, PoroError};
 
@@ -22,6 +31,18 @@ pub trait Loading {
     /// The time over which the loading changes appreciably (the period, or a ramp time); the
     /// model caps its time steps at a tenth of it.
     fn time_scale(&self) -> f64;
+    /// The time from which the loading is exactly periodic (0 unless it is ramped up first).
+    fn settled_time(&self) -> f64 {
+        0.0
+    }
+}
+
+/// The quintic smooth step s(u) = 10u³ − 15u⁴ + 6u⁵ on [0, 1] (u clamped), and its
+/// derivative s'(u) = 30u²(1 − u)².
+fn smooth_step(u: f64) -> (f64, f64) {
+    let u = u.clamp(0.0, 1.0);
+    let w = u * (1.0 - u);
+    (u * u * u * (10.0 + u * (-15.0 + 6.0 * u)), 30.0 * w * w)
 }
 
 /// The paper's cosine loading a = (A/2)(1 − cos 2πt/T).
@@ -94,22 +115,14 @@ impl RampHold {
     pub fn ramp_time(&self) -> f64 {
         self.ramp_time
     }
-
-    fn fraction(&self, t: f64) -> f64 {
-        (t / self.ramp_time).clamp(0.0, 1.0)
-    }
 }
 
 impl Loading for RampHold {
     fn position(&self, t: f64) -> f64 {
-        let u = self.fraction(t);
-        self.amplitude * u * u * u * (10.0 + u * (-15.0 + 6.0 * u))
+        self.amplitude * smooth_step(t / self.ramp_time).0
     }
     fn velocity(&self, t: f64) -> f64 {
-        let u = self.fraction(t);
-        // d/du (10u³ − 15u⁴ + 6u⁵) = 30u²(1 − u)²
-        let w = u * (1.0 - u);
-        self.amplitude * 30.0 * w * w / self.ramp_time
+        self.amplitude * smooth_step(t / self.ramp_time).1 / self.ramp_time
     }
     fn period(&self) -> Option<f64> {
         None
@@ -119,5 +132,75 @@ impl Loading for RampHold {
     }
     fn max_position(&self) -> f64 {
         self.amplitude
+    }
+}
+
+/// A loading whose amplitude grows smoothly from 0 to full over a ramp time τ (module
+/// documentation); τ = 0 is the loading itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ramped<L> {
+    inner: L,
+    ramp_time: f64,
+}
+
+impl<L: Loading> Ramped<L> {
+    /// `inner` ramped up over τ = `ramp_time` ≥ 0 (0: no ramp).
+    pub fn new(inner: L, ramp_time: f64) -> Result<Self, PoroError> {
+        if !(ramp_time >= 0.0 && ramp_time.is_finite()) {
+            return Err(PoroError::InvalidSetting {
+                name: "τ (ramp time)",
+                value: ramp_time,
+                allowed: "[0, inf): 0 for no ramp",
+            });
+        }
+        Ok(Self { inner, ramp_time })
+    }
+
+    /// `inner` ramped up over `cycles` of its period (the loading itself if it has none or
+    /// `cycles` is 0).
+    pub fn over_cycles(inner: L, cycles: usize) -> Self {
+        let ramp_time = inner.period().map_or(0.0, |t| cycles as f64 * t);
+        Self { inner, ramp_time }
+    }
+
+    /// The ramp time τ.
+    pub fn ramp_time(&self) -> f64 {
+        self.ramp_time
+    }
+
+    /// The loading being ramped.
+    pub fn inner(&self) -> &L {
+        &self.inner
+    }
+
+    fn envelope(&self, t: f64) -> (f64, f64) {
+        if self.ramp_time > 0.0 {
+            let (s, ds) = smooth_step(t / self.ramp_time);
+            (s, ds / self.ramp_time)
+        } else {
+            (1.0, 0.0)
+        }
+    }
+}
+
+impl<L: Loading> Loading for Ramped<L> {
+    fn position(&self, t: f64) -> f64 {
+        self.envelope(t).0 * self.inner.position(t)
+    }
+    fn velocity(&self, t: f64) -> f64 {
+        let (s, ds) = self.envelope(t);
+        ds * self.inner.position(t) + s * self.inner.velocity(t)
+    }
+    fn period(&self) -> Option<f64> {
+        self.inner.period()
+    }
+    fn max_position(&self) -> f64 {
+        self.inner.max_position()
+    }
+    fn time_scale(&self) -> f64 {
+        self.inner.time_scale()
+    }
+    fn settled_time(&self) -> f64 {
+        self.ramp_time.max(self.inner.settled_time())
     }
 }

@@ -6,6 +6,7 @@
 //! ([`Grid::Chebyshev`] or finite volumes), the integrator (`mol_time::Method`), the
 //! constitutive pair (any `Elasticity` × `Permeability`, including a user's own) and the loading.
 
+pub mod continuation;
 mod cumulative;
 pub mod fields;
 pub mod formulation;
@@ -17,9 +18,12 @@ pub mod run;
 pub mod settings;
 pub mod shifted;
 
+pub use continuation::{
+    continue_in_amplitude, is_breakdown, Continuation, ContinuationSettings, ContinuationStep,
+};
 pub use fields::{PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
 pub use grid::Grid;
 pub use periodic::{PeriodicMethod, PERIODIC_METHOD_NAMES};
-pub use run::{run, CycleSample, Energy, Extremes, ProfileSnapshot, Range, RunResult};
+pub use run::{run, run_from, CycleSample, Energy, Extremes, ProfileSnapshot, Range, RunResult};
 pub use settings::{Outputs, RunSettings};

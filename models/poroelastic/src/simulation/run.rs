@@ -8,7 +8,11 @@
 //! integrator cycle by cycle (`mol_time::cycles::run_cycles`), or, with
 //! [`PeriodicMethod::Shooting`] (or `Auto` for a long transient), by Newton–Krylov shooting on
 //! the period map (`mol_time::periodic::shoot`, with the invariants of [`super::periodic`]),
-//! which stops on the same criterion. The state is sampled by dense
+//! which stops on the same criterion. A ramped loading ([`crate::Ramped`]) is first integrated
+//! through its ramp, up to the first cycle boundary at or after [`Loading::settled_time`]; the
+//! periodic stage (either method, or the fixed number of cycles) starts there. [`run_from`]
+//! starts from a given state instead of rest (the periodic state of a nearby case, for the
+//! continuation in the amplitude of [`super::continuation`]). The state is sampled by dense
 //! output at `samples` equally spaced phases of each cycle (first and last at the cycle's
 //! ends); only two cycles of samples are kept. Periodicity is the RMS relative cycle-to-cycle
 //! difference of the porosity at the nodes, at equal phases (for the Eulerian state `hφ`, `h`
@@ -107,8 +111,10 @@ pub struct Energy {
 /// The outcome of a run.
 #[derive(Debug, Clone)]
 pub struct RunResult {
-    /// Cycles integrated.
+    /// Cycles integrated, the ramp's included.
     pub cycles: usize,
+    /// Cycles of the ramp (0 without one), integrated before the periodic stage.
+    pub ramp_cycles: usize,
     /// Cycle-to-cycle RMS relative difference of the last cycle (NaN after one cycle).
     pub periodic_rms: f64,
     /// Whether the periodic criterion was met.
@@ -134,15 +140,34 @@ pub struct RunResult {
     pub energy: Energy,
     /// How the periodic regime was reached and what it cost.
     pub periodic: PeriodicReport,
+    /// The integrated state at the start of the last cycle (a cycle boundary, where a = 0, so
+    /// it is a valid start of [`run_from`] for any amplitude at the same φ0, laws and grid).
+    pub start_state: Vec<f64>,
 }
 
 const PROFILE_FRACTIONS: usize = 10;
 
-/// Runs the model with the constitutive pair `constitutive` and loading `loading`.
+/// Runs the model with the constitutive pair `constitutive` and loading `loading`, from rest.
 pub fn run<E, K, L>(
     constitutive: Constitutive<E, K>,
     loading: L,
     settings: &RunSettings,
+) -> Result<RunResult, PoroError>
+where
+    E: Elasticity,
+    K: Permeability,
+    L: Loading + Clone,
+{
+    run_from(constitutive, loading, settings, None)
+}
+
+/// [`run`] from the integrated state `initial` at t = 0 (`None`: rest), e.g. the
+/// [`RunResult::start_state`] of another run on the same grid.
+pub fn run_from<E, K, L>(
+    constitutive: Constitutive<E, K>,
+    loading: L,
+    settings: &RunSettings,
+    initial: Option<&[f64]>,
 ) -> Result<RunResult, PoroError>
 where
     E: Elasticity,
@@ -166,7 +191,12 @@ where
         }
         CycleStop::Fixed(_) => PeriodicMethod::Transient,
     };
-    let model = Model::new(constitutive, loading, settings.formulation, &settings.grid)?;
+    let model = Model::new(
+        constitutive,
+        loading.clone(),
+        settings.formulation,
+        &settings.grid,
+    )?;
     let sys = model.system();
     let mut options = model.options(&settings.options);
     // The wall-clock budget bounds every step of every path (transient, shooting).
@@ -174,9 +204,11 @@ where
         .max_seconds
         .map(|seconds| WallClock { start, seconds });
     options.wall_clock = budget.or(options.wall_clock);
-    let mut stepper = settings
-        .method
-        .build(sys, 0.0, model.initial_state(), &options)?;
+    let mut stepper =
+        settings
+            .method
+            .build(sys, 0.0, initial.unwrap_or(model.initial_state()), &options)?;
+    let ramp_cycles = integrate_ramp(&mut stepper, sys, &loading, period, budget)?;
     let m = settings.samples;
     let sample_phases: Vec<f64> = (0..m).map(|k| k as f64 / (m - 1) as f64).collect();
     let profile_phases: Vec<f64> = if settings.outputs.profiles {
@@ -304,8 +336,10 @@ where
         .map(|s| s.dissipation_rate)
         .sum::<f64>()
         * dt;
+    let start_state = report.states.first().cloned().unwrap_or_default();
     Ok(RunResult {
-        cycles: report.cycles,
+        cycles: report.cycles + ramp_cycles,
+        ramp_cycles,
         periodic_rms: report.periodic_rms,
         converged: report.converged,
         noise_floor: report.noise_floor,
@@ -320,8 +354,37 @@ where
             work_per_cycle,
             dissipation_per_cycle,
         },
-        periodic,
+        periodic: PeriodicReport {
+            period_integrations: periodic.period_integrations + ramp_cycles,
+            ..periodic
+        },
+        start_state,
     })
+}
+
+/// Integrates through the ramp of `loading` up to the first cycle boundary at or after its
+/// [`Loading::settled_time`] (none without a ramp); returns the number of cycles that took.
+fn integrate_ramp<St: Stepper, S: mol_core::OdeSystem + ?Sized>(
+    stepper: &mut St,
+    sys: &S,
+    loading: &impl Loading,
+    period: f64,
+    budget: Option<WallClock>,
+) -> Result<usize, PoroError> {
+    let settled = loading.settled_time();
+    if !(settled > 0.0) {
+        return Ok(0);
+    }
+    // N·T/T may round just above N: a relative slack of 1e-9 keeps it N.
+    let cycles = (settled / period * (1.0 - 1e-9)).ceil() as usize;
+    let end = cycles as f64 * period;
+    while stepper.t() < end {
+        if let Some(b) = &budget {
+            b.check(stepper.t())?;
+        }
+        stepper.step(sys, end)?;
+    }
+    Ok(cycles)
 }
 
 /// Phases closer than this are the same phase.

@@ -100,3 +100,40 @@ fn deserialised_parameters_are_validated() {
         "{msg}"
     );
 }
+
+/// The ramped cosine: a(t) = s(t/τ)(A/2)(1 − cos 2πt/T), τ = N T. Its velocity is the
+/// derivative of its position (same central-difference bound as above), it starts at rest,
+/// reaches half the envelope at τ/2 (s(½) = ½) and equals the cosine loading from τ on.
+#[test]
+fn ramped_cosine_grows_smoothly_and_settles_after_n_cycles() {
+    use poroelastic::Ramped;
+    let period = 0.3 * std::f64::consts::PI;
+    let cosine = CosineLoading::new(0.2, period).unwrap();
+    let ramped = Ramped::over_cycles(cosine, 4);
+    let tau = 4.0 * period;
+    assert_abs_diff_eq!(ramped.ramp_time(), tau, epsilon = 1e-15);
+    assert_abs_diff_eq!(ramped.settled_time(), tau, epsilon = 1e-15);
+    assert_eq!(ramped.period(), Some(period));
+    assert_eq!(ramped.position(0.0), 0.0);
+    assert_eq!(ramped.velocity(0.0), 0.0);
+    // Mid-ramp, at a cycle's peak compression (t = 2.5 T, s(0.625) = 0.7734375 ... ): the
+    // smooth step at u = 5/8.
+    let u: f64 = 0.625;
+    let s = u.powi(3) * (10.0 - 15.0 * u + 6.0 * u * u);
+    assert_abs_diff_eq!(ramped.position(2.5 * period), 0.2 * s, epsilon = 1e-15);
+    for k in 0..80 {
+        let t = 0.061 * k as f64;
+        check_velocity(&ramped, t, std::f64::consts::PI * 0.2 / period);
+        if t >= tau {
+            assert_eq!(ramped.position(t), cosine.position(t));
+            assert_eq!(ramped.velocity(t), cosine.velocity(t));
+        }
+        assert!(ramped.position(t) <= cosine.position(t) + 1e-16);
+    }
+    let none = Ramped::over_cycles(cosine, 0);
+    assert_eq!(none.settled_time(), 0.0);
+    assert_eq!(none.position(0.37), cosine.position(0.37));
+    assert_eq!(none.velocity(0.37), cosine.velocity(0.37));
+    assert!(Ramped::new(cosine, -1.0).is_err());
+    assert!(Ramped::new(cosine, f64::NAN).is_err());
+}

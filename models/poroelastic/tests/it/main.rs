@@ -3,6 +3,7 @@
 mod alloc_step_loop;
 mod common;
 mod constitutive;
+mod continuation;
 mod diagnosis;
 mod dimensional;
 mod fresnel;
