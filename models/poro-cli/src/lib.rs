@@ -29,7 +29,8 @@
 //! # Ok::<(), poro_cli::CliError>(())
 //! ```
 //!
-//! Sweeps ([`sweep`]) and the stability map ([`stress`]) run many scenarios through the same
+//! The admissible-amplitude map ([`limits`]), sweeps ([`sweep`]) and the stability map
+//! ([`stress`]) run many scenarios through the same
 //! plan and run; [`commands`] holds the other subcommands.
 
 #![warn(missing_docs)]
@@ -38,6 +39,7 @@
 pub mod console;
 pub mod commands;
 pub mod error;
+pub mod limits;
 pub mod output;
 pub mod plan;
 pub mod refine;

@@ -7,7 +7,7 @@
 use clap::{Parser, Subcommand};
 use poro_cli::commands::{analytic, figure, run, units};
 use poro_cli::console::{Console, Terminal};
-use poro_cli::{stress, sweep};
+use poro_cli::{limits, stress, sweep};
 use std::process::ExitCode;
 
 /// Periodic loading of a soft porous layer (large-deformation poroelasticity).
@@ -36,6 +36,9 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Run the stability map over the parameter space.
     Stress(stress::StressArgs),
+    /// The largest amplitude at each period for which a run from rest, and the periodic
+    /// state, keep the pores open: limits.csv and limits.png.
+    Limits(limits::LimitsArgs),
 }
 
 fn main() -> ExitCode {
@@ -59,6 +62,7 @@ fn main() -> ExitCode {
         Some(Command::Figure(args)) => figure::execute(&args, &console),
         Some(Command::Sweep(args)) => sweep::execute(&args, &console),
         Some(Command::Stress(args)) => stress::execute(&args, &console),
+        Some(Command::Limits(args)) => limits::execute(&args, &console),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -15,7 +15,7 @@ use mol_time::cycles::CycleStop;
 use mol_time::Options;
 use poroelastic::defaults::default_finite_volume_grid;
 use poroelastic::simulation::{Grid, Outputs, RunSettings};
-use poroelastic::{Parameters, StandardConstitutive};
+use poroelastic::{CosineLoading, Parameters, Ramped, StandardConstitutive};
 
 /// Wall-clock budget of a `poro run` and of each `poro sweep` case when none is given: 100×
 /// the slowest case of the stability map (`docs/stability.md`), so that every run ends.
@@ -34,6 +34,12 @@ pub fn max_seconds(value: Option<f64>) -> Result<Option<f64>, CliError> {
 /// A `--max-seconds` of a run, validated, or [`DEFAULT_RUN_SECONDS`].
 pub fn run_seconds(value: Option<f64>) -> Result<f64, CliError> {
     Ok(max_seconds(value)?.unwrap_or(DEFAULT_RUN_SECONDS))
+}
+
+/// The loading of a run of `settings`: the paper's cosine of its A and T, ramped up over
+/// `ramp_cycles` cycles (none for 0).
+pub fn loading(settings: &RunSettings, ramp_cycles: usize) -> Ramped<CosineLoading> {
+    Ramped::over_cycles(settings.parameters.loading(), ramp_cycles)
 }
 
 /// The grid of a scenario.
@@ -59,6 +65,8 @@ pub struct Plan {
     /// Whether a default finite-volume grid is checked after the run and refined once when its
     /// a posteriori estimate asks for it (`crate::refine`): true when `n` was not given.
     pub refine: bool,
+    /// Cycles over which the amplitude grows from 0 to A before the run proper (0: none).
+    pub ramp_cycles: usize,
 }
 
 impl Plan {
@@ -100,6 +108,7 @@ impl Plan {
             settings,
             constitutive,
             refine: scenario.n_default,
+            ramp_cycles: scenario.ramp_cycles,
         })
     }
 

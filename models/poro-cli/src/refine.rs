@@ -11,7 +11,7 @@
 //! A failure is returned with the settings of the run that failed ([`FailedRun`]), so that the
 //! advice (`poroelastic::diagnosis::explain_failure`) is about the grid that failed.
 
-use crate::plan::Plan;
+use crate::plan::{loading, Plan};
 use poroelastic::defaults::{finite_volume_error, observed_layer, refined_finite_volume_grid};
 use poroelastic::diagnosis::explain_failure;
 use poroelastic::simulation::{run, Grid, RunResult, RunSettings};
@@ -26,19 +26,24 @@ pub struct FailedRun {
     pub error: PoroError,
     /// The settings of the run that failed.
     pub settings: RunSettings,
+    /// Its ramp cycles (`Plan::ramp_cycles`).
+    pub ramp_cycles: usize,
     started: Instant,
 }
 
-/// One run of `settings`; a failure keeps its settings and start for [`FailedRun::explain`].
+/// One run of `settings` with the loading ramped up over `ramp_cycles`; a failure keeps its
+/// settings and start for [`FailedRun::explain`].
 pub fn run_once(
     settings: &RunSettings,
     constitutive: StandardConstitutive,
+    ramp_cycles: usize,
 ) -> Result<RunResult, Box<FailedRun>> {
     let started = Instant::now();
-    run(constitutive, settings.parameters.loading(), settings).map_err(|error| {
+    run(constitutive, loading(settings, ramp_cycles), settings).map_err(|error| {
         Box::new(FailedRun {
             error,
             settings: settings.clone(),
+            ramp_cycles,
             started,
         })
     })
@@ -54,7 +59,7 @@ impl FailedRun {
             .map(|s| s - self.started.elapsed().as_secs_f64());
         explain_failure(
             constitutive,
-            self.settings.parameters.loading(),
+            loading(&self.settings, self.ramp_cycles),
             &self.settings,
             &self.error,
             seconds_left,
@@ -99,7 +104,7 @@ fn clustering(grid: &Grid) -> Option<f64> {
 pub fn run_checked(plan: &Plan) -> Result<(RunResult, Option<Refinement>), Box<FailedRun>> {
     let settings = &plan.settings;
     let constitutive = plan.constitutive;
-    let first = run_once(settings, constitutive)?;
+    let first = run_once(settings, constitutive, plan.ramp_cycles)?;
     if !plan.refine {
         return Ok((first, None));
     }
@@ -130,7 +135,7 @@ pub fn run_checked(plan: &Plan) -> Result<(RunResult, Option<Refinement>), Box<F
             .map(|s| (s - first.wall_seconds).max(f64::MIN_POSITIVE)),
         ..settings.clone()
     };
-    let result = run_once(&refined, constitutive)?;
+    let result = run_once(&refined, constitutive, plan.ramp_cycles)?;
     Ok((result, Some(refinement)))
 }
 

@@ -3,12 +3,14 @@
 
 use crate::console::Console;
 use crate::error::CliError;
+use crate::limits::search::Search;
 use crate::output::write_run;
 use crate::plan::{run_seconds, Plan};
 use crate::refine::describe;
 use crate::run::{run, RunResult};
-use crate::scenario::{Scenario, ScenarioArgs, ScenarioFile};
+use crate::scenario::{PiNumber, Scenario, ScenarioArgs, ScenarioFile};
 use clap::Args;
+use poroelastic::simulation::is_breakdown;
 use std::path::{Path, PathBuf};
 
 /// `poro run [SCENARIO.toml] [options] --out DIR`.
@@ -63,10 +65,64 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         scenario = crate::target_error::apply(target, &scenario, &args.options, console)?;
     }
     let plan = Plan::new(&scenario)?.with_max_seconds(Some(run_seconds(args.max_seconds)?));
-    let run = run(&scenario, &plan)?;
+    let run = run(&scenario, &plan).map_err(|e| with_limits(e, &scenario))?;
     write_run(&args.out, &run)?;
     report(&run, &args.out, console);
     Ok(())
+}
+
+/// Wall-clock seconds that the limits quoted with a breakdown may take.
+pub const QUOTE_SECONDS: f64 = 10.0;
+
+/// The scenario's φ0, laws and numerics as a file (the resolution only when it was given, so
+/// that the defaults follow the amplitude and period of each run of a search).
+fn numerics_file(s: &Scenario) -> ScenarioFile {
+    ScenarioFile {
+        phi0: Some(s.phi0),
+        amplitude: Some(s.amplitude),
+        period: Some(PiNumber::Number(s.period)),
+        elasticity: Some(s.elasticity),
+        permeability: Some(s.permeability),
+        formulation: Some(s.formulation),
+        discretisation: Some(s.discretisation),
+        n: (!s.n_default).then_some(s.n),
+        integrator: Some(s.integrator),
+        rtol: Some(s.rtol),
+        atol: Some(s.atol),
+        max_cycles: Some(s.max_cycles),
+        periodic: Some(s.periodic),
+        ..ScenarioFile::default()
+    }
+}
+
+/// A breakdown of `poro run` (the pores closing at the piston) with the limits of its period
+/// appended: the largest amplitude a run from rest survives and the largest with a periodic
+/// state, computed within [`QUOTE_SECONDS`] (`crate::limits`); any other error unchanged.
+pub fn with_limits(error: CliError, scenario: &Scenario) -> CliError {
+    let CliError::Run { error, explanation } = error else {
+        return error;
+    };
+    if !is_breakdown(&error) {
+        return CliError::Run { error, explanation };
+    }
+    let t = scenario.period;
+    let file = numerics_file(scenario);
+    let quote = match Search::new(&file, Some(QUOTE_SECONDS)).limit_at(t) {
+        Ok(l) => format!(
+            "at T = {t:.4e} with these laws and numerics a run from rest keeps φ > 0 up to \
+             A = {:.4} and a periodic state with φ > 0 exists up to A = {:.4} (both to 1 %; \
+             between them use ramp_cycles, `poro limits` maps every period)",
+            l.a_max_from_rest, l.a_max_periodic
+        ),
+        Err(_) => format!(
+            "the largest admissible amplitude at T = {t:.4e} was not found within \
+             {QUOTE_SECONDS} s: `poro limits --periods {t}` computes it"
+        ),
+    };
+    CliError::Run {
+        error,
+        explanation: format!("{explanation}; {quote}"),
+    }
 }
 
 /// The summary lines of a finished run written to `out`.
@@ -105,6 +161,11 @@ fn report(run: &RunResult, out: &Path, console: &dyn Console) {
              cycle-to-cycle RMS stopped decreasing below {} × periodic_tol)",
             result.cycles,
             mol_time::cycles::NOISE_FACTOR
+        )
+    } else if result.converged && result.ramp_cycles > 0 {
+        format!(
+            "periodic regime after {} cycles (the first {} ramping the amplitude up)",
+            result.cycles, result.ramp_cycles
         )
     } else if result.converged {
         format!("periodic regime after {} cycles", result.cycles)

@@ -97,11 +97,12 @@ mod tests {
                 "periodic_tol",
                 "max_cycles",
                 "probes",
-                "periodic"
+                "periodic",
+                "ramp_cycles"
             ]
         );
         assert_eq!(grid_keys().len(), scenario_keys().len() - 1);
         assert_eq!(parameter_columns()[11], "requested_cycles");
-        assert_eq!(parameter_columns().last(), Some(&"periodic"));
+        assert_eq!(parameter_columns().last(), Some(&"ramp_cycles"));
     }
 }

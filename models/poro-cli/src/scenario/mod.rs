@@ -24,6 +24,7 @@
 //! samples = 101            # rows of cycle.csv
 //! probes = [0.25, 0.5]     # X of the time series in probes.csv (optional)
 //! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
+//! ramp_cycles = 0          # the amplitude grows smoothly from 0 to A over this many cycles
 //! ```
 
 pub mod choice;
@@ -94,6 +95,8 @@ pub struct ScenarioFile {
     /// How the periodic regime is reached.
     #[serde(default, deserialize_with = "deserialize_optional")]
     pub periodic: Option<PeriodicMethod>,
+    /// Cycles over which the amplitude grows smoothly from 0 to A before the run proper.
+    pub ramp_cycles: Option<usize>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -106,6 +109,9 @@ pub const MAX_PERIOD: f64 = 1e8;
 pub const MIN_SAMPLES: usize = 3;
 /// Most samples per cycle.
 pub const MAX_SAMPLES: usize = 100_000;
+/// Most ramp cycles: far more than the transient of the slowest mode needs at any accepted
+/// period (the amplitude then grows by less than 1e-4 per cycle).
+pub const MAX_RAMP_CYCLES: usize = 100_000;
 /// Bound on samples × unknowns (two cycles of samples are kept in memory: 8e7 values, 640 MB).
 pub const MAX_STORED_VALUES: usize = 40_000_000;
 
@@ -154,6 +160,9 @@ pub struct Scenario {
     /// cases with T ≳ 0.2π run exactly as before and fast loading is ~20–200× cheaper).
     #[serde(serialize_with = "choice::serialize")]
     pub periodic: PeriodicMethod,
+    /// Cycles over which the amplitude grows smoothly from 0 to A (`poroelastic::Ramped`)
+    /// before the run proper (0: the full amplitude from rest, the paper's start).
+    pub ramp_cycles: usize,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -181,6 +190,7 @@ impl Default for Scenario {
             max_cycles: 10_000,
             probes: Vec::new(),
             periodic: PeriodicMethod::Auto,
+            ramp_cycles: 0,
             n_default: true,
         }
     }
@@ -230,6 +240,7 @@ impl ScenarioFile {
             max_cycles: other.max_cycles.or(self.max_cycles),
             probes: other.probes.or(self.probes),
             periodic: other.periodic.or(self.periodic),
+            ramp_cycles: other.ramp_cycles.or(self.ramp_cycles),
         }
     }
 
@@ -337,7 +348,16 @@ impl ScenarioFile {
                 ),
             ));
         }
+        let ramp_cycles = self.ramp_cycles.unwrap_or(d.ramp_cycles);
+        if ramp_cycles > MAX_RAMP_CYCLES {
+            return Err(out_of_range(
+                "ramp_cycles",
+                ramp_cycles,
+                format!("[0, {MAX_RAMP_CYCLES}]"),
+            ));
+        }
         Ok(Scenario {
+            ramp_cycles,
             n_default: self.n.is_none(),
             periodic,
             probes,

@@ -59,6 +59,10 @@ pub struct ScenarioArgs {
     /// estimated to exceed 10 cycles).
     #[arg(long, value_parser = parse::<PeriodicMethod>)]
     pub periodic: Option<PeriodicMethod>,
+    /// Cycles over which the amplitude grows smoothly from 0 to A before the run proper, as a
+    /// dynamic testing machine ramps its load (default 0: full amplitude from rest).
+    #[arg(long)]
+    pub ramp_cycles: Option<usize>,
 }
 
 impl ScenarioArgs {
@@ -82,6 +86,7 @@ impl ScenarioArgs {
             max_cycles: None,
             probes: self.probes.clone(),
             periodic: self.periodic,
+            ramp_cycles: self.ramp_cycles,
         }
     }
 }

@@ -113,15 +113,29 @@ fn poro_run_appends_what_to_change() {
     let (code, stderr) = poro(&args, dir.path());
     assert_eq!(code, Some(3), "{stderr}");
     assert!(
-        stderr.contains("; the pores close at the piston (φ = -"),
+        stderr.contains(
+            "; started from rest, the porosity at the piston reaches 0 during the first \
+             compression (φ = -"
+        ),
         "{stderr}"
     );
     assert!(stderr.contains("(cycle 0.10)"), "{stderr}");
     assert!(
-        stderr.trim_end().ends_with(
-            "the model has no solution for A = 0.1 at T = 3.1416e-3 with these laws; reduce A \
-             or lengthen T"
+        stderr.contains(
+            "ramp the amplitude up (ramp_cycles), or reduce A or lengthen T (`poro limits` maps \
+             the amplitudes these laws admit)"
         ),
+        "{stderr}"
+    );
+    // The limits of its period follow, computed by `poro limits`' search.
+    assert!(
+        stderr.contains("; at T = 3.1416e-3 with these laws and numerics a run from rest keeps"),
+        "{stderr}"
+    );
+    assert!(
+        stderr
+            .trim_end()
+            .ends_with("`poro limits` maps every period)"),
         "{stderr}"
     );
     assert!(!out.exists());
@@ -255,14 +269,19 @@ fn pores_closing_is_named_with_what_to_change() {
     let s = settings(0.75, 0.1, 0.001 * PI, Grid::Chebyshev(32));
     let advice = failure_advice(&s, &failure(&s, "hencky", "kozeny-carman"));
     assert!(
-        advice.starts_with("the pores close at the piston (φ = -"),
+        advice.starts_with(
+            "started from rest, the porosity at the piston reaches 0 during the first \
+             compression (φ = -"
+        ),
         "{advice}"
     );
     assert!(advice.contains("(cycle 0.10)"), "{advice}");
     assert!(
         advice.ends_with(
-            "the model has no solution for A = 0.1 at T = 3.1416e-3 with these \
-                          laws; reduce A or lengthen T"
+            "A periodic state with φ > 0 may still exist at A = 0.1, T = 3.1416e-3, since the \
+             first compression is harsher than the periodic regime: ramp the amplitude up \
+             (ramp_cycles), or reduce A or lengthen T (`poro limits` maps the amplitudes these \
+             laws admit)"
         ),
         "{advice}"
     );
@@ -392,7 +411,8 @@ fn a_failure_of_a_well_resolved_layer_is_not_blamed_on_resolution() {
     assert!(
         stderr.contains(
             "without a refused state; the bdf integrator, rerun with the same settings, refuses \
-             the state there: the pores close at the piston (φ = -"
+             the state there: started from rest, the porosity at the piston reaches 0 \
+             during the first compression (φ = -"
         ),
         "{stderr}"
     );

@@ -4,6 +4,7 @@ mod cli;
 mod defects;
 mod error_messages;
 mod figure_cli;
+mod limits;
 mod prop_scenario;
 mod shooting_summary;
 mod stress_subset;

@@ -1,7 +1,8 @@
 //! What to change after a run failed, from the physics of the failure (`docs/stability.md`).
 //!
-//! A refused porosity φ ≤ 0 means the pores close at the piston (no solution of the model:
-//! reduce A or lengthen T); φ ≥ 1 means the solid fraction vanishes there; a refused porosity
+//! A refused porosity φ ≤ 0 means the pores close at the piston: started from rest, during the
+//! first compression (which is harsher than the periodic regime, so a periodic state may still
+//! exist: ramp the amplitude up), or later (reduce A or lengthen T); φ ≥ 1 means the solid fraction vanishes there; a refused porosity
 //! in (φ0, 1) means the layer is stretched beyond where the law's diffusivity is positive. A
 //! step-size or Newton failure without a refused state points at the piston boundary layer, of
 //! width ~√T: the advice says how many grid points resolve it and which resolution gives
@@ -90,10 +91,21 @@ pub fn failure_advice(settings: &RunSettings, error: &PoroError) -> String {
         };
         let when = format!("at t = {time:.4e} (cycle {:.2})", time / t);
         return if phi < phi0 {
-            format!(
-                "the pores close at the piston (φ = {phi:.3e} refused {when}): the model has \
-                 no solution for A = {a} at T = {t:.4e} with these laws; reduce A or lengthen T"
-            )
+            let closure = if time < t {
+                format!(
+                    "started from rest, the porosity at the piston reaches 0 during the first \
+                     compression (φ = {phi:.3e} refused {when}): the pores close at the piston. \
+                     A periodic state with φ > 0 may still exist at A = {a}, T = {t:.4e}, since \
+                     the first compression is harsher than the periodic regime: ramp the \
+                     amplitude up (ramp_cycles), or reduce A or lengthen T"
+                )
+            } else {
+                format!(
+                    "the porosity at the piston reaches 0 (φ = {phi:.3e} refused {when}): the \
+                     pores close at the piston; reduce A or lengthen T"
+                )
+            };
+            format!("{closure} (`poro limits` maps the amplitudes these laws admit)")
         } else if phi >= 1.0 {
             format!(
                 "the solid fraction vanishes at the piston (φ = {phi} refused {when}): the model \

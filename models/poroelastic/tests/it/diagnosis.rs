@@ -72,7 +72,8 @@ fn the_pore_closure_sdirk_cannot_see_is_confirmed_by_bdf() {
     assert!(
         message.contains(
             "without a refused state; the bdf integrator, rerun with the same settings, refuses \
-             the state there: the pores close at the piston (φ = -"
+             the state there: started from rest, the porosity at the piston reaches 0 \
+             during the first compression (φ = -"
         ),
         "{message}"
     );
@@ -84,8 +85,10 @@ fn the_pore_closure_sdirk_cannot_see_is_confirmed_by_bdf() {
     );
     assert!(
         message.ends_with(
-            "the model has no solution for A = 0.2 at T = 3.1416e-4 with these laws; reduce A \
-             or lengthen T"
+            "A periodic state with φ > 0 may still exist at A = 0.2, T = 3.1416e-4, since the \
+             first compression is harsher than the periodic regime: ramp the amplitude up \
+             (ramp_cycles), or reduce A or lengthen T (`poro limits` maps the amplitudes these \
+             laws admit)"
         ),
         "{message}"
     );
