@@ -1,52 +1,9 @@
-//! Newton–Krylov shooting for the periodic state `Φ_T(y0) = y0`.
-//!
-//! Each iteration integrates two consecutive cycles with the caller's stepper, `A` restarted
-//! from the iterate `y` and `B` continuing the same integration from `Φ_T(y)`, and compares them
-//! at the sample phases with the caller's measure, exactly as the brute-force runner
-//! ([`crate::cycles::run_cycles`]) compares consecutive cycles. If the difference is below the
-//! tolerance the run has converged and `B` is the periodic cycle (verified by a plain cycle).
-//! Otherwise Newton's step from `x = Φ_T(y)` (the start of `B`, with `r = Φ_T(x) − x` its end
-//! minus start) solves
-//!
-//! ```text
-//!     (I − M̂) d = r,      x ← x + d,
-//! ```
-//!
-//! by GMRES ([`super::gmres()`]) with the products `M̂ v` of the variational equation along `B`
-//! ([`super::linearisation`]). The plain cycle between Newton steps costs one integration but
-//! gives the exact criterion of the transient run and contracts every mode by its multiplier.
-//!
-//! **Conserved directions.** A linear invariant `ℓᵀ y` of the system (`ℓᵀ f ≡ 0`: the total mass
-//! of a conservative discretisation integrated in its deviation from the exact total, or the
-//! undamped highest mode of a Chebyshev collocation with substituted boundary fluxes) gives
-//! `ℓᵀ M̂ = ℓᵀ`: `I − M̂` is singular, with the left null vector `ℓ`, and its null vector moves
-//! the orbit to another value of the invariant. With the invariants orthonormalised into
-//! `q_1..q_p`, GMRES solves the bordered system
-//!
-//! ```text
-//!     (I − M̂ + Σ_j q_j q_jᵀ) d = r,
-//! ```
-//!
-//! which is nonsingular when the null space of `I − M̂` is spanned by the invariants' directions,
-//! and whose solution has `q_jᵀ d = q_jᵀ r = 0` (apply `q_iᵀ`: `q_iᵀ(I − M̂) = 0`) and so solves
-//! the singular system inside the constraint set. After each update the state is projected back
-//! onto `q_jᵀ x = q_jᵀ y_start` (round-off only).
-//!
-//! **Noise floor.** Every Newton iterate restarts the integrator, so the difference of `A` and
-//! `B` contains the difference of two step sequences, of the order of the integration error.
-//! When a Newton step no longer halves the difference, Newton stops and plain cycles continue
-//! the integration (their step sequences converge as the state does), as in the transient run.
-//!
-//! **Globalisation.** A Newton iterate the integrator cannot integrate (a refused state, a step
-//! size collapse) is retried with the step halved, up to [`MAX_HALVINGS`] times.
-//!
-//! **Budgets.** The period integrations are bounded by `max_period_integrations`, each step by
-//! the stepper's `Options::max_steps` and `Options::wall_clock`; the wall clock is also checked
-//! before every GMRES product (with the `options` passed to [`shoot`]), and a
-//! [`SolverError::WallClock`] is never retried by halving.
+//! Newton–Krylov shooting for the periodic state `Φ_T(y0) = y0`: the method is described in
+//! the module documentation of [`super`].
 
 use super::gmres::gmres;
 use super::linearisation::Linearisation;
+use crate::error::invalid;
 use crate::{Options, SolverError, Stepper};
 use mol_core::OdeSystem;
 
@@ -57,7 +14,7 @@ use mol_core::OdeSystem;
 const STAGNATION: f64 = 0.5;
 
 /// Halvings of a Newton step whose cycle cannot be integrated before giving up.
-pub const MAX_HALVINGS: usize = 6;
+const MAX_HALVINGS: usize = 6;
 
 /// Settings of [`shoot`].
 #[derive(Debug, Clone, PartialEq)]
@@ -214,45 +171,40 @@ impl<St: Stepper, S: OdeSystem + ?Sized> Runner<'_, St, S> {
 }
 
 fn check_settings(n: usize, phases: &[f64], s: &ShootingSettings) -> Result<(), SolverError> {
-    let invalid = |name, value, allowed| SolverError::InvalidOption {
-        name,
-        value,
-        allowed,
-    };
     if !(s.tolerance > 0.0 && s.tolerance.is_finite()) {
-        return Err(invalid("tolerance", s.tolerance, "finite and > 0"));
+        return invalid("tolerance", s.tolerance, "finite and > 0");
     }
     if !(s.krylov_tolerance > 0.0 && s.krylov_tolerance < 1.0) {
-        return Err(invalid("krylov_tolerance", s.krylov_tolerance, "in (0, 1)"));
+        return invalid("krylov_tolerance", s.krylov_tolerance, "in (0, 1)");
     }
     if s.max_krylov_iterations == 0 {
-        return Err(invalid("max_krylov_iterations", 0.0, ">= 1"));
+        return invalid("max_krylov_iterations", 0.0, ">= 1");
     }
     if s.max_period_integrations < 2 {
-        return Err(invalid(
+        return invalid(
             "max_period_integrations",
             s.max_period_integrations as f64,
             ">= 2 (two cycles are compared)",
-        ));
+        );
     }
     if s.variational_steps == 0 {
-        return Err(invalid("variational_steps", 0.0, ">= 1"));
+        return invalid("variational_steps", 0.0, ">= 1");
     }
     if let Some(l) = s.invariants.iter().find(|l| l.len() != n) {
-        return Err(invalid(
+        return invalid(
             "invariant (length)",
             l.len() as f64,
             "equal to the system dimension",
-        ));
+        );
     }
     if phases.is_empty() {
-        return Err(invalid("phases", 0.0, "at least one phase in [0, 1]"));
+        return invalid("phases", 0.0, "at least one phase in [0, 1]");
     }
     if let Some(&bad) = phases.iter().find(|&&p| !(0.0..=1.0).contains(&p)) {
-        return Err(invalid("phase", bad, "in [0, 1]"));
+        return invalid("phase", bad, "in [0, 1]");
     }
     if phases.windows(2).any(|w| w[1] < w[0]) {
-        return Err(invalid("phases", f64::NAN, "increasing"));
+        return invalid("phases", f64::NAN, "increasing");
     }
     Ok(())
 }
@@ -275,11 +227,11 @@ fn orthonormal(invariants: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, SolverError> {
         }
         let norm = dot(&v, &v).sqrt();
         if !(norm > 1e-10 * scale) {
-            return Err(SolverError::InvalidOption {
-                name: "invariants",
-                value: i as f64,
-                allowed: "linearly independent, nonzero vectors (this index depends on the previous ones)",
-            });
+            return invalid(
+                "invariants",
+                i as f64,
+                "linearly independent, nonzero vectors (this index depends on the previous ones)",
+            );
         }
         q.push(v.into_iter().map(|x| x / norm).collect());
     }
@@ -287,7 +239,7 @@ fn orthonormal(invariants: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, SolverError> {
 }
 
 /// Finds the periodic state of `sys` forced with period `period`, starting from the stepper's
-/// current `(t0, y)` as the first guess; see the module documentation. `phases` (in `[0, 1]`,
+/// current `(t0, y)` as the first guess; see the module documentation of [`super`]. `phases` (in `[0, 1]`,
 /// increasing) are where the cycles are sampled and compared by `measure`, as in
 /// [`crate::cycles::run_cycles`]. `options` are the integrator's (for the increments of a
 /// finite-difference Jacobian).
@@ -306,11 +258,7 @@ where
     M: Fn(&[Vec<f64>], &[Vec<f64>]) -> f64,
 {
     if !(period > 0.0 && period.is_finite()) {
-        return Err(SolverError::InvalidOption {
-            name: "period",
-            value: period,
-            allowed: "finite and > 0",
-        });
+        return invalid("period", period, "finite and > 0");
     }
     let n = sys.dim();
     check_settings(n, phases, settings)?;
