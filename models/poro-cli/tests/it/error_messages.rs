@@ -127,17 +127,19 @@ fn poro_run_appends_what_to_change() {
         ),
         "{stderr}"
     );
-    // The limits of its period follow, computed by `poro limits`' search.
-    assert!(
-        stderr.contains("; at T = 3.1416e-3 with these laws and numerics a run from rest keeps"),
-        "{stderr}"
-    );
-    assert!(
-        stderr
+    // The limits of its period follow, computed by `poro limits`' search within
+    // `QUOTE_SECONDS` (about 3 s here; on a machine loaded beyond that, the command that
+    // computes them).
+    let computed = stderr
+        .contains("; at T = 3.1416e-3 with these laws and numerics a run from rest keeps")
+        && stderr
             .trim_end()
-            .ends_with("`poro limits` maps every period)"),
-        "{stderr}"
+            .ends_with("`poro limits` maps every period)");
+    let deferred = stderr.trim_end().ends_with(
+        "the largest admissible amplitude at T = 3.1416e-3 was not found within 10 s: `poro \
+         limits --periods 0.0031415926535897933` computes it",
     );
+    assert!(computed || deferred, "{stderr}");
     assert!(!out.exists());
 }
 

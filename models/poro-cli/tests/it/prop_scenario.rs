@@ -12,7 +12,7 @@
 
 use poro_cli::scenario::keys::scenario_keys;
 use poro_cli::scenario::{
-    ScenarioArgs, ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MIN_PERIOD,
+    ScenarioArgs, ScenarioError, ScenarioFile, MAX_N, MAX_PERIOD, MAX_RAMP_CYCLES, MIN_PERIOD,
 };
 use proptest::prelude::*;
 use std::process::Command;
@@ -96,6 +96,7 @@ fn check(text: &str) -> Result<(), TestCaseError> {
             prop_assert!(s.samples >= 3 && s.periodic_tol > 0.0 && s.periodic_tol < 1.0);
             prop_assert!(s.max_cycles >= 1);
             prop_assert!(s.probes.iter().all(|x| (0.0..=1.0).contains(x)));
+            prop_assert!(s.ramp_cycles <= MAX_RAMP_CYCLES);
         }
         Err(e) => {
             let message = e.to_string();
@@ -207,8 +208,11 @@ fn every_scenario_option_is_a_scenario_key() {
     let keys = scenario_keys();
     let options = options();
     assert_eq!(options.len(), keys.len() - 2, "{options:?}");
+    // An option's words are joined by `-`, a key's by `_` (`--ramp-cycles`, `ramp_cycles`).
     assert!(
-        options.iter().all(|o| keys.contains(&o.as_str())),
+        options
+            .iter()
+            .all(|o| keys.contains(&o.replace('-', "_").as_str())),
         "{options:?}"
     );
 }
