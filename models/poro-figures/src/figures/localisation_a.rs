@@ -13,7 +13,7 @@
 
 use super::study_support::{
     asymmetry, extremes_panels, left_right_difference, measurement, no_solution,
-    normalised_extremes, series_only, solve, Case, Outcome, PHI0,
+    normalised_extremes, series_only, solve, Case, Outcome, Start, PHI0,
 };
 use crate::model::{Figure, LineStyle, Quality};
 use crate::FigureError;
@@ -69,7 +69,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                     ));
                     points.push((a, e));
                 }
-                Outcome::NoSolution(e) => missing.push(no_solution(case, e)),
+                Outcome::NoSolution(e) => missing.push(no_solution(case, e, Start::Rest)),
             }
         }
         if let [(a1, e1), (a2, e2), ..] = points.as_slice() {

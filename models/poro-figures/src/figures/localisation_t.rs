@@ -15,7 +15,7 @@
 
 use super::study_support::{
     asymmetry, extremes_panels, left_right_difference, loglog_slope, measurement, no_solution,
-    normalised_extremes, solve, Case, Outcome, PHI0,
+    normalised_extremes, solve_periodic, Case, Outcome, Start, PHI0,
 };
 use crate::model::{Figure, LineStyle, Measurement, Quality};
 use crate::FigureError;
@@ -90,8 +90,11 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     };
     let outcomes = cases
         .par_iter()
-        .map(|&case| Ok((case, solve(NAME, case, outputs.clone())?)))
-        .collect::<Result<Vec<(Case, Outcome)>, FigureError>>()?;
+        .map(|&case| {
+            let (outcome, start) = solve_periodic(NAME, case, outputs.clone())?;
+            Ok((case, outcome, start))
+        })
+        .collect::<Result<Vec<(Case, Outcome, Start)>, FigureError>>()?;
 
     let mut measurements: Vec<Measurement> = Vec::new();
     let mut missing = Vec::new();
@@ -99,11 +102,11 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     for &(a, style) in &AMPLITUDES {
         let mut points = Vec::new();
         let mut widths = Vec::new();
-        for (case, outcome) in outcomes.iter().filter(|(c, _)| c.amplitude == a) {
+        for (case, outcome, start) in outcomes.iter().filter(|(c, _, _)| c.amplitude == a) {
             let result = match outcome {
                 Outcome::Solved(result) => result,
                 Outcome::NoSolution(e) => {
-                    missing.push(no_solution(case, e));
+                    missing.push(no_solution(case, e, *start));
                     continue;
                 }
             };

@@ -30,7 +30,9 @@ pub(crate) use rms::{rms_figure, RmsFigure, RmsPoint, RmsStudy};
 use crate::model::{Accent, Colour, LineStyle, Measurement, Series};
 use crate::FigureError;
 use mol_core::metrics::log_log_slope;
-use poroelastic::simulation::{run, Outputs, RunResult, RunSettings};
+use poroelastic::simulation::{
+    continue_in_amplitude, is_breakdown, run, ContinuationSettings, Outputs, RunResult, RunSettings,
+};
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 
 /// The paper's relaxed porosity for the parameter study (§4).
@@ -92,26 +94,6 @@ pub(crate) enum Outcome {
     NoSolution(PoroError),
 }
 
-/// Whether `error` says that the model's solution ceases to exist (rather than that the code
-/// or the settings are wrong): the step size collapsing, Newton failing or the right-hand side
-/// refusing states as the porosity leaves (0, 1) or the diffusivity its positive range.
-fn is_no_solution(error: &PoroError) -> bool {
-    use mol_time::SolverError as S;
-    match error {
-        PoroError::PorosityOutOfDomain { .. }
-        | PoroError::VolumeRatioOutOfDomain { .. }
-        | PoroError::NonPositiveDiffusivity { .. } => true,
-        PoroError::Integration(e) => matches!(
-            e,
-            S::StepSizeTooSmall { .. }
-                | S::NewtonFailure { .. }
-                | S::NonFinite { .. }
-                | S::PersistentRefusal { .. }
-        ),
-        _ => false,
-    }
-}
-
 /// Runs `case` (Hencky / Kozeny–Carman, recommended numerics) with `outputs`.
 pub(crate) fn solve(
     figure: &'static str,
@@ -136,9 +118,60 @@ pub(crate) fn solve(
             limit: result.cycles,
             unit: "cycles",
         })),
-        Err(e) if is_no_solution(&e) => Ok(Outcome::NoSolution(e)),
+        Err(e) if is_breakdown(&e) => Ok(Outcome::NoSolution(e)),
         Err(e) => Err(fail(e)),
     }
+}
+
+/// How [`solve_periodic`] settled a case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Start {
+    /// Integrated from rest at full amplitude, the paper's start (solved or not).
+    Rest,
+    /// Started from rest the pores close in the first compression; the periodic state was
+    /// found by continuation in the amplitude.
+    Continuation,
+    /// Started from rest the pores close in the first compression, and the branch of periodic
+    /// states followed by continuation ends at this amplitude, below the case's (to 1 %).
+    BranchEnd(f64),
+}
+
+/// First amplitude of the continuation, as a fraction of the case's: well inside what a start
+/// from rest survives at every period of figures 3, 4 and 6 (`poro limits`: A_max from rest
+/// is 0.022 at T = 0.001π, the shortest period, where the cases start at A = 0.03).
+pub(crate) const CONTINUATION_START: f64 = 0.25;
+
+/// [`solve`], and where the start from rest breaks down, the periodic state of the case by
+/// continuation in the amplitude (`poroelastic::simulation::continue_in_amplitude`, from
+/// [`CONTINUATION_START`]·A with its default steps): a case is [`Outcome::NoSolution`] only
+/// when the branch of periodic states with φ > 0 ends below its amplitude.
+pub(crate) fn solve_periodic(
+    figure: &'static str,
+    case: Case,
+    outputs: Outputs,
+) -> Result<(Outcome, Start), FigureError> {
+    let from_rest = solve(figure, case, outputs.clone())?;
+    let Outcome::NoSolution(error) = from_rest else {
+        return Ok((from_rest, Start::Rest));
+    };
+    let fail = |source| FigureError::Run {
+        figure,
+        case: case.label(),
+        source,
+    };
+    let params = case.parameters(figure)?;
+    let constitutive =
+        StandardConstitutive::from_names("hencky", "kozeny-carman", case.phi0).map_err(fail)?;
+    let mut settings = RunSettings::recommended(params);
+    settings.outputs = outputs;
+    let cont = ContinuationSettings::starting_at(CONTINUATION_START * case.amplitude);
+    let found =
+        continue_in_amplitude(constitutive, &settings, case.amplitude, &cont).map_err(fail)?;
+    Ok(if found.reached_target() {
+        (Outcome::Solved(Box::new(found.result)), Start::Continuation)
+    } else {
+        (Outcome::NoSolution(error), Start::BranchEnd(found.reached))
+    })
 }
 
 /// Outputs without profiles (piston, middle and wall series only).
@@ -149,8 +182,17 @@ pub(crate) fn series_only() -> Outputs {
     }
 }
 
-/// The measurement that records a case left out of a figure for want of a solution.
-pub(crate) fn no_solution(case: &Case, error: &PoroError) -> Measurement {
+/// The measurement that records a case left out of a figure for want of a solution: started
+/// from rest the porosity at the piston reaches 0 during the first compression, and where
+/// `start` says so, the branch of periodic states ends below the case's amplitude.
+pub(crate) fn no_solution(case: &Case, error: &PoroError, start: Start) -> Measurement {
+    let periodic = match start {
+        Start::BranchEnd(a) => format!(
+            "; no periodic state with φ > 0: the branch followed by continuation in the \
+             amplitude ends at A = {a:.4}"
+        ),
+        Start::Rest | Start::Continuation => String::new(),
+    };
     Measurement {
         name: format!(
             "no_solution_phi0={}_A={}_T={}pi",
@@ -158,7 +200,8 @@ pub(crate) fn no_solution(case: &Case, error: &PoroError) -> Measurement {
         ),
         value: case.period(),
         description: format!(
-            "{} left out: the model has no solution (value = T); {error}",
+            "{} left out (value = T): started from rest, the porosity at the piston reaches 0 \
+             during the first compression{periodic}; {error}",
             case.label()
         ),
     }

@@ -1,7 +1,7 @@
 //! The mid-cycle Δφ profiles of figures 7 and 10, raw and normalised by Δφ^M, and their
 //! collapse measurements.
 
-use super::{collapse_index, measurement, no_solution, shade, solve, Case, Outcome};
+use super::{collapse_index, measurement, no_solution, shade, solve, Case, Outcome, Start};
 use crate::model::{Axis, LineStyle, Measurement, Panel, Series};
 use crate::FigureError;
 use poroelastic::analytic::Scales;
@@ -60,7 +60,7 @@ pub(crate) fn profile_family(
                 let normalised = raw.iter().map(|&(x, d)| (x, d / scale)).collect();
                 curves.push((case, raw, normalised));
             }
-            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e)),
+            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e, Start::Rest)),
         }
     }
     Ok((ProfileFamily { style, curves }, missing))

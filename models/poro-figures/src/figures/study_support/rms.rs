@@ -2,8 +2,8 @@
 //! periodic cycle to the linear-poroelastic and quasi-static solutions, their panels and the
 //! fitted log–log slopes.
 
-use super::{loglog_slope, measurement, no_solution, series_only, shade, solve, trend};
-use super::{Case, Outcome, PHI0};
+use super::{loglog_slope, measurement, no_solution, series_only, shade, solve_periodic, trend};
+use super::{Case, Outcome, Start, PHI0};
 use crate::model::{Axis, Figure, Measurement, Panel, Quality, Series};
 use crate::FigureError;
 use mol_core::metrics::rms_relative;
@@ -20,8 +20,9 @@ pub(crate) struct RmsPoint {
     pub lpe: f64,
     /// RMS relative difference of φ(a, t) to the quasi-static solution ("qs").
     pub qs: f64,
-    /// Cycles integrated from rest to the periodic regime.
-    pub cycles: usize,
+    /// Cycles integrated from rest to the periodic regime (`None`: found by continuation in
+    /// the amplitude, the start from rest closing the pores).
+    pub cycles: Option<usize>,
 }
 
 /// The A × T grid of figures 3 and 4 (φ0 = 0.75).
@@ -49,10 +50,14 @@ impl RmsStudy {
 
     /// The measurement `max_cycles`: the most cycles any case needed to become periodic.
     pub fn max_cycles(&self) -> Option<Measurement> {
-        let most = self.points.iter().max_by_key(|p| p.cycles)?;
+        let (most, cycles) = self
+            .points
+            .iter()
+            .filter_map(|p| Some((p, p.cycles?)))
+            .max_by_key(|&(_, c)| c)?;
         Some(measurement(
             "max_cycles",
-            most.cycles as f64,
+            cycles as f64,
             format!(
                 "cycles from rest to the periodic regime of the slowest case, {}",
                 most.case.label()
@@ -97,14 +102,17 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
         .iter()
         .flat_map(|&a| periods_pi.iter().map(move |&t| Case::new(PHI0, a, t)))
         .collect();
-    let outcomes: Vec<Result<(Case, Outcome), FigureError>> = cases
+    let outcomes: Vec<Result<(Case, Outcome, Start), FigureError>> = cases
         .par_iter()
-        .map(|&case| Ok((case, solve(figure, case, series_only())?)))
+        .map(|&case| {
+            let (outcome, start) = solve_periodic(figure, case, series_only())?;
+            Ok((case, outcome, start))
+        })
         .collect();
     let mut points = Vec::new();
     let mut missing = Vec::new();
     for outcome in outcomes {
-        let (case, outcome) = outcome?;
+        let (case, outcome, start) = outcome?;
         match outcome {
             Outcome::Solved(result) => {
                 let params = case.parameters(figure)?;
@@ -140,10 +148,10 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
                         .map_err(measure("RMS relative difference to lpe"))?,
                     qs: rms_relative(&phi, &phi_qs)
                         .map_err(measure("RMS relative difference to qs"))?,
-                    cycles: result.cycles,
+                    cycles: (start == Start::Rest).then_some(result.cycles),
                 });
             }
-            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e)),
+            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e, start)),
         }
     }
     Ok(RmsStudy {
