@@ -10,8 +10,13 @@
 //! §3.4) puts at √(T/π) for T ≪ 1, and its log–log slope against T (1/2) over T ≤ 0.1π; the
 //! loading/unloading asymmetry |min|/max of Δφ(a, t) and q_f(a, t); the far field at the
 //! shortest period (range of Δφ(1, t)/Δφ^M, and σ'(1, t)/A, static compression); and the
-//! slow-loading uniformity (difference of the left and right maxima of Δφ/Δφ^M at T = 10π).
-//! Cases without a solution (A = 0.1 at the shortest periods) are left out and listed.
+//! slow-loading uniformity (difference of the left and right maxima of Δφ/Δφ^M at T = 10π);
+//! the largest local strain, the cycle range of Δφ(0, t), whose log–log slope against T over
+//! T ≤ 0.1π linear theory puts at −1/2 (strain ∝ A/√T, §3.2 and appendix B; it is also the
+//! amplitude of the Stokes layer, §3.4); and the growth of the piston maxima of Δφ/Δφ^M and
+//! |σ'|/A from the longest to the shortest solved period.
+//! Where the start from rest closes the pores (A = 0.1 at the shortest periods) the periodic
+//! state is found by continuation in A; cases without one are left out and listed.
 
 use super::study_support::{
     asymmetry, extremes_panels, left_right_difference, loglog_slope, measurement, no_solution,
@@ -70,6 +75,11 @@ fn localisation_width(result: &RunResult, x: &[f64]) -> Option<f64> {
     let (r0, r1) = (ranges[j - 1].ln(), ranges[j].ln());
     let w = (r0 - target.ln()) / (r0 - r1);
     Some(x[j - 1] + w * (x[j] - x[j - 1]))
+}
+
+/// The largest magnitude of the piston extremes `[left min, left max, ..]`.
+fn largest_magnitude(quad: &[f64; 4]) -> f64 {
+    quad[0].abs().max(quad[1].abs())
 }
 
 /// Computes `localisation-t`.
@@ -139,6 +149,23 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 ));
             }
         }
+        let strain: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|(t, _)| t / std::f64::consts::PI <= FAST_MAX)
+            .map(|(t, e)| (*t, e[0][1] - e[0][0]))
+            .collect();
+        if let Some(slope) = loglog_slope(&strain) {
+            measurements.push(measurement(
+                format!("piston_dphi_range_slope_A={a}"),
+                slope,
+                format!(
+                    "log–log slope against T of the cycle range of Δφ(0, t)/Δφ^M (the largest \
+                     local strain over Δφ^M ∝ A) over T ≤ {FAST_MAX}π at A = {a} ({} periods); \
+                     linear theory (§3.2, the Stokes layer of §3.4): −1/2",
+                    strain.len()
+                ),
+            ));
+        }
         if let Some(slope) = loglog_slope(&widths) {
             measurements.push(measurement(
                 format!("width_slope_A={a}"),
@@ -176,6 +203,22 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                     format!("far_field_sigma_min_A={a}"),
                     fast[2][2],
                     format!("min of σ'(1, t)/A at A = {a}, T = {tf:.4}π"),
+                ),
+                measurement(
+                    format!("piston_dphi_max_ratio_A={a}"),
+                    fast[0][1] / slow[0][1],
+                    format!(
+                        "max of Δφ(0, t)/Δφ^M at the shortest solved T = {tf:.4}π over that at \
+                         T = {ts}π, A = {a}"
+                    ),
+                ),
+                measurement(
+                    format!("piston_sigma_max_ratio_A={a}"),
+                    largest_magnitude(&fast[2]) / largest_magnitude(&slow[2]),
+                    format!(
+                        "max of |σ'(0, t)|/A at the shortest solved T = {tf:.4}π over that at \
+                         T = {ts}π, A = {a}"
+                    ),
                 ),
                 measurement(
                     format!("slow_left_right_dphi_A={a}"),

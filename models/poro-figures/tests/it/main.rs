@@ -9,5 +9,6 @@ mod claim6_transient_decay;
 mod claim7_spatial_convergence;
 mod claim8_constitutive_asymmetry;
 mod constitutive_figure;
+mod paper_numbers;
 mod render_outputs;
 mod table_tpe_values;

@@ -65,6 +65,29 @@ impl RmsStudy {
         ))
     }
 
+    /// The measurement `cycles_slope_fast_A=…`: the log–log slope against T of the cycles
+    /// from rest to the periodic regime at amplitude `a` over T/π ≤ `fast_max`. The transient
+    /// decays like e^{−π² t} (appendix C), so reaching a tolerance δ takes about
+    /// ln(1/δ)/(π²T) cycles: the paper's "about T⁻¹ cycles" is slope −1.
+    pub fn cycles_slope(&self, a: f64, fast_max: f64) -> Option<Measurement> {
+        let points: Vec<(f64, f64)> = self
+            .at_amplitude(a)
+            .iter()
+            .filter(|p| p.case.period_pi <= fast_max)
+            .filter_map(|p| Some((p.case.period(), p.cycles? as f64)))
+            .collect();
+        let slope = loglog_slope(&points)?;
+        Some(measurement(
+            format!("cycles_slope_fast_A={a}"),
+            slope,
+            format!(
+                "log–log slope against T of the cycles from rest to the periodic regime at \
+                 A = {a} over T ≤ {fast_max}π ({} periods); e^(−π² t) decay: about −1",
+                points.len()
+            ),
+        ))
+    }
+
     /// The solved cases of period T/π = `period_pi`, in increasing A.
     pub fn at_period(&self, period_pi: f64) -> Vec<RmsPoint> {
         self.points
@@ -341,6 +364,9 @@ pub(crate) fn rms_figure(spec: &RmsFigure, quality: Quality) -> Result<Figure, F
         measurements.extend(period_slope(&study, value, &what, a, fast, "fast"));
     }
     measurements.extend(study.max_cycles());
+    for &a in &study.amplitudes {
+        measurements.extend(study.cycles_slope(a, fast.1));
+    }
     measurements.extend(study.missing.iter().cloned());
     let y_label = format!("RMS relative difference to {}", spec.against);
     let (mut left, mut right) = rms_panels(&study, value, &y_label);
