@@ -1,7 +1,7 @@
 //! The files of `poro limits`: `limits.csv` (`period,a_max_from_rest,a_max_periodic`, numbers
 //! in shortest round-trip form) and `limits.png` (and `limits.svg`), both limits against T on
 //! log–log axes with the √T line of linear theory through the shortest period's periodic
-//! limit. Every file is rendered to memory and written atomically; without a font the
+//! limit, drawn up to T = 0.1π. Every file is rendered to memory and written atomically; without a font the
 //! picture is skipped (the CSV still stands) and the reason is returned in its place.
 
 use super::Limit;
@@ -12,6 +12,10 @@ use std::path::{Path, PathBuf};
 
 /// The header of `limits.csv` (a contract, `docs/cli.md`).
 pub const HEADER: [&str; 3] = ["period", "a_max_from_rest", "a_max_periodic"];
+
+/// Where the √T line of the picture ends: the short-period regime of linear theory, in which
+/// the piston layer √(T/π) is thinner than the layer (T ≲ 0.1π).
+pub const SHORT_PERIODS_END: f64 = 0.1 * std::f64::consts::PI;
 
 /// File stem of the picture.
 pub const NAME: &str = "limits";
@@ -49,13 +53,14 @@ pub fn figure(limits: &[Limit]) -> Figure {
     ];
     if let (Some(first), Some(last)) = (limits.first(), limits.last()) {
         let at = |t: f64| (t, first.a_max_periodic * (t / first.period).sqrt());
+        let end = last.period.min(SHORT_PERIODS_END);
         series.push(
             Series::line(
-                vec![at(first.period), at(last.period)],
+                vec![at(first.period), at(end)],
                 Colour::Accent(Accent::Grey),
             )
             .styled(LineStyle::Dotted)
-            .labelled("∝ √T"),
+            .labelled("∝ √T (linear theory, T ≤ 0.1π)"),
         );
     }
     Figure {

@@ -262,10 +262,22 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
         true,
     )
     .to_vec();
+    let fitted = measurements[0].value;
     panel_b.push(
         Series::line(vec![(0.0, 0.0), (root_max, 2.0 * root_max)], Colour::Black)
             .styled(LineStyle::Dashed)
-            .labelled("2√t"),
+            .labelled("2√t (§3.2)"),
+    );
+    panel_b.push(
+        Series::line(
+            vec![(0.0, 0.0), (root_max, fitted * root_max)],
+            Colour::Black,
+        )
+        .styled(LineStyle::Dotted)
+        .labelled(format!(
+            "fit {fitted:.2}√t (threshold {:.0} %)",
+            100.0 * THRESHOLD
+        )),
     );
 
     // (c) periodic regime.

@@ -11,7 +11,7 @@
 //! figure 3. Cases without a solution are left out and listed as measurements.
 
 use super::study_support::{rms_figure, trend, RmsFigure, RmsPoint, RmsStudy};
-use crate::model::{Figure, Quality, Series};
+use crate::model::{Figure, LineStyle, Quality, Series};
 use crate::FigureError;
 
 /// The slow and fast ranges of T/π for the slopes against T: those of figure 3.
@@ -30,8 +30,8 @@ fn period_trends(study: &RmsStudy) -> Vec<Series> {
     };
     let (t_lo, t_hi) = (first.case.period(), last.case.period());
     vec![
-        trend((t_hi, last.qs), -1.0, (1.0, t_hi), "∝ 1/T"),
-        trend((t_lo, first.qs), -0.5, (t_lo, 1.0), "∝ 1/√T"),
+        trend((t_hi, last.qs), -1.0, (1.0, t_hi), "∝ 1/T (T > 1)"),
+        trend((t_lo, first.qs), -0.5, (t_lo, 1.0), "∝ 1/√T (T < 1)").styled(LineStyle::Dashed),
     ]
 }
 

@@ -36,6 +36,8 @@ use poroelastic::simulation::{Grid, RunSettings};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
+/// Fraction of the drawn time after which δ(t) is averaged as the plateau.
+const PLATEAU_START: f64 = 0.8;
 const NAME: &str = "transition";
 /// Relaxed porosity of the figure.
 pub const PHI0: f64 = 0.75;
@@ -181,6 +183,22 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 "mean decay rate of δ(t) / π² for A = 0.2, T = {t} (t ≥ {FIT_START}, δ ≥ {FIT_FLOOR:e})"
             ),
         });
+        let tail: Vec<f64> = r
+            .series
+            .iter()
+            .filter(|&&(time, d)| time >= PLATEAU_START * t_max && d > 0.0)
+            .map(|&(_, d)| d.ln())
+            .collect();
+        if !tail.is_empty() {
+            measurements.push(Measurement {
+                name: format!("plateau_A=0.2_T={t}"),
+                value: (tail.iter().sum::<f64>() / tail.len() as f64).exp(),
+                description: format!(
+                    "geometric mean of δ(t) over t ≥ {PLATEAU_START} t_max (the floor after the \
+                     transient) for A = 0.2, T = {t}"
+                ),
+            });
+        }
         if r.cycle_rate.is_finite() {
             measurements.push(Measurement {
                 name: format!("cycle_rate_over_pi2_A=0.2_T={t}"),

@@ -169,7 +169,8 @@ pub fn clip_polyline(points: &[Option<(f64, f64)>], bx: &ClipBox) -> Vec<Vec<(f6
 /// Linear: steps of 1, 2 or 5 × 10^k giving 4 to 10 major ticks, minor ticks at a fifth of
 /// the step. Logarithmic: the decades in range (every n-th decade if there are more than
 /// eight), minor ticks at 2…9 × 10^k; a range holding fewer than two decades is labelled at
-/// 1…9 × 10^k, or linearly in data space if it holds fewer than two of those.
+/// 1, 2 and 5 × 10^k with minor ticks at the other mantissas, or at 1…9 × 10^k if it holds
+/// fewer than two of 1, 2, 5, or linearly in data space if it holds fewer than two of those.
 pub fn ticks(scale: Scale, (lo, hi): (f64, f64)) -> (Vec<f64>, Vec<f64>) {
     match scale {
         Scale::Linear => {
@@ -193,6 +194,10 @@ pub fn ticks(scale: Scale, (lo, hi): (f64, f64)) -> (Vec<f64>, Vec<f64>) {
                 let every = decades.len().div_ceil(8);
                 let major = decades.iter().copied().step_by(every).collect();
                 (major, if every == 1 { mantissas } else { decades })
+            } else if labelled_mantissas(&mantissas).len() >= 2 {
+                // Less than two decades: label 1, 2 and 5 of each (labels of every mantissa
+                // collide near the top of a decade, "0.080.090.1"), tick the rest.
+                (labelled_mantissas(&mantissas), mantissas)
             } else if mantissas.len() >= 2 {
                 (mantissas, Vec::new())
             } else {
@@ -207,6 +212,18 @@ pub fn ticks(scale: Scale, (lo, hi): (f64, f64)) -> (Vec<f64>, Vec<f64>) {
             }
         }
     }
+}
+
+/// The mantissas 1, 2 and 5 of `mantissas` (axis-space log10 values).
+fn labelled_mantissas(mantissas: &[f64]) -> Vec<f64> {
+    mantissas
+        .iter()
+        .copied()
+        .filter(|v| {
+            let m = 10f64.powf(v - v.floor()).round();
+            m == 1.0 || m == 2.0 || m == 5.0
+        })
+        .collect()
 }
 
 fn nice_step(width: f64) -> f64 {
@@ -299,6 +316,15 @@ mod tests {
         let (major, minor) = ticks(Scale::Log, (-2.2, 1.5));
         assert_eq!(major, vec![-2.0, -1.0, 0.0, 1.0]);
         assert!(minor.contains(&2f64.log10()));
+        // One decade (0.02 … 0.2): labels at 0.02, 0.05, 0.1, 0.2 only, ticks at every
+        // mantissa.
+        let (major, minor) = ticks(Scale::Log, (0.02f64.log10(), 0.21f64.log10()));
+        let labels: Vec<String> = major
+            .iter()
+            .map(|&v| tick_label(from_axis(Scale::Log, v)))
+            .collect();
+        assert_eq!(labels, ["0.02", "0.05", "0.1", "0.2"]);
+        assert_eq!(minor.len(), 10);
     }
 
     #[test]

@@ -9,6 +9,7 @@ pub mod colour;
 pub mod coord;
 pub mod font;
 pub mod layout;
+pub mod legend;
 pub mod panel;
 pub mod table;
 

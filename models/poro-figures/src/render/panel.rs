@@ -1,5 +1,5 @@
 //! Drawing one panel: axes with ticks and labels, the curves, and a legend of the labelled
-//! curves.
+//! curves where it covers the least of them ([`super::legend`]).
 //!
 //! Coordinates are axis space ([`super::layout`]): a logarithmic axis is drawn as a linear
 //! axis of `log10` of the data with ticks at decades labelled by their value, so one chart type
@@ -10,6 +10,7 @@ use super::colour::rgb;
 use super::coord::AxisCoord;
 use super::font::FAMILY;
 use super::layout::{axis_range, clip_polyline, to_axis, ClipBox};
+use super::legend::{best_position, legend_size};
 use crate::model::{LineStyle, Panel, Series};
 use plotters::coord::Shift;
 use plotters::element::{DashedPathElement, Drawable, PointCollection};
@@ -65,19 +66,25 @@ pub fn draw_panel<DB: DrawingBackend>(
         .draw()
         .map_err(|e| err(&e))?;
     let bx = ClipBox { x: xr, y: yr };
+    let curves: Vec<Vec<Option<(f64, f64)>>> = panel
+        .series
+        .iter()
+        .map(|series| {
+            series
+                .points
+                .iter()
+                .map(|&(x, y)| Some((to_axis(xs, x)?, to_axis(ys, y)?)))
+                .collect()
+        })
+        .collect();
     let mut any_label = false;
-    for series in &panel.series {
-        let axis_points: Vec<Option<(f64, f64)>> = series
-            .points
-            .iter()
-            .map(|&(x, y)| Some((to_axis(xs, x)?, to_axis(ys, y)?)))
-            .collect();
+    for (series, axis_points) in panel.series.iter().zip(&curves) {
         let style = ShapeStyle {
             color: rgb(series.colour).to_rgba(),
             filled: false,
             stroke_width: STROKE,
         };
-        let pieces = clip_polyline(&axis_points, &bx);
+        let pieces = clip_polyline(axis_points, &bx);
         for piece in pieces {
             match series.style {
                 LineStyle::Solid => chart
@@ -111,12 +118,15 @@ pub fn draw_panel<DB: DrawingBackend>(
         }
     }
     if any_label {
+        let (w, h) = chart.plotting_area().dim_in_pixel();
+        let size = legend_size(panel.series.iter().filter_map(|s| s.label.as_deref()));
+        let position = best_position(&curves, &bx, size, (f64::from(w), f64::from(h)));
         chart
             .configure_series_labels()
             .label_font((FAMILY, 13))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
-            .position(SeriesLabelPosition::UpperRight)
+            .position(position)
             .draw()
             .map_err(|e| err(&e))?;
     }
