@@ -33,7 +33,6 @@
 //! ([`stress`]) run many scenarios through the same
 //! plan and run; [`commands`] holds the other subcommands.
 
-#![warn(missing_docs)]
 
 #[macro_use]
 pub mod console;
