@@ -33,7 +33,6 @@
 //! ([`stress`]) run many scenarios through the same
 //! plan and run; [`commands`] holds the other subcommands.
 
-
 #[macro_use]
 pub mod console;
 pub mod commands;
