@@ -10,16 +10,22 @@
 //! - `dphi_asymmetry_A=…`, `qf_asymmetry_A=…`: |min| / max of Δφ(a, t) and q_f(a, t);
 //! - `dphi_min_A=…`: min over the cycle of Δφ(a, t)/Δφ^M (collapse: O(1) for every A);
 //! - `sigma_min_A=…`: min of σ'(a, t)/A;
-//! - `loop_area_A=…`: −∮ σ' da / A².
+//! - `loop_area_A=…`: −∮ σ' da / A²;
+//! - `raw_range_ratio_{dphi,qf,sigma}`: the cycle range of the raw (unnormalised) piston value
+//!   at the largest A over that at the smallest (the paper's "two orders of magnitude").
 
 use crate::common::{
     column_figure, fluid_flux, loop_area, measurement, piston_asymmetries, porosity_change, Case,
-    Row,
+    ColumnRuns, Row,
 };
 use crate::model::{Figure, Quality};
 use crate::FigureError;
+use poroelastic::simulation::{Extremes, Range};
 
 const NAME: &str = "different-a";
+
+/// Picks one field's range out of the extremes of a run.
+type Pick = fn(&Extremes) -> Range;
 
 /// Amplitudes of the columns.
 pub fn amplitudes(quality: Quality) -> &'static [f64] {
@@ -63,6 +69,29 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 "−∮σ' da / A² of the periodic loop",
             ),
         ]);
+    }
+    if let (Some(small), Some(large)) = (runs.first(), runs.last()) {
+        let range = |r: &ColumnRuns, pick: Pick| {
+            let x = pick(&r.periodic.extremes);
+            x.max - x.min
+        };
+        let fields: [(&str, Pick); 3] = [
+            ("dphi", |e| e.dphi_piston),
+            ("qf", |e| e.qf_piston),
+            ("sigma", |e| e.sigma_piston),
+        ];
+        let ratio = large.case.amplitude / small.case.amplitude;
+        for (field, pick) in fields {
+            measurements.push(measurement(
+                format!("raw_range_ratio_{field}"),
+                range(large, pick) / range(small, pick),
+                format!(
+                    "cycle range of the raw {field} at the piston at A = {} over that at A = {} \
+                     (amplitude ratio {ratio})",
+                    large.case.amplitude, small.case.amplitude
+                ),
+            ));
+        }
     }
     Ok(Figure {
         name: NAME,

@@ -94,3 +94,18 @@ fn the_cycles_to_the_periodic_regime_grow_like_one_over_t() {
         assert!((-1.0..=-0.75).contains(&slope), "A = {a}: {slope}");
     }
 }
+
+#[test]
+fn raw_values_of_figure_8_grow_faster_than_the_amplitude() {
+    let figure = build("different-a", Quality::Quick).unwrap();
+    for field in ["dphi", "qf", "sigma"] {
+        let ratio = figure
+            .measurement(&format!("raw_range_ratio_{field}"))
+            .unwrap();
+        println!("figure 8, A = 0.2 over A = 0.01: raw {field} range × {ratio:.1}");
+        // The normalised values are O(1) for every A (claim 5) and their ranges grow with A
+        // (the asymmetry and the larger normalised minima of §4.2), so the raw ranges grow at
+        // least like A: by more than the amplitude ratio 20.
+        assert!(ratio > 20.0, "{field}: {ratio}");
+    }
+}
