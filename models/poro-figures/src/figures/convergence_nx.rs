@@ -186,7 +186,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let mut record = |c: &Curve| {
         let case = format!("A={}_T={}", c.amplitude, pi_multiple(c.period));
         for &(n, d) in &c.points {
-            if n == 64.0 || n == 300.0 {
+            if n == 48.0 || n == 64.0 || n == 300.0 {
                 measurements.push(Measurement {
                     name: format!("rms_N={n}_{case}"),
                     value: d,

@@ -109,3 +109,18 @@ fn raw_values_of_figure_8_grow_faster_than_the_amplitude() {
         assert!(ratio > 20.0, "{field}: {ratio}");
     }
 }
+
+#[test]
+fn the_default_resolution_stays_within_the_accuracy_target_of_the_papers_n_300() {
+    // At Quality::Quick the reference of figure 15 is the paper's N = 300, so `rms_N=48_…`
+    // is the deviation of the default degree (max(48, ⌈3.5/√T⌉) = 48 for T ≥ 0.0017π) from
+    // it, over the first two cycles from rest. docs/model-defaults.md measures the default
+    // within 1e-6 of a converged solution; N = 300 is converged to ~1e-10 (figure 15), so the
+    // deviation is below 1e-6 too.
+    let figure = build("convergence-nx", Quality::Quick).unwrap();
+    for case in ["A=0.02_T=0.1π", "A=0.02_T=1π", "A=0.2_T=0.1π"] {
+        let d = figure.measurement(&format!("rms_N=48_{case}")).unwrap();
+        println!("default degree 48 against N = 300 at {case}: {d:.2e}");
+        assert!(d < 1e-6, "{case}: {d}");
+    }
+}
