@@ -124,3 +124,66 @@ fn the_default_resolution_stays_within_the_accuracy_target_of_the_papers_n_300()
         assert!(d < 1e-6, "{case}: {d}");
     }
 }
+
+/// Crossover of the power laws fitted to `(T, value)` over T/π ∈ [1, 10] and (0, 0.05].
+fn crossover(points: &[(f64, f64)]) -> f64 {
+    let line = |lo: f64, hi: f64| {
+        let (x, y): (Vec<f64>, Vec<f64>) = points
+            .iter()
+            .filter(|(t, _)| (lo..=hi).contains(&(t / PI)))
+            .map(|&(t, v)| (t.log10(), v.log10()))
+            .unzip();
+        let s = mol_core::metrics::least_squares_slope(&x, &y).unwrap();
+        let n = x.len() as f64;
+        (s, y.iter().sum::<f64>() / n - s * x.iter().sum::<f64>() / n)
+    };
+    let ((s1, c1), (s2, c2)) = (line(1.0, 10.0), line(0.0, 0.05));
+    10f64.powf((c2 - c1) / (s1 - s2))
+}
+
+#[test]
+fn the_slow_fast_threshold_of_figure_4_is_that_of_linear_theory() {
+    use poroelastic::analytic::QuasiStatic;
+    let figure = build("logar-qs", Quality::Quick).unwrap();
+    let measured = figure.measurement("crossover_T_A=0.02").unwrap();
+    // Linear poroelasticity against the quasi-static solution at the same A and the quick
+    // periods, fitted the same way. The full model's difference to qs is the linear one up to
+    // a relative O(ε), ε = A√(π/T) ≤ 0.2 at T = 0.01π (claim 2); a relative change δ of the
+    // fast values moves the crossover by 10^(δ/(ln 10 · Δs)) with the slope difference
+    // Δs ≈ 0.45, i.e. up to a factor 1.25 for δ = ε/2 (the mean over the fast range): within
+    // a factor 1.3 of the linear crossover, and between the two fitted ranges.
+    let linear: Vec<(f64, f64)> = [0.01, 0.03, 1.0, 3.0, 10.0]
+        .iter()
+        .map(|&tp| {
+            let t = tp * PI;
+            let params = Parameters::new(0.75, 0.02, t).unwrap();
+            let lpe = LinearPoroelastic::new(params);
+            let qs = QuasiStatic::from_parameters(params);
+            let (a, b): (Vec<f64>, Vec<f64>) = (0..100)
+                .map(|k| {
+                    let s = t * k as f64 / 100.0;
+                    (
+                        lpe.periodic_porosity(0.0, s).unwrap(),
+                        qs.uniform_porosity(s).unwrap(),
+                    )
+                })
+                .unzip();
+            (t, mol_core::metrics::rms_relative(&a, &b).unwrap())
+        })
+        .collect();
+    let reference = crossover(&linear);
+    println!(
+        "slow/fast crossover of the difference to qs at A = 0.02: T = {measured:.3} \
+         ({:.3}π); linear theory {reference:.3} ({:.3}π)",
+        measured / PI,
+        reference / PI
+    );
+    assert!(
+        (measured / reference).ln().abs() < 1.3f64.ln(),
+        "{measured} against {reference}"
+    );
+    assert!(
+        (0.05 * PI..PI).contains(&measured),
+        "{measured} outside the gap between the ranges"
+    );
+}

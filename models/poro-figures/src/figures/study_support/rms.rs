@@ -331,6 +331,51 @@ pub(crate) fn period_slope(
     ))
 }
 
+/// The log–log line `(slope, intercept)` fitted to `points`: `log10 y = slope·log10 x +
+/// intercept`, the intercept through the means of the logs (`None` without a slope).
+fn log_line(points: &[(f64, f64)]) -> Option<(f64, f64)> {
+    let slope = loglog_slope(points)?;
+    let n = points.len() as f64;
+    let mean = |f: fn(&(f64, f64)) -> f64| points.iter().map(f).sum::<f64>() / n;
+    Some((slope, mean(|p| p.1.log10()) - slope * mean(|p| p.0.log10())))
+}
+
+/// The measurement `crossover_T_A=…`: the period at which the power laws fitted over the slow
+/// and the fast ranges of T (at amplitude `a`) meet, the number that separates slow from fast
+/// loading in this comparison (`None` when a range has fewer than two solved periods or the
+/// slopes are equal).
+pub(crate) fn crossover(
+    study: &RmsStudy,
+    value: fn(&RmsPoint) -> f64,
+    what: &str,
+    a: f64,
+    ranges: [(f64, f64); 2],
+) -> Option<Measurement> {
+    let fit = |(lo, hi): (f64, f64)| {
+        let points: Vec<(f64, f64)> = study
+            .at_amplitude(a)
+            .iter()
+            .filter(|p| p.case.period_pi >= lo && p.case.period_pi <= hi)
+            .map(|p| (p.case.period(), value(p)))
+            .collect();
+        log_line(&points)
+    };
+    let ((s_slow, c_slow), (s_fast, c_fast)) = (fit(ranges[0])?, fit(ranges[1])?);
+    if s_slow == s_fast {
+        return None;
+    }
+    let t = 10f64.powf((c_fast - c_slow) / (s_slow - s_fast));
+    Some(measurement(
+        format!("crossover_T_A={a}"),
+        t,
+        format!(
+            "period where the power laws of {what} fitted over T = {}π–{}π (slope {s_slow:.3}) and \
+             {}π–{}π (slope {s_fast:.3}) meet, A = {a}",
+            ranges[0].0, ranges[0].1, ranges[1].0, ranges[1].1
+        ),
+    ))
+}
+
 /// What distinguishes figure 3 from figure 4: the analytical solution compared with, and the
 /// trend lines drawn.
 pub(crate) struct RmsFigure {
@@ -366,6 +411,7 @@ pub(crate) fn rms_figure(spec: &RmsFigure, quality: Quality) -> Result<Figure, F
     measurements.extend(study.max_cycles());
     for &a in &study.amplitudes {
         measurements.extend(study.cycles_slope(a, fast.1));
+        measurements.extend(crossover(&study, value, &what, a, spec.ranges));
     }
     measurements.extend(study.missing.iter().cloned());
     let y_label = format!("RMS relative difference to {}", spec.against);
