@@ -10,6 +10,7 @@
 
 use crate::console::Console;
 use crate::error::CliError;
+use crate::limits::quote::with_limits;
 use crate::plan::{run_seconds, Plan};
 use crate::run::{run, RunResult};
 use crate::scenario::{Scenario, ScenarioFile};
@@ -54,9 +55,11 @@ impl RunRequest {
             .with_cancel(self.cancel.clone()))
     }
 
-    /// Resolves, plans and runs the request; `console` hears what `--target-error` picked.
+    /// Resolves, plans and runs the request; `console` hears what `--target-error` picked. A
+    /// breakdown (the pores closing) quotes the admissible amplitudes of its period
+    /// ([`with_limits`]).
     pub fn run(&self, console: &dyn Console) -> Result<RunResult, CliError> {
         let scenario = self.scenario(console)?;
-        run(&scenario, &self.plan(&scenario)?)
+        run(&scenario, &self.plan(&scenario)?).map_err(|e| with_limits(e, &scenario))
     }
 }

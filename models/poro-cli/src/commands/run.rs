@@ -109,6 +109,11 @@ fn report(run: &RunResult, out: &Path, console: &dyn Console) {
             result.cycles,
             mol_time::cycles::NOISE_FACTOR
         )
+    } else if result.converged && result.ramp_cycles > 0 {
+        format!(
+            "periodic regime after {} cycles (the first {} ramping the amplitude up)",
+            result.cycles, result.ramp_cycles
+        )
     } else if result.converged {
         format!("periodic regime after {} cycles", result.cycles)
     } else if scenario.cycles == 0 {

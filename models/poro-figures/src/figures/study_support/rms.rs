@@ -2,8 +2,8 @@
 //! periodic cycle to the linear-poroelastic and quasi-static solutions, their panels and the
 //! fitted log–log slopes.
 
-use super::{loglog_slope, measurement, no_solution, series_only, shade, solve, trend};
-use super::{Case, Outcome, PHI0};
+use super::{loglog_slope, measurement, no_solution, series_only, shade, solve_periodic, trend};
+use super::{Case, Outcome, Start, PHI0};
 use crate::model::{Axis, Figure, Measurement, Panel, Quality, Series};
 use crate::FigureError;
 use mol_core::metrics::rms_relative;
@@ -20,8 +20,9 @@ pub(crate) struct RmsPoint {
     pub lpe: f64,
     /// RMS relative difference of φ(a, t) to the quasi-static solution ("qs").
     pub qs: f64,
-    /// Cycles integrated from rest to the periodic regime.
-    pub cycles: usize,
+    /// Cycles integrated from rest to the periodic regime (`None`: found by continuation in
+    /// the amplitude, the start from rest closing the pores).
+    pub cycles: Option<usize>,
 }
 
 /// The A × T grid of figures 3 and 4 (φ0 = 0.75).
@@ -49,13 +50,40 @@ impl RmsStudy {
 
     /// The measurement `max_cycles`: the most cycles any case needed to become periodic.
     pub fn max_cycles(&self) -> Option<Measurement> {
-        let most = self.points.iter().max_by_key(|p| p.cycles)?;
+        let (most, cycles) = self
+            .points
+            .iter()
+            .filter_map(|p| Some((p, p.cycles?)))
+            .max_by_key(|&(_, c)| c)?;
         Some(measurement(
             "max_cycles",
-            most.cycles as f64,
+            cycles as f64,
             format!(
                 "cycles from rest to the periodic regime of the slowest case, {}",
                 most.case.label()
+            ),
+        ))
+    }
+
+    /// The measurement `cycles_slope_fast_A=…`: the log–log slope against T of the cycles
+    /// from rest to the periodic regime at amplitude `a` over T/π ≤ `fast_max`. The transient
+    /// decays like e^{−π² t} (appendix C), so reaching a tolerance δ takes about
+    /// ln(1/δ)/(π²T) cycles: the paper's "about T⁻¹ cycles" is slope −1.
+    pub fn cycles_slope(&self, a: f64, fast_max: f64) -> Option<Measurement> {
+        let points: Vec<(f64, f64)> = self
+            .at_amplitude(a)
+            .iter()
+            .filter(|p| p.case.period_pi <= fast_max)
+            .filter_map(|p| Some((p.case.period(), p.cycles? as f64)))
+            .collect();
+        let slope = loglog_slope(&points)?;
+        Some(measurement(
+            format!("cycles_slope_fast_A={a}"),
+            slope,
+            format!(
+                "log–log slope against T of the cycles from rest to the periodic regime at \
+                 A = {a} over T ≤ {fast_max}π ({} periods); e^(−π² t) decay: about −1",
+                points.len()
             ),
         ))
     }
@@ -97,14 +125,17 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
         .iter()
         .flat_map(|&a| periods_pi.iter().map(move |&t| Case::new(PHI0, a, t)))
         .collect();
-    let outcomes: Vec<Result<(Case, Outcome), FigureError>> = cases
+    let outcomes: Vec<Result<(Case, Outcome, Start), FigureError>> = cases
         .par_iter()
-        .map(|&case| Ok((case, solve(figure, case, series_only())?)))
+        .map(|&case| {
+            let (outcome, start) = solve_periodic(figure, case, series_only())?;
+            Ok((case, outcome, start))
+        })
         .collect();
     let mut points = Vec::new();
     let mut missing = Vec::new();
     for outcome in outcomes {
-        let (case, outcome) = outcome?;
+        let (case, outcome, start) = outcome?;
         match outcome {
             Outcome::Solved(result) => {
                 let params = case.parameters(figure)?;
@@ -140,10 +171,10 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
                         .map_err(measure("RMS relative difference to lpe"))?,
                     qs: rms_relative(&phi, &phi_qs)
                         .map_err(measure("RMS relative difference to qs"))?,
-                    cycles: result.cycles,
+                    cycles: (start == Start::Rest).then_some(result.cycles),
                 });
             }
-            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e)),
+            Outcome::NoSolution(e) => missing.push(no_solution(&case, &e, start)),
         }
     }
     Ok(RmsStudy {
@@ -300,6 +331,51 @@ pub(crate) fn period_slope(
     ))
 }
 
+/// The log–log line `(slope, intercept)` fitted to `points`: `log10 y = slope·log10 x +
+/// intercept`, the intercept through the means of the logs (`None` without a slope).
+fn log_line(points: &[(f64, f64)]) -> Option<(f64, f64)> {
+    let slope = loglog_slope(points)?;
+    let n = points.len() as f64;
+    let mean = |f: fn(&(f64, f64)) -> f64| points.iter().map(f).sum::<f64>() / n;
+    Some((slope, mean(|p| p.1.log10()) - slope * mean(|p| p.0.log10())))
+}
+
+/// The measurement `crossover_T_A=…`: the period at which the power laws fitted over the slow
+/// and the fast ranges of T (at amplitude `a`) meet, the number that separates slow from fast
+/// loading in this comparison (`None` when a range has fewer than two solved periods or the
+/// slopes are equal).
+pub(crate) fn crossover(
+    study: &RmsStudy,
+    value: fn(&RmsPoint) -> f64,
+    what: &str,
+    a: f64,
+    ranges: [(f64, f64); 2],
+) -> Option<Measurement> {
+    let fit = |(lo, hi): (f64, f64)| {
+        let points: Vec<(f64, f64)> = study
+            .at_amplitude(a)
+            .iter()
+            .filter(|p| p.case.period_pi >= lo && p.case.period_pi <= hi)
+            .map(|p| (p.case.period(), value(p)))
+            .collect();
+        log_line(&points)
+    };
+    let ((s_slow, c_slow), (s_fast, c_fast)) = (fit(ranges[0])?, fit(ranges[1])?);
+    if s_slow == s_fast {
+        return None;
+    }
+    let t = 10f64.powf((c_fast - c_slow) / (s_slow - s_fast));
+    Some(measurement(
+        format!("crossover_T_A={a}"),
+        t,
+        format!(
+            "period where the power laws of {what} fitted over T = {}π–{}π (slope {s_slow:.3}) and \
+             {}π–{}π (slope {s_fast:.3}) meet, A = {a}",
+            ranges[0].0, ranges[0].1, ranges[1].0, ranges[1].1
+        ),
+    ))
+}
+
 /// What distinguishes figure 3 from figure 4: the analytical solution compared with, and the
 /// trend lines drawn.
 pub(crate) struct RmsFigure {
@@ -333,6 +409,10 @@ pub(crate) fn rms_figure(spec: &RmsFigure, quality: Quality) -> Result<Figure, F
         measurements.extend(period_slope(&study, value, &what, a, fast, "fast"));
     }
     measurements.extend(study.max_cycles());
+    for &a in &study.amplitudes {
+        measurements.extend(study.cycles_slope(a, fast.1));
+        measurements.extend(crossover(&study, value, &what, a, spec.ranges));
+    }
     measurements.extend(study.missing.iter().cloned());
     let y_label = format!("RMS relative difference to {}", spec.against);
     let (mut left, mut right) = rms_panels(&study, value, &y_label);
