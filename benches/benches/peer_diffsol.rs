@@ -6,32 +6,37 @@
 //!     [--csv NAME] [--chebyshev N,N]
 //! ```
 //!
-//! The system is the model's own (`poroelastic::simulation::model::Model`: Eulerian form in
-//! conserved variables on uniform finite volumes, integrated in the deviation from the exact
-//! total), wrapped in diffsol's closure API (`OdeBuilder::rhs_implicit`): the right-hand side is
-//! `OdeSystem::rhs`, and the Jacobian action `J(x)·v` multiplies the model's analytic band
-//! Jacobian (`OdeSystem::jacobian`, assembled once per state and cached, so diffsol's coloured
-//! extraction of the tridiagonal matrix, 3 products, costs one assembly). diffsol detects the
-//! tridiagonal pattern itself and factorises with its sparse LU (`FaerSparseMat`,
-//! `FaerSparseLU`). Each run is the figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky /
-//! Kozeny–Carman) for 10 cycles from rest with a stop at every cycle end, φ(a, t) at the 101
-//! phases of the 10th cycle by diffsol's dense output, compared with the work-precision
-//! harness's reference (Chebyshev 128, Radau IIA at rtol 1e-12; read from `DIR/reference_figure2.csv`
-//! or computed there). `atol = 1e-2·rtol` as in the harness. Timing: median of `--runs`
-//! (default 5) complete runs, each building model and problem from scratch.
+//! The system is the model's (Eulerian form in conserved variables on uniform finite volumes,
+//! integrated in the deviation from the exact total), written out by hand for the peer
+//! (`mol_benches::peer_fv`: one pass over the cells, one law evaluation per cell, the analytic
+//! tridiagonal Jacobian applied without assembly), as a careful diffsol user would, and checked
+//! against the model's own `OdeSystem` (right-hand side and Jacobian, relative 1e-8) at the 101
+//! sampled states of every configuration. It is given to diffsol's closure API
+//! (`OdeBuilder::rhs_implicit`, the analytic Jacobian as the J·v closure): diffsol detects the
+//! tridiagonal pattern itself, extracts the Jacobian with 3 coloured products and factorises it
+//! with its sparse LU (`FaerSparseMat`, `FaerSparseLU`, symbolic analysis once). Each run is the
+//! figure-2 case (φ0 = 0.75, A = 0.2, T = 0.3π, Hencky / Kozeny–Carman) for 10 cycles from rest
+//! with a stop at every cycle end, the states at the 101 phases of the 10th cycle by diffsol's
+//! dense output, φ(a, t) from them by the model's reconstruction, compared with the
+//! work-precision harness's reference (Chebyshev 128, Radau IIA at rtol 1e-12; read from
+//! `DIR/reference_figure2.csv` or computed there). `atol = 1e-2·rtol` as in the harness.
+//! Timing: median of `--runs` (default 5) runs, each creating the solver and integrating the 10
+//! cycles with dense output; the problem (with diffsol's sparsity detection, `N` probing
+//! products) is built once per configuration, as for repeated solves on one grid.
 //!
 //! Output: `DIR/peer_diffsol.csv` (or `--csv NAME`) in the shared work-precision schema (`mol_benches::wp_csv`),
 //! methods `diffsol-bdf`, `diffsol-esdirk34`, `diffsol-tr-bdf2`, and the model's own `bdf`
 //! measured in the same process by the harness's `poro_wp::timing::measure`, so that the ratios
 //! come from one run (default N = 400 and 1600, rtol 1e-6 … 1e-9), and the model's BDF on the
 //! Chebyshev grids the scipy peer also solves (`--chebyshev`, default degrees 64 and 300). `rhs_evals` counts calls of
-//! the right-hand side, `jacobian_evals` analytic assemblies, `factorizations` diffsol's
-//! linear-solver set-ups.
+//! the right-hand side, `jacobian_evals` diffsol's Jacobian extractions (3 products each),
+//! `factorizations` diffsol's linear-solver set-ups.
 
 use diffsol::{
     FaerSparseLU, FaerSparseMat, OdeBuilder, OdeEquationsImplicit, OdeSolverMethod,
     OdeSolverStopReason, Vector,
 };
+use mol_benches::peer_fv::PeerFiniteVolume;
 use mol_benches::poro_wp::cases::{case, Case, CYCLES, SAMPLES};
 use mol_benches::poro_wp::configurations::{
     Configuration, Discretisation, JacobianKind, ATOL_FACTOR,
@@ -40,11 +45,10 @@ use mol_benches::poro_wp::reference::load_or_compute;
 use mol_benches::poro_wp::runner::relative_errors;
 use mol_benches::poro_wp::timing::{measure as measure_ours, median};
 use mol_benches::wp_csv::{to_csv, WpRecord};
-use mol_core::{Matrix, OdeSystem};
 use poroelastic::simulation::model::Model;
 use poroelastic::simulation::{Formulation, Grid};
 use poroelastic::{CosineLoading, StandardConstitutive};
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -61,14 +65,7 @@ const METHODS: [&str; 3] = ["diffsol-bdf", "diffsol-esdirk34", "diffsol-tr-bdf2"
 /// Relative tolerances.
 const RTOLS: [f64; 4] = [1e-6, 1e-7, 1e-8, 1e-9];
 
-/// The Jacobian of the last state asked for, and the counters.
-struct Shared {
-    jac: RefCell<(f64, Vec<f64>, Matrix)>,
-    rhs_evals: Cell<usize>,
-    assemblies: Cell<usize>,
-}
-
-/// The counters and φ(a, t) of one run.
+/// The φ(a, t) and counters of one run.
 struct Outcome {
     phi: Vec<f64>,
     steps: usize,
@@ -143,48 +140,38 @@ struct Driven {
     factorizations: usize,
 }
 
-fn run_once(
+/// The relative tolerance of the check of the hand-written system against the model's (max
+/// difference over max magnitude of the right-hand side): measured 1.0e-10, 1.5e-9, 1.2e-8 and
+/// 1.4e-8 at N = 100, 400, 1600, 3200, growing with N as the round-off of the differences
+/// `(u_k − u_{k−1})·N²` does where the result is small (a formula difference would not grow with
+/// N), while the Jacobian actions agree to 4e-13.
+const CHECK_TOLERANCE: f64 = 1e-6;
+
+/// A configuration's runs: the problem is built once (diffsol's sparsity detection probes
+/// the Jacobian action with one NaN column per state, `N` products, which a user pays once per
+/// grid), each timed run creates the solver and integrates. Returns the first run's outcome,
+/// after checking the hand-written system against the model's at its 101 sampled states, and
+/// the median time of `runs` more.
+fn measure_peer(
     case: &Case,
     n: usize,
     method: &str,
     rtol: f64,
-) -> Result<Outcome, Box<dyn std::error::Error>> {
+    runs: usize,
+) -> Result<(Outcome, f64), Box<dyn std::error::Error>> {
     let model = model(case, n)?;
     let period = case.period;
-    let sys = model.system();
+    let peer = PeerFiniteVolume::new(n, case.phi0, case.amplitude, period);
     let z0 = model.initial_state().to_vec();
-    let shared = Shared {
-        jac: RefCell::new((
-            f64::NAN,
-            vec![f64::NAN; n],
-            Matrix::zeros(n, &sys.jacobian_structure()),
-        )),
-        rhs_evals: Cell::new(0),
-        assemblies: Cell::new(0),
-    };
+    let rhs_evals = Cell::new(0_usize);
+    let jac_products = Cell::new(0_usize);
     let rhs = |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| {
-        shared.rhs_evals.set(shared.rhs_evals.get() + 1);
-        // A refused state becomes NaN, which fails diffsol's Newton iteration: the step shrinks.
-        if sys.rhs(t, x, y).is_err() {
-            y.iter_mut().for_each(|v| *v = f64::NAN);
-        }
+        rhs_evals.set(rhs_evals.get() + 1);
+        peer.rhs(t, x, y);
     };
     let jac = |x: &[f64], _p: &[f64], t: f64, v: &[f64], y: &mut [f64]| {
-        let mut cache = shared.jac.borrow_mut();
-        let (ct, cx, m) = &mut *cache;
-        if *ct != t || cx.as_slice() != x {
-            shared.assemblies.set(shared.assemblies.get() + 1);
-            m.set_zero();
-            if let Some(Ok(())) = sys.jacobian(t, x, m) {
-                *ct = t;
-                cx.copy_from_slice(x);
-            } else {
-                *ct = f64::NAN;
-                y.iter_mut().for_each(|v| *v = f64::NAN);
-                return;
-            }
-        }
-        m.mul_vec(v, y);
+        jac_products.set(jac_products.get() + 1);
+        peer.jacobian_mul(t, x, v, y);
     };
     let mut problem = OdeBuilder::<M>::new()
         .rtol(rtol)
@@ -194,27 +181,44 @@ fn run_once(
         .build()?;
     // diffsol's default budget (5000 steps) is below what 10 cycles take at tight tolerances.
     problem.ode_options.max_number_timesteps = 10_000_000;
-    // The sparsity detection of `build` probes the Jacobian action; only the integration counts.
-    shared.rhs_evals.set(0);
-    shared.assemblies.set(0);
-    let driven = match method {
-        "diffsol-bdf" => drive(&mut problem.bdf::<Ls>()?, period),
-        "diffsol-esdirk34" => drive(&mut problem.esdirk34::<Ls>()?, period),
-        "diffsol-tr-bdf2" => drive(&mut problem.tr_bdf2::<Ls>()?, period),
-        other => Err(format!("unknown method {other}")),
-    }?;
+    let integrate = || -> Result<Driven, Box<dyn std::error::Error>> {
+        Ok(match method {
+            "diffsol-bdf" => drive(&mut problem.bdf::<Ls>()?, period),
+            "diffsol-esdirk34" => drive(&mut problem.esdirk34::<Ls>()?, period),
+            "diffsol-tr-bdf2" => drive(&mut problem.tr_bdf2::<Ls>()?, period),
+            other => Err(format!("unknown method {other}")),
+        }?)
+    };
+    // Counters of the integration alone (the sparsity detection of `build` probed the action).
+    rhs_evals.set(0);
+    jac_products.set(0);
+    let driven = integrate()?;
+    let (rhs_evals_first, products_first) = (rhs_evals.get(), jac_products.get());
+    let (rhs_difference, jacobian_difference) =
+        peer.check_against(model.system(), &driven.states, CHECK_TOLERANCE)?;
+    eprintln!(
+        "{method} n={n} rtol={rtol:e}: hand-written system against the model's: rhs {rhs_difference:.1e}, J·v {jacobian_difference:.1e} (relative max difference)"
+    );
     let phi = driven
         .states
         .iter()
         .map(|(t, z)| model.with_profile(*t, z, 0.0, |p| Ok(p.piston()?.phi)))
         .collect::<Result<Vec<f64>, _>>()?;
-    Ok(Outcome {
+    let mut times = Vec::with_capacity(runs);
+    for _ in 0..runs {
+        let start = Instant::now();
+        integrate()?;
+        times.push(start.elapsed().as_secs_f64());
+    }
+    let outcome = Outcome {
         phi,
         steps: driven.steps,
-        rhs_evals: shared.rhs_evals.get(),
-        jacobian_evals: shared.assemblies.get(),
+        rhs_evals: rhs_evals_first,
+        // diffsol extracts the tridiagonal Jacobian with 3 coloured products.
+        jacobian_evals: products_first / 3,
         factorizations: driven.factorizations,
-    })
+    };
+    Ok((outcome, median(&mut times)))
 }
 
 struct Args {
@@ -340,7 +344,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .filter(|m| args.methods.iter().any(|a| a == *m))
         {
             for &rtol in &args.rtols {
-                let first = match run_once(&case, n, method, rtol) {
+                let (first, seconds) = match measure_peer(&case, n, method, rtol, args.runs) {
                     Ok(o) => o,
                     Err(e) => {
                         eprintln!("{method} n={n} rtol={rtol:e}: failed: {e}");
@@ -348,12 +352,6 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     }
                 };
                 let (error_rms, error_max) = relative_errors(&first.phi, &reference.phi)?;
-                let mut times = Vec::with_capacity(args.runs);
-                for _ in 0..args.runs {
-                    let start = Instant::now();
-                    run_once(&case, n, method, rtol)?;
-                    times.push(start.elapsed().as_secs_f64());
-                }
                 let record = WpRecord {
                     case: case.name.to_string(),
                     method: method.to_string(),
@@ -363,7 +361,7 @@ fn measure(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     atol: ATOL_FACTOR * rtol,
                     error_rms,
                     error_max,
-                    seconds_median: median(&mut times),
+                    seconds_median: seconds,
                     runs: args.runs,
                     steps: first.steps,
                     rhs_evals: first.rhs_evals,

@@ -5,7 +5,8 @@
 //! benches and the work-precision listing (`src/bin/work_precision.rs`) both use it, with the
 //! same [`methods`] and the same [`AtolRule`]s, so they measure exactly the same computation.
 //! [`poro_wp`] is the work-precision harness of the poroelastic model and [`wp_csv`] its CSV
-//! schema, shared with the peer solvers' points.
+//! schema, shared with the peer solvers' points; [`peer_fv`] is the figure-2 finite-volume
+//! system written out by hand for the diffsol peer.
 //!
 //! Absolute tolerances (the choices of the integrator tests in `crates/mol-time`, after
 //! Hairer & Wanner, *Solving ODEs II*, §IV.10):
@@ -125,5 +126,6 @@ pub fn run_reference<P: ReferenceProblem>(
     })
 }
 
+pub mod peer_fv;
 pub mod poro_wp;
 pub mod wp_csv;

@@ -1,0 +1,3 @@
+//! Integration tests of mol-benches.
+
+mod peer_fv;
