@@ -62,6 +62,20 @@ pub enum CliError {
         /// The figure names.
         allowed: Vec<&'static str>,
     },
+    /// `--target-error E` was not reached within the budget (exit 3); the last run was
+    /// written with its estimate.
+    #[error(
+        "numerical failure: --target-error {target:e} not reached: estimated error {estimate:.2e} \
+         after {runs} runs (limits: n, rtol, --max-seconds); the last run was written"
+    )]
+    TargetNotReached {
+        /// E.
+        target: f64,
+        /// The last estimate.
+        estimate: f64,
+        /// Runs made.
+        runs: usize,
+    },
     /// A run of the model failed (exit 3): the typed error and what to change.
     #[error("numerical failure: {explanation}")]
     Run {
@@ -126,6 +140,7 @@ impl CliError {
             | CliError::EmptyFront
             | CliError::UnknownFigure { .. } => 2,
             CliError::Run { .. }
+            | CliError::TargetNotReached { .. }
             | CliError::Analytic(_)
             | CliError::Comparison(_)
             | CliError::StressMap { .. } => 3,

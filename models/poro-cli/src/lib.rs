@@ -15,6 +15,8 @@
 //!    ([`plan::Plan`]);
 //! 4. **run, verify, refine**: [`run::run`] runs the plan and refines a default
 //!    finite-volume grid once when the a posteriori check asks for it ([`refine`]);
+//!    a `--target-error` run is refined until its a posteriori estimate meets the target
+//!    ([`error_estimate`]);
 //! 5. **write**: [`output`] writes `summary.json`, `cycle.csv`, `profiles.csv`, `probes.csv`.
 //!
 //! ```no_run
@@ -38,6 +40,7 @@
 pub mod console;
 pub mod commands;
 pub mod error;
+pub mod error_estimate;
 pub mod output;
 pub mod plan;
 pub mod refine;

@@ -142,6 +142,7 @@ pub fn summary_json(run: &RunResult) -> serde_json::Value {
             "sigma_right_min": e.sigma_right.min,
             "sigma_right_max": e.sigma_right.max,
         },
+        "error_estimate": run.error_estimate,
         "mass_error": result.mass_error,
         "energy": {
             "work_per_cycle": result.energy.work_per_cycle,

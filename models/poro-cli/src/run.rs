@@ -6,6 +6,7 @@
 //! integrator within the wall-clock budget left).
 
 use crate::error::CliError;
+use crate::error_estimate::ErrorEstimate;
 use crate::plan::Plan;
 use crate::refine::{run_checked, Refinement};
 use crate::scenario::Scenario;
@@ -22,6 +23,8 @@ pub struct RunResult {
     pub refinement: Option<Refinement>,
     /// What the model computed.
     pub model: simulation::RunResult,
+    /// The a posteriori error estimate of a `--target-error` run (`crate::error_estimate`).
+    pub error_estimate: Option<ErrorEstimate>,
 }
 
 /// Runs `plan` (made from `scenario`).
@@ -39,5 +42,6 @@ pub fn run(scenario: &Scenario, plan: &Plan) -> Result<RunResult, CliError> {
         grid,
         refinement,
         model,
+        error_estimate: None,
     })
 }

@@ -21,7 +21,9 @@
 //! a scenario file); options given on the command line override the picked ones. When the
 //! periodic tolerance was the default for the old rtol, it is recomputed for the picked rtol
 //! (`min(rtol, 3e-6·T)`). The error is that of the measured case: for another φ0, A, T, or
-//! laws other than Hencky × Kozeny–Carman, it is an estimate, which the printed line says.
+//! laws other than Hencky × Kozeny–Carman, it is an estimate, which the printed line says; the
+//! pick is therefore only the first guess of `crate::error_estimate`, which estimates the
+//! achieved error a posteriori and refines until it is at most E.
 
 use crate::console::Console;
 use crate::error::CliError;

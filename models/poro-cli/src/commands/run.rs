@@ -1,8 +1,9 @@
 //! `poro run`: resolve the scenario (file, then options, then `--target-error`), plan it, run
-//! it, write the outputs (`crate::output`) and print a summary.
+//! it (refined until the estimated error meets `--target-error`, `crate::error_estimate`), write the outputs (`crate::output`) and print a summary.
 
 use crate::console::Console;
 use crate::error::CliError;
+use crate::error_estimate::run_to_target;
 use crate::output::write_run;
 use crate::plan::{run_seconds, Plan};
 use crate::refine::describe;
@@ -23,8 +24,10 @@ pub struct RunArgs {
     /// Output directory.
     #[arg(long, default_value = "poro-out")]
     pub out: PathBuf,
-    /// Pick the cheapest measured configuration (discretisation, n, integrator, rtol, atol)
-    /// whose RMS relative error of φ(a, t) is at most E; explicit options override it.
+    /// Reach an RMS relative error of φ(a, t) of at most E: start from the cheapest measured
+    /// configuration (discretisation, n, integrator, rtol, atol; explicit options override
+    /// it), estimate the achieved error against a finer rerun and refine until the estimate is
+    /// at most E (`summary.json` `error_estimate`; exit 3 when E is not reached).
     #[arg(long, value_name = "E")]
     pub target_error: Option<f64>,
     /// Wall-clock budget of the run in seconds (default 3600): past it the run stops with a
@@ -62,11 +65,24 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
     if let Some(target) = args.target_error {
         scenario = crate::target_error::apply(target, &scenario, &args.options, console)?;
     }
-    let plan = Plan::new(&scenario)?.with_max_seconds(Some(run_seconds(args.max_seconds)?));
-    let run = run(&scenario, &plan)?;
+    let seconds = run_seconds(args.max_seconds)?;
+    let run = match args.target_error {
+        Some(target) => run_to_target(target, &scenario, seconds, console)?,
+        None => run(
+            &scenario,
+            &Plan::new(&scenario)?.with_max_seconds(Some(seconds)),
+        )?,
+    };
     write_run(&args.out, &run)?;
     report(&run, &args.out, console);
-    Ok(())
+    match &run.error_estimate {
+        Some(e) if !e.met => Err(CliError::TargetNotReached {
+            target: e.target,
+            estimate: e.value,
+            runs: e.runs,
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The summary lines of a finished run written to `out`.
