@@ -2,8 +2,8 @@
 //!
 //! * `summary.json`: parameters as run, the grid (description, n, clustering, and the grid
 //!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic
-//!   (method, Newton and Krylov iterations, period integrations), stats, extremes, mass_error,
-//!   energy;
+//!   (method, Newton and Krylov iterations, period integrations), stats, extremes,
+//!   error_estimate (`--target-error`, `crate::error_estimate`), mass_error, energy;
 //! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
 //!   last cycle;
 //! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
