@@ -20,7 +20,6 @@
 //! Everything is `f64`: the integrators need `f64` and `Complex<f64>` only, and a concrete scalar
 //! keeps the hot loops free of conversions (see `docs/integrators.md`).
 
-
 mod band;
 mod csc;
 mod error;

@@ -20,7 +20,6 @@
 //!
 //! The scalar is `f64` or `faer::c64` ([`LuScalar`]).
 
-
 mod assemble;
 mod band_lu;
 mod banded;

@@ -17,7 +17,6 @@
 //! Every problem provides its analytic Jacobian; [`WithoutJacobian`] hides it, so that the
 //! coloured finite-difference Jacobian can be exercised on the same problems.
 
-
 mod faults;
 mod hires;
 mod linear;

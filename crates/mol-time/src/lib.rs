@@ -18,7 +18,6 @@
 //! [`cycles`] integrates periodically forced problems cycle by cycle, [`periodic`] finds
 //! their periodic state by shooting.
 
-
 pub mod bdf;
 mod colouring;
 mod controller;

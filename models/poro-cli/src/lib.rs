@@ -34,7 +34,6 @@
 //! Sweeps ([`sweep`]) and the stability map ([`stress`]) run many scenarios through the same
 //! plan and run; [`commands`] holds the other subcommands.
 
-
 #[macro_use]
 pub mod console;
 pub mod commands;

@@ -26,7 +26,6 @@
 //! - [`simulation`]: the formulations on the spatial layer, derived fields, and runs to the
 //!   periodic regime.
 
-
 pub mod analytic;
 pub mod constitutive;
 pub mod defaults;
