@@ -141,10 +141,10 @@ struct Driven {
 }
 
 /// The relative tolerance of the check of the hand-written system against the model's (max
-/// difference over max magnitude of the right-hand side): measured 1.0e-10, 1.5e-9, 1.2e-8 and
-/// 1.4e-8 at N = 100, 400, 1600, 3200, growing with N as the round-off of the differences
-/// `(u_k − u_{k−1})·N²` does where the result is small (a formula difference would not grow with
-/// N), while the Jacobian actions agree to 4e-13.
+/// difference over max magnitude of the right-hand side): measured at most 1.0e-10, 1.6e-9,
+/// 2.6e-8 and 1.0e-7 at N = 100, 400, 1600, 3200 (rtol 1e-6 … 1e-9), growing with N as the
+/// round-off of the differences `(u_k − u_{k−1})·N²` does where the result is small (a formula
+/// difference would not grow with N), while the Jacobian actions agree to 4e-13.
 const CHECK_TOLERANCE: f64 = 1e-6;
 
 /// A configuration's runs: the problem is built once (diffsol's sparsity detection probes
