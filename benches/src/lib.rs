@@ -126,6 +126,7 @@ pub fn run_reference<P: ReferenceProblem>(
     })
 }
 
+pub mod brusselator;
 pub mod peer_fv;
 pub mod poro_wp;
 pub mod wp_csv;
