@@ -38,6 +38,7 @@ def run(
     max_cycles: Optional[int] = None,
     probes: Optional[Sequence[float]] = None,
     periodic: Optional[str] = None,
+    ramp_cycles: Optional[int] = None,
     target_error: Optional[float] = None,
     max_seconds: Optional[float] = None,
     out: Optional[PathLike] = None,
@@ -90,9 +91,16 @@ def run(
         Lagrangian coordinates X in [0, 1] of the time series in ``Result.probes``.
     periodic : str
         "auto" (default), "transient", "shooting": how the periodic regime is reached.
+    ramp_cycles : int
+        The amplitude grows smoothly from 0 to A over this many cycles (``--ramp-cycles``),
+        in 0..=100000. Default 0: the full amplitude from t = 0.
     target_error : float
         Pick the cheapest measured configuration with RMS relative error of phi(a, t) at most
-        this (``--target-error``); explicit keywords override the pick.
+        this (``--target-error``); explicit keywords override the pick. The run is then
+        refined until its error, estimated against a finer rerun, is at most this;
+        ``summary["error_estimate"]`` records the estimate, and its ``met`` is False when the
+        target could not be reached within the budget (where ``poro run`` exits 3, the last
+        run is returned).
     max_seconds : float
         Wall-clock budget in seconds (default 3600): past it, NumericalError.
     out : path

@@ -40,6 +40,7 @@ def test_the_keywords_are_the_scenario_keys_and_the_run_options():
         ("atol", 1e-7, 1e-7),
         ("periodic_tol", 1e-3, 1e-3),
         ("periodic", "transient", "transient"),
+        ("ramp_cycles", 2, 2),
     ],
 )
 def test_a_scenario_keyword_is_the_scenario_as_run(key, value, expected):

@@ -40,12 +40,17 @@ def test_the_gil_is_released_while_the_model_runs():
     # Runs of the model on another thread for 0.5 s (back to back, each ~0.1 s); this thread
     # keeps running Python meanwhile. With the GIL held by a run it would stall for that run.
     finished = threading.Event()
+    failures = []
 
     def runs():
-        end = time.perf_counter() + 0.5
-        while time.perf_counter() < end:
-            poro.run(**{**CHEAP, "cycles": 200, "n": 24})
-        finished.set()
+        try:
+            end = time.perf_counter() + 0.5
+            while time.perf_counter() < end:
+                poro.run(**{**CHEAP, "cycles": 200, "n": 24})
+        except Exception as error:  # reported below: a failing run must not hang this thread
+            failures.append(error)
+        finally:
+            finished.set()
 
     runner = threading.Thread(target=runs)
     started = time.perf_counter()
@@ -56,6 +61,7 @@ def test_the_gil_is_released_while_the_model_runs():
         longest, last = max(longest, now - last), now
         sum(range(1000))
     runner.join()
+    assert not failures, f"the runs failed: {failures[0]!r}"
     duration = time.perf_counter() - started
     assert longest < 0.1 * duration, f"this thread stalled {longest:.3f} s of {duration:.3f} s"
 

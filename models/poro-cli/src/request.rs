@@ -6,10 +6,13 @@
 //!
 //! The order of the steps, and so which error a request with several faults reports, is that
 //! of `poro run`: the merged scenario is resolved and validated, `--target-error` picks its
-//! configuration (`crate::target_error`), then the plan is made with the budget.
+//! first configuration (`crate::target_error`), then the plan is made with the budget; with
+//! `--target-error` the run is refined until its estimated error meets the target
+//! (`crate::error_estimate`).
 
 use crate::console::Console;
 use crate::error::CliError;
+use crate::error_estimate::run_to_target;
 use crate::limits::quote::with_limits;
 use crate::plan::{run_seconds, Plan};
 use crate::run::{run, RunResult};
@@ -55,11 +58,19 @@ impl RunRequest {
             .with_cancel(self.cancel.clone()))
     }
 
-    /// Resolves, plans and runs the request; `console` hears what `--target-error` picked. A
+    /// Resolves, plans and runs the request (with `--target-error`, refined until the estimated
+    /// error meets it: [`run_to_target`]); `console` hears what was picked and estimated. A
     /// breakdown (the pores closing) quotes the admissible amplitudes of its period
     /// ([`with_limits`]).
     pub fn run(&self, console: &dyn Console) -> Result<RunResult, CliError> {
         let scenario = self.scenario(console)?;
-        run(&scenario, &self.plan(&scenario)?).map_err(|e| with_limits(e, &scenario))
+        let result = match self.target_error {
+            Some(target) => {
+                let seconds = run_seconds(self.max_seconds)?;
+                run_to_target(target, &scenario, seconds, self.cancel.as_ref(), console)
+            }
+            None => run(&scenario, &self.plan(&scenario)?),
+        };
+        result.map_err(|e| with_limits(e, &scenario))
     }
 }

@@ -1,5 +1,6 @@
 //! `poro run`: the request of the command line (`crate::request`: scenario file, options,
-//! `--target-error`, `--max-seconds`) resolved, planned and run, the outputs written
+//! `--target-error`, `--max-seconds`) resolved, planned and run (refined until the estimated
+//! error meets `--target-error`, `crate::error_estimate`), the outputs written
 //! (`crate::output`) and a summary printed.
 
 use crate::console::Console;
@@ -24,8 +25,10 @@ pub struct RunArgs {
     /// Output directory.
     #[arg(long, default_value = "poro-out")]
     pub out: PathBuf,
-    /// Pick the cheapest measured configuration (discretisation, n, integrator, rtol, atol)
-    /// whose RMS relative error of φ(a, t) is at most E; explicit options override it.
+    /// Reach an RMS relative error of φ(a, t) of at most E: start from the cheapest measured
+    /// configuration (discretisation, n, integrator, rtol, atol; explicit options override
+    /// it), estimate the achieved error against a finer rerun and refine until the estimate is
+    /// at most E (`summary.json` `error_estimate`; exit 3 when E is not reached).
     #[arg(long, value_name = "E")]
     pub target_error: Option<f64>,
     /// Wall-clock budget of the run in seconds (default 3600): past it the run stops with a
@@ -69,7 +72,14 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
     let run = request(args)?.run(console)?;
     write_run(&args.out, &run)?;
     report(&run, &args.out, console);
-    Ok(())
+    match &run.error_estimate {
+        Some(e) if !e.met => Err(CliError::TargetNotReached {
+            target: e.target,
+            estimate: e.value,
+            runs: e.runs,
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The summary lines of a finished run written to `out`.
