@@ -153,6 +153,9 @@ impl<T: LuScalar> BandLu<T> {
 
     /// Solves `A x = b` in place with the factors of a successful [`factor`](Self::factor).
     pub(crate) fn solve_in_place(&self, b: &mut [T]) {
+        if self.kl == 1 && self.ku == 1 {
+            return self.solve_tridiagonal(b);
+        }
         let (n, kl, ld) = (self.n, self.kl, self.ld);
         let kv = self.kl + self.ku;
         // b ← L⁻¹ P b, interchanges and eliminations interleaved as in the factorisation.
@@ -183,6 +186,51 @@ impl<T: LuScalar> BandLu<T> {
                 sum -= self.ab[c * (ld - 1) + kv + j] * b[c];
             }
             b[j] = sum * self.inv_pivots[j];
+        }
+    }
+}
+
+impl<T: LuScalar> BandLu<T> {
+    /// [`solve_in_place`](Self::solve_in_place) for `kl = ku = 1`: the same operations in the
+    /// same order (so the same result, bit for bit), with the two unknowns each sweep carries
+    /// kept in registers instead of being stored and re-read, which shortens the dependency
+    /// chain of every row to one multiply-add. `L` has one multiplier per column, `U` at most
+    /// two super-diagonals (the fill-in of one interchange).
+    fn solve_tridiagonal(&self, b: &mut [T]) {
+        let n = self.n;
+        if n == 0 {
+            return;
+        }
+        let (ld, kv) = (self.ld, self.kl + self.ku);
+        // b ← L⁻¹ P b: at step j the interchange is with row j or j + 1.
+        let mut current = b[0];
+        for j in 0..n - 1 {
+            let next = b[j + 1];
+            let (top, below) = if self.ipiv[j] == j {
+                (current, next)
+            } else {
+                (next, current)
+            };
+            b[j] = top;
+            current = below - self.ab[j * ld + kv + 1] * top;
+        }
+        b[n - 1] = current;
+        // b ← U⁻¹ b, with x_{j+1}, x_{j+2} carried.
+        let zero = T::from_f64(0.0);
+        let (mut x1, mut x2) = (zero, zero);
+        for j in (0..n).rev() {
+            let last = self.u_last[j];
+            let mut sum = b[j];
+            if last > j {
+                sum -= self.ab[(j + 1) * (ld - 1) + kv + j] * x1;
+                if last > j + 1 {
+                    sum -= self.ab[(j + 2) * (ld - 1) + kv + j] * x2;
+                }
+            }
+            let x = sum * self.inv_pivots[j];
+            b[j] = x;
+            x2 = x1;
+            x1 = x;
         }
     }
 }

@@ -13,6 +13,8 @@ pub(crate) struct Frame<'a, T, S, const M: usize> {
     pub(crate) z: &'a [T],
     pub(crate) domain: Domain<T>,
     pub(crate) h: T,
+    /// `1/h`, so that the fluxes multiply.
+    pub(crate) inv_h: T,
     pub(crate) geometry: Geometry,
     /// Whether each field is algebraic (its flux has no map term `−v u`).
     pub(crate) algebraic: [bool; M],
@@ -28,6 +30,7 @@ impl<'a, T: Scalar, S: PdeSystem<M>, const M: usize> Frame<'a, T, S, M> {
             t,
             z,
             h: domain.width(),
+            inv_h: T::one().quotient(domain.width()),
             domain,
             geometry: sys.geometry(),
             algebraic: std::array::from_fn(|a| sys.algebraic(a)),
@@ -74,7 +77,7 @@ impl<'a, T: Scalar, S: PdeSystem<M>, const M: usize> Frame<'a, T, S, M> {
             for j in 1..M {
                 s += d[(i, j)] * grad[j];
             }
-            (-s).quotient(self.h) + a[i]
+            -s * self.inv_h + a[i]
         });
         let g = SVector::<T, M>::from_fn(|i, _| {
             if self.algebraic[i] {

@@ -85,6 +85,13 @@ pub trait ConservationLaw {
     /// `D(x, t, u) ≥ 0` and `∂D/∂u`.
     fn diffusivity(&self, x: f64, t: f64, u: f64) -> Result<Dual, StateRefused>;
 
+    /// `D(x, t, u)` alone, for the right-hand side, which does not need `∂D/∂u` (the value of
+    /// [`diffusivity`](Self::diffusivity) unless overridden; an override must return exactly
+    /// that value and refuse the same states).
+    fn diffusivity_value(&self, x: f64, t: f64, u: f64) -> Result<f64, StateRefused> {
+        Ok(self.diffusivity(x, t, u)?.value)
+    }
+
     /// `A(x, t, u)` and `∂A/∂u` (zero unless overridden).
     fn advective_flux(&self, _x: f64, _t: f64, _u: f64) -> Result<Dual, StateRefused> {
         Ok(Dual::ZERO)
@@ -144,6 +151,10 @@ pub(crate) fn at(refused: StateRefused, index: usize) -> StateRefused {
 impl<L: ConservationLaw> PdeSystem<1> for L {
     fn diffusion<T: Scalar>(&self, p: &Point<'_, T, 1>) -> Result<SMatrix<T, 1, 1>, StateRefused> {
         let u = p.u[0];
+        if T::NDERIV == 0 {
+            let d = self.diffusivity_value(p.x.re(), p.t, u.re())?;
+            return Ok(SMatrix::from_element(T::from(d)));
+        }
         let d = self.diffusivity(p.x.re(), p.t, u.re())?;
         Ok(SMatrix::from_element(lift(u, d.value, d.du)))
     }

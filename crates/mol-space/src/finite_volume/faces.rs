@@ -32,48 +32,81 @@ pub(crate) struct Face<T, const M: usize> {
     pub(crate) physical: SVector<T, M>,
 }
 
-/// `D_f` from the cell matrices at distances `dl`, `dr` (`del = dl + dr`): the distance-weighted
-/// arithmetic mean, or the harmonic mean of the diagonal entries (arithmetic off it).
-fn face_matrix<T: Scalar, const M: usize>(
-    mean: FaceMean,
+/// The geometry of an interior face: the distances `d_L`, `d_R` of the two centres from it,
+/// and, computed once with the grid so that a residual only multiplies, `1/Δ` and the
+/// interpolation weights `d_R/Δ`, `d_L/Δ` of the left and right cell (`Δ = d_L + d_R`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Gap {
     dl: f64,
     dr: f64,
+    inverse: f64,
+    left: f64,
+    right: f64,
+}
+
+impl Gap {
+    /// The face `dl` from the left centre and `dr` from the right one.
+    pub(crate) fn new(dl: f64, dr: f64) -> Self {
+        let del = dl + dr;
+        Self {
+            dl,
+            dr,
+            inverse: 1.0 / del,
+            left: dr / del,
+            right: dl / del,
+        }
+    }
+
+    /// `(u_R − u_L)/Δ`.
+    fn gradient<T: Scalar>(&self, ul: T, ur: T) -> T {
+        (ur - ul) * self.inverse
+    }
+
+    /// `(d_R u_L + d_L u_R)/Δ`.
+    fn mean<T: Scalar>(&self, ul: T, ur: T) -> T {
+        ul * self.left + ur * self.right
+    }
+}
+
+/// `D_f` from the cell matrices across `gap`: the distance-weighted arithmetic mean, or the
+/// harmonic mean of the diagonal entries (arithmetic off it).
+fn face_matrix<T: Scalar, const M: usize>(
+    mean: FaceMean,
+    gap: &Gap,
     left: &SMatrix<T, M, M>,
     right: &SMatrix<T, M, M>,
 ) -> SMatrix<T, M, M> {
-    let del = dl + dr;
     SMatrix::from_fn(|i, j| {
         let (l, r) = (left[(i, j)], right[(i, j)]);
         if mean == FaceMean::Harmonic && i == j {
-            let den = r * dl + l * dr;
+            let den = r * gap.dl + l * gap.dr;
             if den.re() == 0.0 {
                 T::zero()
             } else {
-                l * del * r / den
+                l * (gap.dl + gap.dr) * r / den
             }
         } else {
-            (l * dr + r * dl) / del
+            gap.mean(l, r)
         }
     })
 }
 
 impl FiniteVolume {
     /// The face between cells `l` and `r` (values `ul`, `ur`, diffusion matrices `dml`, `dmr`)
-    /// at `xi`, `dl` and `dr` from their centres.
+    /// at `xi`, across `gap`.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn interior_face<T: Scalar, S: PdeSystem<M>, const M: usize>(
         &self,
         frame: &Frame<'_, T, S, M>,
         xi: f64,
-        (dl, dr): (f64, f64),
+        gap: &Gap,
         (ul, ur): (&SVector<T, M>, &SVector<T, M>),
         (dml, dmr): (&SMatrix<T, M, M>, &SMatrix<T, M, M>),
         index: usize,
     ) -> Result<Face<T, M>, StateRefused> {
-        let del = dl + dr;
-        let grad = SVector::<T, M>::from_fn(|a, _| (ur[a] - ul[a]) / del);
-        let value = SVector::<T, M>::from_fn(|a, _| (ul[a] * dr + ur[a] * dl) / del);
-        let d = face_matrix(self.mean, dl, dr, dml, dmr);
+        let grad = SVector::<T, M>::from_fn(|a, _| gap.gradient(ul[a], ur[a]));
+        let value = SVector::<T, M>::from_fn(|a, _| gap.mean(ul[a], ur[a]));
+        let d = face_matrix(self.mean, gap, dml, dmr);
         let x = frame.domain.x(xi);
         let a = frame
             .sys

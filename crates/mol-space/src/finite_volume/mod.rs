@@ -46,6 +46,8 @@ pub mod reconstruct;
 
 pub use grid::{Grid, MIN_CELLS};
 
+use faces::Gap;
+
 use crate::{Side, SpaceError};
 
 /// How the face diffusivity is formed from the two adjacent cells.
@@ -70,6 +72,34 @@ pub struct FiniteVolume {
     mean: FaceMean,
     /// The boundary reconstruction of each end as weights ([`reconstruct::boundary_weights`]).
     end_weights: [([usize; 3], [f64; 3], [f64; 3]); 2],
+    /// The grid's face and cell factors of the residual.
+    stencil: Stencil,
+}
+
+/// The grid's factors of the residual, computed once: each interior face's [`Gap`], the
+/// wrap-around face of periodic ends, and the cells' reciprocal widths.
+#[derive(Debug, Clone, PartialEq)]
+struct Stencil {
+    /// Face `i` between cells `i` and `i + 1`.
+    gaps: Vec<Gap>,
+    /// The face at `ξ = 0 ≡ 1` between the last and the first cell.
+    wrap: Gap,
+    /// `1/(ξ_{i+1/2} − ξ_{i−1/2})`.
+    inverse_volumes: Vec<f64>,
+}
+
+impl Stencil {
+    fn new(grid: &Grid) -> Self {
+        let (c, f) = (grid.centres(), grid.faces());
+        let n = grid.cells();
+        Self {
+            gaps: (0..n - 1)
+                .map(|i| Gap::new(f[i + 1] - c[i], c[i + 1] - f[i + 1]))
+                .collect(),
+            wrap: Gap::new(1.0 - c[n - 1], c[0]),
+            inverse_volumes: grid.volumes().iter().map(|v| 1.0 / v).collect(),
+        }
+    }
 }
 
 impl FiniteVolume {
@@ -80,6 +110,7 @@ impl FiniteVolume {
             reconstruct::boundary_weights(&grid, Side::Right),
         ];
         Self {
+            stencil: Stencil::new(&grid),
             grid,
             mean: FaceMean::default(),
             end_weights,

@@ -72,7 +72,7 @@ impl FiniteVolume {
         let n = self.grid.cells();
         let c = self.grid.centres();
         let f = self.grid.faces();
-        let vol = self.grid.volumes();
+        let inv_vol = &self.stencil.inverse_volumes;
         let cell = |i: usize| SVector::<T, M>::from_fn(|a, _| u[i * M + a]);
         let x = |xi: f64| frame.domain.x(xi);
         let mut ui = cell(0);
@@ -80,8 +80,8 @@ impl FiniteVolume {
         let periodic = if frame.periodic() {
             let ul = cell(n - 1);
             let dl = diffusion.at(frame, n - 1, x(c[n - 1]), &ul)?;
-            let gaps = (1.0 - c[n - 1], c[0]);
-            Some(self.interior_face(frame, 0.0, gaps, (&ul, &ui), (&dl, &di), (n - 1) * M)?)
+            let gap = &self.stencil.wrap;
+            Some(self.interior_face(frame, 0.0, gap, (&ul, &ui), (&dl, &di), (n - 1) * M)?)
         } else {
             None
         };
@@ -95,9 +95,9 @@ impl FiniteVolume {
             let (right, next): (Face<T, M>, _) = if i + 1 < n {
                 let un = cell(i + 1);
                 let dn = diffusion.at(frame, i + 1, x(c[i + 1]), &un)?;
-                let gaps = (f[i + 1] - c[i], c[i + 1] - f[i + 1]);
+                let gap = &self.stencil.gaps[i];
                 let face =
-                    self.interior_face(frame, f[i + 1], gaps, (&ui, &un), (&di, &dn), i * M)?;
+                    self.interior_face(frame, f[i + 1], gap, (&ui, &un), (&di, &dn), i * M)?;
                 (face, Some((un, dn)))
             } else {
                 match periodic {
@@ -106,9 +106,8 @@ impl FiniteVolume {
                 }
             };
             let wr = weight(f[i + 1]);
-            let grad = SVector::<T, M>::from_fn(|a, _| {
-                ((left.grad[a] + right.grad[a]) * 0.5).quotient(frame.h)
-            });
+            let grad =
+                SVector::<T, M>::from_fn(|a, _| (left.grad[a] + right.grad[a]) * 0.5 * frame.inv_h);
             let s = frame
                 .sys
                 .source(&frame.point(x(c[i]), ui), &grad)
@@ -120,7 +119,7 @@ impl FiniteVolume {
                 } else {
                     right.flux[a] * wr - left.flux[a] * wl
                 };
-                out[i * M + a] = -div / vol[i] + mu * s[a];
+                out[i * M + a] = -div * inv_vol[i] + mu * s[a];
             }
             left = right;
             wl = wr;
@@ -290,8 +289,8 @@ impl Discretisation for FiniteVolume {
             let x = |i: usize| frame.domain.x(c[i]);
             let dl = Direct.at(&frame, n - 1, x(n - 1), &ul)?;
             let dr = Direct.at(&frame, 0, x(0), &ur)?;
-            let gaps = (1.0 - c[n - 1], c[0]);
-            Some(self.interior_face(&frame, 0.0, gaps, (&ul, &ur), (&dl, &dr), (n - 1) * M)?)
+            let gap = &self.stencil.wrap;
+            Some(self.interior_face(&frame, 0.0, gap, (&ul, &ur), (&dl, &dr), (n - 1) * M)?)
         } else {
             None
         };

@@ -144,6 +144,43 @@ impl<E: Elasticity, K: Permeability> Constitutive<E, K> {
         Ok(Diffusivity { value, first })
     }
 
+    /// D(φ) alone, for the right-hand side of the flow equation, which needs no derivative:
+    /// the value of [`diffusivity_with_derivative`](Self::diffusivity_with_derivative), bit
+    /// for bit, and `None` on exactly the states it refuses. The domain checks are plain
+    /// comparisons (no error value is built), so that the evaluation inlines into the loop
+    /// over the cells.
+    #[inline]
+    pub fn diffusivity_value(&self, phi: f64) -> Option<f64> {
+        if !(phi > 0.0 && phi < 1.0) {
+            return None;
+        }
+        // Elasticity::response's chain rule, σ'_φ = σ'_J J_φ.
+        let solid0 = 1.0 - self.relaxed_porosity();
+        let j = solid0 / (1.0 - phi);
+        let j_phi = j * j / solid0;
+        let s_phi = self.elasticity.evaluate_j(j).first * j_phi;
+        let k = self.permeability.evaluate(phi).value;
+        accepted((1.0 - phi) * k * s_phi)
+    }
+
+    /// D_L(J) alone, as [`diffusivity_value`](Self::diffusivity_value) is D(φ): the value of
+    /// [`lagrangian_diffusivity`](Self::lagrangian_diffusivity), bit for bit, `None` where it
+    /// refuses.
+    #[inline]
+    pub fn lagrangian_diffusivity_value(&self, j: f64) -> Option<f64> {
+        let phi0 = self.relaxed_porosity();
+        if !(j > 1.0 - phi0 && j.is_finite()) {
+            return None;
+        }
+        let phi = porosity_of_volume_ratio(phi0, j);
+        if !(phi > 0.0 && phi < 1.0) {
+            return None;
+        }
+        let s = self.elasticity.evaluate_j(j);
+        let k = self.permeability.evaluate(phi);
+        accepted(k.value * s.first / j)
+    }
+
     fn positive(&self, phi: f64, value: f64) -> Result<(), PoroError> {
         if value > 0.0 && value.is_finite() {
             Ok(())
@@ -156,6 +193,12 @@ impl<E: Elasticity, K: Permeability> Constitutive<E, K> {
             })
         }
     }
+}
+
+/// `value` if it is a positive, finite diffusivity.
+#[inline]
+fn accepted(value: f64) -> Option<f64> {
+    (value > 0.0 && value.is_finite()).then_some(value)
 }
 
 #[cfg(test)]

@@ -143,6 +143,19 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
         }
     }
 
+    fn diffusivity_value(&self, _x: f64, _t: f64, u: f64) -> Result<f64, StateRefused> {
+        let value = match self.formulation {
+            Formulation::Eulerian => self.constitutive.diffusivity_value(u),
+            Formulation::Lagrangian => self.constitutive.lagrangian_diffusivity_value(u),
+            Formulation::Linearised => Some(1.0),
+        };
+        value.ok_or(StateRefused {
+            index: 0,
+            value: u,
+            reason: REFUSAL,
+        })
+    }
+
     fn boundary_kind(&self, _side: Side) -> BoundaryKind {
         BoundaryKind::Flux
     }
