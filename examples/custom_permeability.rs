@@ -10,7 +10,9 @@
 //! with φ_s0 = 1 − φ0 the relaxed solid fraction and J = (1 − φ0)/(1 − φ) the volume ratio.
 //! Since (J − φ_s0)/(1 − φ_s0) = (1 − φ0)φ/(φ0(1 − φ)) =: r, we have
 //! k(φ) = r^κ e^{M(J² − 1)/2} and dk/dφ = k [κ/(φ(1 − φ)) + M J³/(1 − φ0)]; k(φ0) = 1.
-//! The values κ = 1, M = 4 below are illustrative.
+//! The values κ = 1, M = 4 below are illustrative. The law is also built in
+//! (`holmes-mow:kappa=1,m=4`, `poroelastic::constitutive::HolmesMowPermeability`); the example
+//! checks that both agree.
 //!
 //! Run with `cargo run -p mol-examples --example custom_permeability`.
 
@@ -20,7 +22,9 @@ use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::constitutive::{Derivatives1, Hencky};
 use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
-use poroelastic::{Constitutive, Elasticity, Parameters, Permeability, PoroError};
+use poroelastic::{
+    Constitutive, Elasticity, Parameters, Permeability, PermeabilityLaw, PoroError,
+};
 
 /// Holmes–Mow exponential permeability.
 struct HolmesMow {
@@ -73,6 +77,18 @@ fn main() -> Result<(), PoroError> {
     let fd = (k(phi + h)? - k(phi - h)?) / (2.0 * h);
     let exact = laws.permeability().permeability_derivative(phi)?;
     assert_abs_diff_eq!(fd, exact, epsilon = 1e-7 * exact.abs());
+
+    // The built-in law of the same name is the same function (to a few ulps).
+    let builtin = PermeabilityLaw::parse("holmes-mow:kappa=1,m=4", phi0)?;
+    for i in 1..=9 {
+        let phi = 0.1 * i as f64;
+        let (mine, theirs) = (
+            laws.permeability().response(phi)?,
+            builtin.response(phi)?,
+        );
+        assert_abs_diff_eq!(mine.value, theirs.value, epsilon = 1e-14 * mine.value);
+        assert_abs_diff_eq!(mine.first, theirs.first, epsilon = 1e-14 * mine.first.abs());
+    }
 
     println!("{:>6} {:>14} {:>14} {:>14}", "φ", "σ'(φ)", "k(φ)", "D(φ)");
     for i in 1..=8 {

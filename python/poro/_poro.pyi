@@ -41,16 +41,19 @@ def analytic(kind: str, options: Mapping[str, Any]) -> RawResult:
 def units(
     *,
     length: float,
-    permeability: float,
     modulus: float,
     frequency: float,
     amplitude: float,
     porosity: float,
+    permeability: Optional[float] = None,
+    hydraulic_permeability: Optional[float] = None,
     viscosity: float = 1e-3,
-) -> Dict[str, float]:
-    """``poro units``: length L (m), permeability k0 (m²), modulus M (Pa), frequency f (Hz),
-    peak piston compression (m), relaxed porosity, viscosity mu (Pa s) ->
-    {"T_pe": seconds, "A": amplitude / L, "T": (1/f) / T_pe}."""
+) -> Dict[str, Any]:
+    """``poro units``: length L (m), intrinsic permeability k0 (m², with viscosity mu, Pa s)
+    or hydraulic permeability k0/mu (m^4/(N s)), exactly one; aggregate modulus H_A = M (Pa),
+    frequency f (Hz), peak piston compression (m), relaxed porosity ->
+    {"T_pe": seconds, "A": amplitude / L, "T": (1/f) / T_pe, "hydraulic_permeability": k0/mu,
+    "run": the poro run line, "notes": warnings about the inputs}."""
 
 def figure(name: str, out: Union[str, os.PathLike] = "poro-figures", quick: bool = False) -> None:
     """``poro figure NAME --out OUT [--quick]``: PNG, SVG and CSV files of a figure of the paper."""

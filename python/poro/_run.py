@@ -39,6 +39,13 @@ def run(
     probes: Optional[Sequence[float]] = None,
     periodic: Optional[str] = None,
     ramp_cycles: Optional[int] = None,
+    thickness: Union[float, str, None] = None,
+    aggregate_modulus: Union[float, str, None] = None,
+    hydraulic_permeability: Union[float, str, None] = None,
+    intrinsic_permeability: Union[float, str, None] = None,
+    viscosity: Union[float, str, None] = None,
+    displacement: Union[float, str, None] = None,
+    frequency: Union[float, str, None] = None,
     target_error: Optional[float] = None,
     max_seconds: Optional[float] = None,
     out: Optional[PathLike] = None,
@@ -94,6 +101,16 @@ def run(
     ramp_cycles : int
         The amplitude grows smoothly from 0 to A over this many cycles (``--ramp-cycles``),
         in 0..=100000. Default 0: the full amplitude from t = 0.
+    thickness, aggregate_modulus, hydraulic_permeability, intrinsic_permeability, viscosity : float or str
+        A dimensional scenario (docs/cli.md): L [m], H_A = M [Pa], k0/mu [m^4/(N s)] (or k0
+        [m^2] with mu [Pa s], water by default); numbers in SI units or strings with a unit
+        ("2mm", "0.5MPa", "1e-15m^4/Ns"). The run is the dimensionless twin; the summary
+        records the SI values and T_pe.
+    displacement : float or str
+        Peak piston compression [m] of a dimensional scenario, instead of ``amplitude``.
+    frequency : float or str
+        Loading frequency [Hz] of a dimensional scenario (or the period as a time, "10s"),
+        instead of ``period``.
     target_error : float
         Pick the cheapest measured configuration with RMS relative error of phi(a, t) at most
         this (``--target-error``); explicit keywords override the pick. The run is then

@@ -8,7 +8,8 @@
 //!   last cycle;
 //! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
-//!   every probe.
+//!   every probe;
+//! * a dimensional scenario adds SI columns after these (`crate::si_columns`).
 //!
 //! The rows of each table ([`cycle_rows`], [`profile_rows`], [`probe_rows`]) are numbers, so a
 //! front end that returns arrays instead of files (the Python bindings) gets exactly the
@@ -23,6 +24,7 @@
 
 use crate::refine::describe;
 use crate::run::RunResult;
+use crate::si_columns::{cycle_csv_si, probes_csv_si, profiles_csv_si};
 use mol_io::write_atomic;
 use poroelastic::simulation::{self, Grid};
 use serde_json::json;
@@ -72,7 +74,7 @@ fn point_fields(p: &poroelastic::simulation::PointFields) -> [f64; 10] {
 }
 
 /// `first` followed by the ten fields of a point: a row of `profiles.csv` or `probes.csv`.
-fn point_row(first: f64, p: &poroelastic::simulation::PointFields) -> [f64; 11] {
+pub fn point_row(first: f64, p: &poroelastic::simulation::PointFields) -> [f64; 11] {
     let mut row = [first; 11];
     row[1..].copy_from_slice(&point_fields(p));
     row
@@ -224,17 +226,24 @@ pub fn remove_if_present(path: &Path) -> io::Result<()> {
 pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let summary = serde_json::to_string_pretty(&summary_json(run)).map_err(io::Error::other)?;
-    write_atomic(&dir.join("cycle.csv"), cycle_csv(&run.model)?.as_bytes())?;
-    write_atomic(
-        &dir.join("profiles.csv"),
-        profiles_csv(&run.model)?.as_bytes(),
-    )?;
+    // A dimensional scenario adds SI columns (`crate::si_columns`).
+    let si = run.scenario.si.scales;
+    let (cycle, profiles) = match &si {
+        Some(s) => (cycle_csv_si(&run.model, s)?, profiles_csv_si(&run.model, s)?),
+        None => (cycle_csv(&run.model)?, profiles_csv(&run.model)?),
+    };
+    write_atomic(&dir.join("cycle.csv"), cycle.as_bytes())?;
+    write_atomic(&dir.join("profiles.csv"), profiles.as_bytes())?;
     let probes = dir.join("probes.csv");
     if run.scenario.probes.is_empty() {
         // A probes.csv of an earlier run in the same directory would not belong to this one.
         remove_if_present(&probes)?;
     } else {
-        write_atomic(&probes, probes_csv(&run.model)?.as_bytes())?;
+        let text = match &si {
+            Some(s) => probes_csv_si(&run.model, s)?,
+            None => probes_csv(&run.model)?,
+        };
+        write_atomic(&probes, text.as_bytes())?;
     }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

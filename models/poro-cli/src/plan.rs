@@ -75,9 +75,9 @@ impl Plan {
     pub fn new(scenario: &Scenario) -> Result<Plan, CliError> {
         let parameters = Parameters::new(scenario.phi0, scenario.amplitude, scenario.period)
             .map_err(CliError::Model)?;
-        let constitutive = StandardConstitutive::from_names(
-            scenario.elasticity.name(),
-            scenario.permeability.name(),
+        let constitutive = StandardConstitutive::from_specs(
+            &scenario.laws.elasticity,
+            &scenario.laws.permeability,
             scenario.phi0,
         )
         .map_err(CliError::Model)?;

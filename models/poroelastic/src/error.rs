@@ -55,6 +55,65 @@ pub enum PoroError {
         /// The names that are accepted.
         allowed: &'static [&'static str],
     },
+    /// A parameter that a built-in law does not have (`power-law:x=1`).
+    #[error("the {family} law `{law}` has no parameter `{parameter}`; {allowed}")]
+    UnknownLawParameter {
+        /// `elasticity` or `permeability`.
+        family: &'static str,
+        /// The law's name.
+        law: &'static str,
+        /// The key given.
+        parameter: String,
+        /// The law's parameters with their defaults and ranges, in words.
+        allowed: String,
+    },
+    /// A law's parameter list that does not read as `key=value,…`.
+    #[error("the {family} law `{law}`: `{text}` is {reason}; write e.g. `{example}`")]
+    MalformedLawParameter {
+        /// `elasticity` or `permeability`.
+        family: &'static str,
+        /// The law's name.
+        law: &'static str,
+        /// The offending part.
+        text: String,
+        /// What is wrong with it.
+        reason: &'static str,
+        /// The law with every parameter at its default, written out.
+        example: String,
+    },
+    /// A law's parameter outside its range (`power-law:n=-1`).
+    #[error(
+        "the {family} law `{law}`: parameter `{parameter}` = {value} is out of range: allowed \
+         {allowed}"
+    )]
+    LawParameterOutOfRange {
+        /// `elasticity` or `permeability`.
+        family: &'static str,
+        /// The law's name.
+        law: &'static str,
+        /// The parameter's key.
+        parameter: &'static str,
+        /// The value given.
+        value: f64,
+        /// The allowed range.
+        allowed: String,
+    },
+    /// A volume ratio beyond which an exponential law's factor exceeds e^100 (its values and
+    /// their products in the diffusivity would approach the overflow of double precision).
+    #[error(
+        "volume ratio J = {j} is beyond J = {max}, where the exponential factor of the {law} \
+         law reaches e^100 (φ < {phi_max} is representable)"
+    )]
+    BeyondExponentialRange {
+        /// Name of the law that refused the value.
+        law: String,
+        /// The offending volume ratio.
+        j: f64,
+        /// The largest volume ratio the law evaluates.
+        max: f64,
+        /// The porosity of `max`.
+        phi_max: f64,
+    },
     /// A parameter outside its allowed range.
     #[error("parameter {name} = {value} is outside its allowed range {allowed}")]
     InvalidParameter {

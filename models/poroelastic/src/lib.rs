@@ -13,8 +13,9 @@
 //! ```
 //!
 //! - [`constitutive`]: the elasticity and permeability laws as traits ([`Elasticity`],
-//!   [`Permeability`]), the built-in laws, their run-time choice by name
-//!   ([`ElasticityLaw`], [`PermeabilityLaw`]) and the pair [`Constitutive`] that the model
+//!   [`Permeability`]), the built-in laws, their run-time choice by name and parameters
+//!   (`power-law:n=3`: [`ElasticitySpec`], [`PermeabilitySpec`], [`ElasticityLaw`],
+//!   [`PermeabilityLaw`]) and the pair [`Constitutive`] that the model
 //!   code is generic over, with D(φ), D'(φ) and the Lagrangian D_L(J).
 //! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`], [`Ramped`]).
 //! - [`parameters`]: validated (φ0, A, T).
@@ -37,8 +38,8 @@ pub mod parameters;
 pub mod simulation;
 
 pub use constitutive::{
-    Constitutive, Elasticity, ElasticityKind, ElasticityLaw, Permeability, PermeabilityKind,
-    PermeabilityLaw, StandardConstitutive,
+    Constitutive, Elasticity, ElasticityKind, ElasticityLaw, ElasticitySpec, Permeability,
+    PermeabilityKind, PermeabilityLaw, PermeabilitySpec, StandardConstitutive,
 };
 pub use error::PoroError;
 pub use loading::{CosineLoading, Loading, RampHold, Ramped};

@@ -147,7 +147,7 @@ pub fn compute(solution: Solution, options: &ScenarioFile) -> Result<AnalyticCyc
     let params = Parameters::new(scenario.phi0, scenario.amplitude, scenario.period)
         .map_err(CliError::Model)?;
     let elasticity =
-        ElasticityLaw::new(scenario.elasticity, scenario.phi0).map_err(CliError::Model)?;
+        ElasticityLaw::from_spec(&scenario.laws.elasticity, scenario.phi0).map_err(CliError::Model)?;
     let period = params.period();
     let (solution_box, first_cycle): (Box<dyn AnalyticSolution>, f64) = match solution {
         Solution::Lpe => (

@@ -1,5 +1,5 @@
-//! The named choices of a scenario (elasticity, permeability, formulation, discretisation,
-//! integrator, periodic method) read the same way from a scenario file (serde) and from the
+//! The named choices of a scenario (formulation, discretisation, integrator, periodic method;
+//! the laws, which also take parameters, are read by `super::laws`) read the same way from a scenario file (serde) and from the
 //! command line (clap): [`parse`] accepts a name in any case (`Hencky` is `hencky`) and refuses
 //! any other word with the scenario key and the allowed names
 //! ([`ScenarioError::UnknownName`]), so a misspelt name (`discretisation = "chebychev"`) is bad
@@ -8,7 +8,6 @@
 use super::error::ScenarioError;
 use mol_time::Method;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticityKind, PermeabilityKind};
 use serde::{Deserialize, Deserializer};
 use std::borrow::Cow;
 
@@ -53,26 +52,6 @@ where
 /// serde `serialize_with` of a choice: its name.
 pub fn serialize<S: serde::Serializer, T: Choice>(value: &T, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(value.name())
-}
-
-impl Choice for ElasticityKind {
-    const KEY: &'static str = "elasticity";
-    fn all() -> &'static [Self] {
-        &ElasticityKind::ALL
-    }
-    fn name(self) -> &'static str {
-        ElasticityKind::name(self)
-    }
-}
-
-impl Choice for PermeabilityKind {
-    const KEY: &'static str = "permeability";
-    fn all() -> &'static [Self] {
-        &PermeabilityKind::ALL
-    }
-    fn name(self) -> &'static str {
-        PermeabilityKind::name(self)
-    }
 }
 
 impl Choice for Formulation {
@@ -188,10 +167,6 @@ mod tests {
     #[test]
     fn names_are_read_in_any_case_and_unknown_ones_list_the_allowed() {
         assert_eq!(
-            parse::<ElasticityKind>("Hencky").unwrap(),
-            ElasticityKind::Hencky
-        );
-        assert_eq!(
             parse::<Discretisation>(" FINITE-volume ").unwrap(),
             Discretisation::FiniteVolume
         );
@@ -213,8 +188,6 @@ mod tests {
                 assert_eq!(parse::<T>(c.name()).unwrap(), c);
             }
         }
-        round_trip::<ElasticityKind>();
-        round_trip::<PermeabilityKind>();
         round_trip::<Formulation>();
         round_trip::<PeriodicMethod>();
         round_trip::<Discretisation>();

@@ -29,6 +29,16 @@ pub enum ScenarioError {
         /// The names accepted (in any case).
         allowed: Vec<&'static str>,
     },
+    /// A constitutive law with an unknown parameter, a malformed `key=value` or a parameter
+    /// out of range (the model's message names the law, the parameter, the value and the
+    /// allowed range).
+    #[error("parameter `{name}`: {source}")]
+    Law {
+        /// The scenario key, `elasticity` or `permeability`.
+        name: &'static str,
+        /// The model's error.
+        source: poroelastic::PoroError,
+    },
     /// A value of the wrong type, or a key that is no scenario key, given as a `key = value`
     /// pair rather than in a file (`ScenarioFile::from_table`).
     #[error("{}", named(.name, .message))]

@@ -98,11 +98,18 @@ mod tests {
                 "max_cycles",
                 "probes",
                 "periodic",
-                "ramp_cycles"
+                "ramp_cycles",
+                "thickness",
+                "aggregate_modulus",
+                "hydraulic_permeability",
+                "intrinsic_permeability",
+                "viscosity",
+                "displacement",
+                "frequency"
             ]
         );
         assert_eq!(grid_keys().len(), scenario_keys().len() - 1);
         assert_eq!(parameter_columns()[11], "requested_cycles");
-        assert_eq!(parameter_columns().last(), Some(&"ramp_cycles"));
+        assert_eq!(parameter_columns().last(), Some(&"frequency"));
     }
 }

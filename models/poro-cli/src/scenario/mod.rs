@@ -11,8 +11,10 @@
 //! phi0 = 0.75              # relaxed porosity, in (0, 1)
 //! amplitude = 0.2          # A: peak compression of a(t) = (A/2)(1 − cos 2πt/T), in (0, phi0)
 //! period = "0.3pi"         # T > 0; a number or a multiple of pi
-//! elasticity = "hencky"    # linear | hencky | neo-hookean | log-neo-hookean (any case)
-//! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant
+//! elasticity = "hencky"    # linear | hencky | neo-hookean | log-neo-hookean | holmes-mow
+//!                          # (any case), with parameters: "neo-hookean:lambda_over_g=0.515"
+//! permeability = "kozeny-carman"  # kozeny-carman | power-law | constant | holmes-mow,
+//!                          # with parameters: "power-law:n=3", "holmes-mow:kappa=1,m=4"
 //! formulation = "eulerian" # eulerian | lagrangian | linearised
 //! discretisation = "chebyshev"    # chebyshev | finite-volume
 //! n = 48                   # Chebyshev degree (default max(48, ⌈3.5/√T⌉)); FV cells (default
@@ -26,22 +28,41 @@
 //! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
 //! ramp_cycles = 0          # the amplitude grows smoothly from 0 to A over this many cycles
 //! ```
+//!
+//! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
+//! `hydraulic_permeability` (or `intrinsic_permeability` with `viscosity`), numbers in SI base
+//! units or strings with a unit, and then `displacement` [m] instead of `amplitude` and
+//! `frequency` [Hz] (or `"10s"`, the period) instead of `period`:
+//!
+//! ```toml
+//! phi0 = 0.8
+//! thickness = "2mm"
+//! aggregate_modulus = "0.5MPa"
+//! hydraulic_permeability = "1e-15m^4/Ns"
+//! displacement = "0.3mm"
+//! frequency = "0.1Hz"
+//! ```
 
 pub mod choice;
 pub mod error;
 pub mod keys;
+pub mod laws;
 pub mod options;
 pub mod pi_number;
+pub mod si;
 pub mod toml_text;
 
 pub use choice::{Choice, Discretisation, Integrator};
 pub use error::ScenarioError;
+pub use laws::Laws;
 pub use options::ScenarioArgs;
 pub use pi_number::{parse_pi_number, PiNumber};
 
 use choice::deserialize_optional;
+use laws::deserialize_optional_law;
+use si::{SiKeys, SiScenario, SiValue};
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticityKind, PermeabilityKind};
+use poroelastic::{ElasticitySpec, PermeabilitySpec};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -61,12 +82,12 @@ pub struct ScenarioFile {
     pub amplitude: Option<f64>,
     /// Loading period T (a number or a multiple of π).
     pub period: Option<PiNumber>,
-    /// Elasticity law.
-    #[serde(default, deserialize_with = "deserialize_optional")]
-    pub elasticity: Option<ElasticityKind>,
-    /// Permeability law.
-    #[serde(default, deserialize_with = "deserialize_optional")]
-    pub permeability: Option<PermeabilityKind>,
+    /// Elasticity law, with its parameters (`neo-hookean:lambda_over_g=0.515`).
+    #[serde(default, deserialize_with = "deserialize_optional_law")]
+    pub elasticity: Option<ElasticitySpec>,
+    /// Permeability law, with its parameters (`power-law:n=3`).
+    #[serde(default, deserialize_with = "deserialize_optional_law")]
+    pub permeability: Option<PermeabilitySpec>,
     /// Formulation.
     #[serde(default, deserialize_with = "deserialize_optional")]
     pub formulation: Option<Formulation>,
@@ -97,6 +118,21 @@ pub struct ScenarioFile {
     pub periodic: Option<PeriodicMethod>,
     /// Cycles over which the amplitude grows smoothly from 0 to A before the run proper.
     pub ramp_cycles: Option<usize>,
+    /// Relaxed thickness L [m] of a dimensional scenario ([`si`]).
+    pub thickness: Option<SiValue>,
+    /// Aggregate (oedometric) modulus H_A = M [Pa] of a dimensional scenario.
+    pub aggregate_modulus: Option<SiValue>,
+    /// Hydraulic permeability k0/μ [m⁴/(N·s)] of a dimensional scenario.
+    pub hydraulic_permeability: Option<SiValue>,
+    /// Intrinsic permeability k0 [m²] of a dimensional scenario (with `viscosity`).
+    pub intrinsic_permeability: Option<SiValue>,
+    /// Fluid viscosity μ [Pa·s] with `intrinsic_permeability` (default water, 1e-3).
+    pub viscosity: Option<SiValue>,
+    /// Peak piston compression [m] of a dimensional scenario (instead of `amplitude`).
+    pub displacement: Option<SiValue>,
+    /// Loading frequency [Hz], or the period as a time (`"10s"`), of a dimensional scenario
+    /// (instead of `period`).
+    pub frequency: Option<SiValue>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -124,12 +160,10 @@ pub struct Scenario {
     pub amplitude: f64,
     /// Loading period T ∈ [[`MIN_PERIOD`], [`MAX_PERIOD`]].
     pub period: f64,
-    /// Elasticity law.
-    #[serde(serialize_with = "choice::serialize")]
-    pub elasticity: ElasticityKind,
-    /// Permeability law.
-    #[serde(serialize_with = "choice::serialize")]
-    pub permeability: PermeabilityKind,
+    /// The elasticity and permeability laws with their parameters (serialised as the keys
+    /// `elasticity`, `permeability`, `elasticity_parameters`, `permeability_parameters`).
+    #[serde(flatten)]
+    pub laws: Laws,
     /// Formulation.
     #[serde(serialize_with = "choice::serialize")]
     pub formulation: Formulation,
@@ -163,6 +197,12 @@ pub struct Scenario {
     /// Cycles over which the amplitude grows smoothly from 0 to A (`poroelastic::Ramped`)
     /// before the run proper (0: the full amplitude from rest, the paper's start).
     pub ramp_cycles: usize,
+    /// The scales and SI inputs of a dimensional scenario (serialised as the keys
+    /// `thickness`, `aggregate_modulus`, `hydraulic_permeability`, `intrinsic_permeability`,
+    /// `viscosity`, `displacement`, `frequency` and `poroelastic_time`, in SI units; null for a
+    /// dimensionless scenario).
+    #[serde(flatten)]
+    pub si: SiScenario,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -176,8 +216,7 @@ impl Default for Scenario {
             phi0: 0.75,
             amplitude: 0.2,
             period: 0.3 * std::f64::consts::PI,
-            elasticity: ElasticityKind::Hencky,
-            permeability: PermeabilityKind::KozenyCarman,
+            laws: Laws::default(),
             formulation: Formulation::Eulerian,
             discretisation: Discretisation::Chebyshev,
             n: DEFAULT_CHEBYSHEV_DEGREE,
@@ -191,6 +230,7 @@ impl Default for Scenario {
             probes: Vec::new(),
             periodic: PeriodicMethod::Auto,
             ramp_cycles: 0,
+            si: SiScenario::default(),
             n_default: true,
         }
     }
@@ -259,6 +299,26 @@ impl ScenarioFile {
             probes: other.probes.or(self.probes),
             periodic: other.periodic.or(self.periodic),
             ramp_cycles: other.ramp_cycles.or(self.ramp_cycles),
+            thickness: other.thickness.or(self.thickness),
+            aggregate_modulus: other.aggregate_modulus.or(self.aggregate_modulus),
+            hydraulic_permeability: other.hydraulic_permeability.or(self.hydraulic_permeability),
+            intrinsic_permeability: other.intrinsic_permeability.or(self.intrinsic_permeability),
+            viscosity: other.viscosity.or(self.viscosity),
+            displacement: other.displacement.or(self.displacement),
+            frequency: other.frequency.or(self.frequency),
+        }
+    }
+
+    /// The dimensional keys as given.
+    fn si_keys(&self) -> SiKeys {
+        SiKeys {
+            thickness: self.thickness.clone(),
+            aggregate_modulus: self.aggregate_modulus.clone(),
+            hydraulic_permeability: self.hydraulic_permeability.clone(),
+            intrinsic_permeability: self.intrinsic_permeability.clone(),
+            viscosity: self.viscosity.clone(),
+            displacement: self.displacement.clone(),
+            frequency: self.frequency.clone(),
         }
     }
 
@@ -269,8 +329,34 @@ impl ScenarioFile {
         if !(phi0 > 0.0 && phi0 < 1.0) {
             return Err(out_of_range("phi0", phi0, "(0, 1)"));
         }
-        let amplitude = self.amplitude.unwrap_or(d.amplitude);
+        let si = self.si_keys().resolve()?;
+        if let (Some(a), Some(_)) = (self.amplitude, si.displacement) {
+            return Err(out_of_range(
+                "amplitude",
+                a,
+                "not with displacement (the same peak compression in metres): give one",
+            ));
+        }
+        if let (Some(p), Some(_)) = (&self.period, si.frequency) {
+            return Err(out_of_range(
+                "period",
+                format!("{p:?}"),
+                "not with frequency (the same loading in SI units): give one",
+            ));
+        }
+        let amplitude = si.amplitude().or(self.amplitude).unwrap_or(d.amplitude);
         if !(amplitude > 0.0 && amplitude < phi0) {
+            if let (Some(m), Some(s)) = (si.displacement, si.scales) {
+                return Err(out_of_range(
+                    "displacement",
+                    format!("{m} m"),
+                    format!(
+                        "(0, phi0 × thickness = {} m): a compression of phi0 × thickness \
+                         closes the pores",
+                        phi0 * s.thickness
+                    ),
+                ));
+            }
             return Err(out_of_range(
                 "amplitude",
                 amplitude,
@@ -278,7 +364,7 @@ impl ScenarioFile {
             ));
         }
         let period = match self.period {
-            None => d.period,
+            None => si.period().unwrap_or(d.period),
             Some(PiNumber::Number(x)) => x,
             Some(PiNumber::Text(s)) => parse_pi_number(&s).ok_or_else(|| {
                 out_of_range(
@@ -289,6 +375,19 @@ impl ScenarioFile {
             })?,
         };
         if !(MIN_PERIOD..=MAX_PERIOD).contains(&period) {
+            if let (Some(f), Some(s)) = (si.frequency, si.scales) {
+                let t_pe = s.poroelastic_time();
+                return Err(out_of_range(
+                    "frequency",
+                    format!("{f} Hz"),
+                    format!(
+                        "[{:e}, {:e}] Hz: periods of [{MIN_PERIOD:e}, {MAX_PERIOD:e}] T_pe, \
+                         T_pe = {t_pe:e} s",
+                        1.0 / (MAX_PERIOD * t_pe),
+                        1.0 / (MIN_PERIOD * t_pe)
+                    ),
+                ));
+            }
             return Err(out_of_range(
                 "period",
                 period,
@@ -375,6 +474,7 @@ impl ScenarioFile {
             ));
         }
         Ok(Scenario {
+            si,
             ramp_cycles,
             n_default: self.n.is_none(),
             periodic,
@@ -382,8 +482,10 @@ impl ScenarioFile {
             phi0,
             amplitude,
             period,
-            elasticity: self.elasticity.unwrap_or(d.elasticity),
-            permeability: self.permeability.unwrap_or(d.permeability),
+            laws: Laws {
+                elasticity: self.elasticity.unwrap_or(d.laws.elasticity),
+                permeability: self.permeability.unwrap_or(d.laws.permeability),
+            },
             formulation: self.formulation.unwrap_or(d.formulation),
             discretisation,
             n,

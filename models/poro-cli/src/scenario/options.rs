@@ -4,10 +4,11 @@
 //! file accept and refuse the same words.
 
 use super::choice::{parse, Discretisation, Integrator};
+use super::laws::parse_law;
 use super::{PiNumber, ScenarioFile};
 use clap::Args;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticityKind, PermeabilityKind};
+use poroelastic::{ElasticityKind, ElasticitySpec, PermeabilityKind, PermeabilitySpec};
 
 /// Options shared by the commands that define a scenario.
 #[derive(Debug, Clone, Default, Args)]
@@ -22,12 +23,16 @@ pub struct ScenarioArgs {
     /// Loading period T > 0; accepts multiples of π such as `0.3pi`.
     #[arg(long, allow_hyphen_values = true)]
     pub period: Option<String>,
-    /// Elasticity law: linear, hencky, neo-hookean, log-neo-hookean (any case).
-    #[arg(long, value_parser = parse::<ElasticityKind>)]
-    pub elasticity: Option<ElasticityKind>,
-    /// Permeability law: kozeny-carman, power-law, constant (any case).
-    #[arg(long, value_parser = parse::<PermeabilityKind>)]
-    pub permeability: Option<PermeabilityKind>,
+    /// Elasticity law: linear, hencky, neo-hookean, log-neo-hookean, holmes-mow (any case),
+    /// optionally with parameters, NAME:KEY=VALUE[,KEY=VALUE] (e.g. holmes-mow:beta=0.5).
+    #[arg(long, value_name = "LAW", value_parser = parse_law::<ElasticityKind>,
+          long_help = law_help::<ElasticityKind>("Elasticity law"))]
+    pub elasticity: Option<ElasticitySpec>,
+    /// Permeability law: kozeny-carman, power-law, constant, holmes-mow (any case), optionally
+    /// with parameters, NAME:KEY=VALUE[,KEY=VALUE] (e.g. power-law:n=3).
+    #[arg(long, value_name = "LAW", value_parser = parse_law::<PermeabilityKind>,
+          long_help = law_help::<PermeabilityKind>("Permeability law"))]
+    pub permeability: Option<PermeabilitySpec>,
     /// Formulation: eulerian, lagrangian, linearised.
     #[arg(long, value_parser = parse::<Formulation>)]
     pub formulation: Option<Formulation>,
@@ -65,6 +70,15 @@ pub struct ScenarioArgs {
     pub ramp_cycles: Option<usize>,
 }
 
+/// The `--help` text of a law option: what it is and every law with its parameters.
+fn law_help<K: poroelastic::constitutive::LawKind>(what: &str) -> String {
+    format!(
+        "{what}, any case, optionally with parameters: NAME or NAME:KEY=VALUE[,KEY=VALUE]. \
+         The laws and their parameters (default, range):\n{}",
+        super::laws::law_list::<K>()
+    )
+}
+
 impl ScenarioArgs {
     /// The options as a partial scenario (unset options stay unset).
     pub fn to_file(&self) -> ScenarioFile {
@@ -87,6 +101,7 @@ impl ScenarioArgs {
             probes: self.probes.clone(),
             periodic: self.periodic,
             ramp_cycles: self.ramp_cycles,
+            ..ScenarioFile::default()
         }
     }
 }

@@ -2,6 +2,7 @@
 
 use super::*;
 use approx::assert_relative_eq;
+use poroelastic::{ElasticityKind, PermeabilityKind};
 
 #[test]
 fn toml_with_pi_period_resolves() {
@@ -10,7 +11,7 @@ fn toml_with_pi_period_resolves() {
     let s = f.resolve().unwrap();
     assert_eq!(s.phi0, 0.5);
     assert_relative_eq!(s.period, 2.0 * std::f64::consts::PI, max_relative = 1e-15);
-    assert_eq!(s.elasticity, ElasticityKind::Hencky);
+    assert_eq!(s.laws.elasticity.kind(), ElasticityKind::Hencky);
 }
 
 #[test]
@@ -126,7 +127,11 @@ fn names_in_any_case_and_misspelt_names_in_a_file() {
     .resolve()
     .unwrap();
     assert_eq!(
-        (s.elasticity, s.permeability, s.integrator),
+        (
+            s.laws.elasticity.kind(),
+            s.laws.permeability.kind(),
+            s.integrator
+        ),
         (
             ElasticityKind::Hencky,
             PermeabilityKind::PowerLaw,
@@ -175,4 +180,32 @@ fn shooting_needs_a_run_until_periodic() {
         "{err}"
     );
     assert!(!err.contains("NaN"), "{err}");
+}
+
+#[test]
+fn laws_with_parameters_in_a_file_and_bad_ones_located() {
+    let s = ScenarioFile::from_toml(
+        "s.toml",
+        "elasticity = \"holmes-mow:beta=0.25\"\npermeability = \"Holmes-Mow:kappa=0.5,M=6\"",
+    )
+    .unwrap()
+    .resolve()
+    .unwrap();
+    assert_eq!(s.laws.elasticity.values(), [0.25]);
+    assert_eq!(s.laws.permeability.values(), [0.5, 6.0]);
+    let plan = crate::plan::Plan::new(&s).unwrap();
+    assert_eq!(
+        plan.constitutive.permeability().spec(),
+        s.laws.permeability
+    );
+    let message = ScenarioFile::from_toml("s.toml", "phi0 = 0.5\nelasticity = \"holmes-mow:beta=11\"")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.starts_with(
+            "scenario file s.toml: line 2, column 14: parameter `elasticity`: the elasticity law \
+             `holmes-mow`: parameter `beta` = 11 is out of range: allowed [0, 10]"
+        ),
+        "{message}"
+    );
 }

@@ -34,6 +34,7 @@ use crate::refine::run_checked;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
+use poroelastic::constitutive::LawSpec;
 use poroelastic::diagnosis::not_periodic_advice;
 use poroelastic::simulation::{Grid, RunResult, RunSettings};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -149,8 +150,8 @@ fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
         phi0: Some(case.phi0),
         amplitude: Some(case.amplitude),
         period: Some(PiNumber::Number(case.period())),
-        elasticity: Some(case.elasticity),
-        permeability: Some(case.permeability),
+        elasticity: Some(LawSpec::new(case.elasticity)),
+        permeability: Some(LawSpec::new(case.permeability)),
         discretisation: Some(case.discretisation),
         integrator: Some(case.integrator),
         ..ScenarioFile::default()

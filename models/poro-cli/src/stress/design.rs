@@ -21,8 +21,20 @@ use crate::scenario::{Discretisation, Integrator};
 use poroelastic::{ElasticityKind, PermeabilityKind};
 use std::f64::consts::PI;
 
-const ELASTICITY: [ElasticityKind; 4] = ElasticityKind::ALL;
-const PERMEABILITY: [PermeabilityKind; 3] = PermeabilityKind::ALL;
+/// The paper's elasticity laws (the map of `docs/stability.md`; the Holmes–Mow laws, added
+/// later, are not in it).
+const ELASTICITY: [ElasticityKind; 4] = [
+    ElasticityKind::Linear,
+    ElasticityKind::Hencky,
+    ElasticityKind::NeoHookean,
+    ElasticityKind::LogNeoHookean,
+];
+/// The paper's permeability laws (as [`ELASTICITY`]).
+const PERMEABILITY: [PermeabilityKind; 3] = [
+    PermeabilityKind::KozenyCarman,
+    PermeabilityKind::PowerLaw,
+    PermeabilityKind::Constant,
+];
 const DISCRETISATIONS: [Discretisation; 2] = Discretisation::ALL;
 const INTEGRATORS: [Integrator; 3] = Integrator::ALL;
 

@@ -66,7 +66,8 @@ fn text(s: &str) -> String {
 }
 
 /// The parameter fields of a scenario, in [`parameter_columns`] order: its serialised
-/// values (those of `summary.json`) at the grid keys, numbers by [`number`].
+/// values (those of `summary.json`) at the grid keys, numbers by [`number`], an empty field
+/// for a value not given (the dimensional keys of a dimensionless scenario).
 pub fn parameter_fields(s: &Scenario) -> Vec<String> {
     let value = serde_json::to_value(s).unwrap_or_default();
     grid_keys()
@@ -78,6 +79,8 @@ pub fn parameter_fields(s: &Scenario) -> Vec<String> {
                 _ => n.to_string(),
             },
             serde_json::Value::String(t) => text(t),
+            // A dimensional key of a dimensionless scenario.
+            serde_json::Value::Null => String::new(),
             other => text(&other.to_string()),
         })
         .collect()

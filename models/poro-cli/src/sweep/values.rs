@@ -71,6 +71,8 @@ pub fn kinds() -> Vec<Kind> {
         serde_json::Value::Number(n) if n.is_u64() => Kind::Integer,
         serde_json::Value::Number(_) => Kind::Number,
         serde_json::Value::Bool(_) => Kind::Boolean,
+        // The dimensional keys (SI numbers), null in the default scenario.
+        serde_json::Value::Null => Kind::Number,
         _ => Kind::Text,
     };
     std::iter::once(Kind::Integer)

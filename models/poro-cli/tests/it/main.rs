@@ -7,6 +7,7 @@ mod figure_cli;
 mod limits;
 mod prop_scenario;
 mod shooting_summary;
+mod si_and_laws;
 mod stress_subset;
 mod sweep_cases;
 mod sweep_common;

@@ -25,7 +25,12 @@ pub const PHI0: f64 = 0.75;
 /// Smallest porosity plotted.
 pub const PHI_MIN: f64 = 0.005;
 /// The elasticity laws, in the paper's order.
-pub const ELASTICITY: [ElasticityKind; 4] = ElasticityKind::ALL;
+pub const ELASTICITY: [ElasticityKind; 4] = [
+    ElasticityKind::Linear,
+    ElasticityKind::Hencky,
+    ElasticityKind::NeoHookean,
+    ElasticityKind::LogNeoHookean,
+];
 /// The permeability laws of the figure.
 pub const PERMEABILITY: [PermeabilityKind; 2] =
     [PermeabilityKind::KozenyCarman, PermeabilityKind::PowerLaw];
@@ -36,6 +41,8 @@ fn colour(kind: ElasticityKind) -> Colour {
         ElasticityKind::Hencky => Colour::Accent(Accent::Blue),
         ElasticityKind::NeoHookean => Colour::Accent(Accent::Red),
         ElasticityKind::LogNeoHookean => Colour::Accent(Accent::Magenta),
+        // Not in the paper's figure (`ELASTICITY`).
+        ElasticityKind::HolmesMow => Colour::Accent(Accent::Grey),
     }
 }
 

@@ -1,13 +1,18 @@
 //! The table of the built-in laws of one kind, written once: [`builtin_laws!`] turns a list of
 //! `Variant(Type) = "name"` into
 //!
-//! - the parameter-free choice (`ElasticityKind`, `PermeabilityKind`): `ALL`, `NAMES`, `name`,
-//!   `Display`, a case-insensitive `FromStr` whose error lists the names, and serde through the
-//!   same names (so a scenario file and the command line accept and refuse the same words);
-//! - the law with its parameters (`ElasticityLaw`, `PermeabilityLaw`): `new(kind, φ0)` with each
-//!   law's default parameters, `parse`, `kind`, and the law trait, forwarded to the variant.
+//! - the choice of law (`ElasticityKind`, `PermeabilityKind`): `ALL`, `NAMES`, `name`,
+//!   `parameters` (each law type's [`BuiltinLaw::PARAMETERS`]), `Display`, a case-insensitive
+//!   `FromStr` of the name alone whose error lists the names, serde through the same names,
+//!   and [`LawKind`], which makes `LawSpec<Kind>` (a law with its parameter values,
+//!   `name:key=value,…`) read and write the same words from a scenario file and the command
+//!   line;
+//! - the law with its parameters (`ElasticityLaw`, `PermeabilityLaw`): `from_spec(spec, φ0)`,
+//!   `new(kind, φ0)` with each law's default parameters, `parse` of the written form, `spec`
+//!   (the parameters actually used), `kind`, and the law trait, forwarded to the variant.
 //!
-//! Each law's own `name()` returns its kind's name, so every name is written in this table only.
+//! Each law's own `name()` returns its kind's name, so every name is written in this table only,
+//! and each law's parameters are written once, in its type's [`BuiltinLaw`] implementation.
 
 /// Generates a kind enum and a law enum from one table (module documentation).
 macro_rules! builtin_laws {
@@ -39,6 +44,29 @@ macro_rules! builtin_laws {
                 match self {
                     $( $Kind::$Variant => $name ),+
                 }
+            }
+
+            /// The law's parameters, with their defaults and ranges (none for most laws).
+            pub fn parameters(self) -> &'static [$crate::constitutive::LawParameter] {
+                match self {
+                    $( $Kind::$Variant => <$Type as $crate::constitutive::BuiltinLaw>::PARAMETERS ),+
+                }
+            }
+        }
+
+        impl $crate::constitutive::LawKind for $Kind {
+            const FAMILY: &'static str = $family;
+            fn all() -> &'static [Self] {
+                &Self::ALL
+            }
+            fn names() -> &'static [&'static str] {
+                Self::NAMES
+            }
+            fn name(self) -> &'static str {
+                $Kind::name(self)
+            }
+            fn parameters(self) -> &'static [$crate::constitutive::LawParameter] {
+                $Kind::parameters(self)
             }
         }
 
@@ -86,16 +114,25 @@ macro_rules! builtin_laws {
         }
 
         impl $Law {
-            /// The law `kind` for relaxed porosity φ0, with its default parameters.
-            pub fn new(kind: $Kind, phi0: f64) -> Result<Self, $crate::PoroError> {
-                Ok(match kind {
-                    $( $Kind::$Variant => Self::$Variant(<$Type>::new(phi0)?) ),+
+            /// The law of `spec` for relaxed porosity φ0.
+            pub fn from_spec(
+                spec: &$crate::constitutive::LawSpec<$Kind>,
+                phi0: f64,
+            ) -> Result<Self, $crate::PoroError> {
+                use $crate::constitutive::BuiltinLaw;
+                Ok(match spec.kind() {
+                    $( $Kind::$Variant => Self::$Variant(<$Type>::with_parameters(phi0, spec.values())?) ),+
                 })
             }
 
-            /// Parses a name (any case) and builds the law with its default parameters.
-            pub fn parse(name: &str, phi0: f64) -> Result<Self, $crate::PoroError> {
-                Self::new(name.parse()?, phi0)
+            /// The law `kind` for relaxed porosity φ0, with its default parameters.
+            pub fn new(kind: $Kind, phi0: f64) -> Result<Self, $crate::PoroError> {
+                Self::from_spec(&$crate::constitutive::LawSpec::new(kind), phi0)
+            }
+
+            /// Reads `name` or `name:key=value,…` (any case) and builds the law.
+            pub fn parse(text: &str, phi0: f64) -> Result<Self, $crate::PoroError> {
+                Self::from_spec(&$crate::constitutive::LawSpec::parse(text)?, phi0)
             }
 
             /// Which law this is.
@@ -103,6 +140,16 @@ macro_rules! builtin_laws {
                 match self {
                     $( Self::$Variant(_) => $Kind::$Variant ),+
                 }
+            }
+
+            /// The law and the values of its parameters.
+            pub fn spec(&self) -> $crate::constitutive::LawSpec<$Kind> {
+                use $crate::constitutive::BuiltinLaw;
+                let values = match self {
+                    $( Self::$Variant(l) => l.parameter_values() ),+
+                };
+                // The values were validated when the law was built.
+                $crate::constitutive::LawSpec::from_validated(self.kind(), values)
             }
         }
 
@@ -118,6 +165,11 @@ macro_rules! builtin_laws {
             fn $eval(&self, x: f64) -> $Out {
                 match self {
                     $( Self::$Variant(l) => l.$eval(x) ),+
+                }
+            }
+            fn max_volume_ratio(&self) -> f64 {
+                match self {
+                    $( Self::$Variant(l) => l.max_volume_ratio() ),+
                 }
             }
         }

@@ -22,8 +22,8 @@
 //! with [`PoroError::NonPositiveDiffusivity`]: the flow equation is ill-posed there.
 
 use super::{
-    porosity_of_volume_ratio, Derivatives1, Elasticity, ElasticityLaw, Permeability,
-    PermeabilityLaw,
+    porosity_of_volume_ratio, Derivatives1, Elasticity, ElasticityLaw, ElasticitySpec,
+    Permeability, PermeabilityLaw, PermeabilitySpec,
 };
 use crate::error::PoroError;
 
@@ -41,11 +41,24 @@ pub struct Constitutive<E, K> {
 pub type StandardConstitutive = Constitutive<ElasticityLaw, PermeabilityLaw>;
 
 impl StandardConstitutive {
-    /// Both laws from their kebab-case names, with default parameters.
+    /// Both laws from their written forms: a kebab-case name (default parameters) or
+    /// `name:key=value,…` (`crate::constitutive::LawSpec`).
     pub fn from_names(elasticity: &str, permeability: &str, phi0: f64) -> Result<Self, PoroError> {
         Constitutive::new(
             ElasticityLaw::parse(elasticity, phi0)?,
             PermeabilityLaw::parse(permeability, phi0)?,
+        )
+    }
+
+    /// Both laws from their specifications.
+    pub fn from_specs(
+        elasticity: &ElasticitySpec,
+        permeability: &PermeabilitySpec,
+        phi0: f64,
+    ) -> Result<Self, PoroError> {
+        Constitutive::new(
+            ElasticityLaw::from_spec(elasticity, phi0)?,
+            PermeabilityLaw::from_spec(permeability, phi0)?,
         )
     }
 }
@@ -277,7 +290,7 @@ mod tests {
         assert_eq!(
             message,
             "unknown elasticity law `rubber`; allowed: linear, hencky, neo-hookean, \
-             log-neo-hookean"
+             log-neo-hookean, holmes-mow"
         );
     }
 }

@@ -12,7 +12,8 @@
 //! has σ'(1) = 0 and σ'_J(1) = 1. Hencky's σ'_J changes sign at J = e (the stress peaks at
 //! σ' = 1/e in tension), so its diffusivity is positive only for φ < 1 − (1 − φ0)/e.
 
-use super::{check_phi0, Derivatives2, Elasticity, ElasticityKind};
+use super::{check_phi0, BuiltinLaw, Derivatives2, Elasticity, ElasticityKind};
+use super::{LawParameter, ParameterRange, MAX_LAW_PARAMETERS};
 use crate::error::PoroError;
 use std::marker::PhantomData;
 
@@ -46,6 +47,16 @@ impl LinearElastic {
     }
 }
 
+impl BuiltinLaw for LinearElastic {
+    const PARAMETERS: &'static [LawParameter] = &[];
+    fn with_parameters(phi0: f64, _values: &[f64]) -> Result<Self, PoroError> {
+        Self::new(phi0)
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [0.0; MAX_LAW_PARAMETERS]
+    }
+}
+
 impl Elasticity for LinearElastic {
     fn name(&self) -> &str {
         ElasticityKind::Linear.name()
@@ -75,6 +86,16 @@ impl Hencky {
         Ok(Self {
             phi0: check_phi0(phi0)?,
         })
+    }
+}
+
+impl BuiltinLaw for Hencky {
+    const PARAMETERS: &'static [LawParameter] = &[];
+    fn with_parameters(phi0: f64, _values: &[f64]) -> Result<Self, PoroError> {
+        Self::new(phi0)
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [0.0; MAX_LAW_PARAMETERS]
     }
 }
 
@@ -177,6 +198,21 @@ impl<V> CompressibleNeoHookean<V> {
     /// Λ/G.
     pub fn lame_ratio(&self) -> f64 {
         self.ratio
+    }
+}
+
+impl<V> BuiltinLaw for CompressibleNeoHookean<V> {
+    const PARAMETERS: &'static [LawParameter] = &[LawParameter {
+        key: "lambda_over_g",
+        meaning: "Lamé ratio Λ/G",
+        default: DEFAULT_LAME_RATIO,
+        range: ParameterRange::at_least(0.0),
+    }];
+    fn with_parameters(phi0: f64, values: &[f64]) -> Result<Self, PoroError> {
+        Self::with_lame_ratio(phi0, values[0])
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [self.ratio, 0.0]
     }
 }
 

@@ -17,7 +17,12 @@
 //! Both kinds of law are normalised so that k(φ0) = 1 and dσ'/dφ(φ0) = 1/(1 − φ0) (i.e.
 //! σ'_J(1) = 1), which makes the poroelastic diffusivity D(φ0) = 1 (eq. 2.15 made
 //! dimensionless by D_{f,0} = k0 M/μ, §2.9). The domain of every law is φ ∈ (0, 1), i.e.
-//! J ∈ (1 − φ0, ∞); the checked (provided) methods return [`PoroError`] outside it.
+//! J ∈ (1 − φ0, ∞), cut at a largest volume ratio for the exponential laws (`holmes_mow.rs`,
+//! where the exponential factor reaches e^100); the checked (provided) methods return
+//! [`PoroError`] outside it.
+//!
+//! The built-in laws carry their parameters ([`BuiltinLaw`]) and are chosen at run time by
+//! their written form `name:key=value,…` ([`LawSpec`], `law_spec.rs`).
 //!
 //! A user's own law plugs in by implementing the trait (see
 //! `examples/custom_permeability.rs`); the model code is generic over
@@ -27,6 +32,8 @@ mod builtin;
 mod diffusivity;
 mod elasticity;
 mod elasticity_law;
+mod holmes_mow;
+mod law_spec;
 mod permeability;
 mod permeability_law;
 
@@ -36,8 +43,24 @@ pub use elasticity::{
     Standard, VolumetricTerm, DEFAULT_LAME_RATIO,
 };
 pub use elasticity_law::{ElasticityKind, ElasticityLaw};
+pub use holmes_mow::{
+    HolmesMowPermeability, HolmesMowSolid, DEFAULT_HOLMES_MOW_BETA, DEFAULT_HOLMES_MOW_KAPPA,
+    DEFAULT_HOLMES_MOW_M, EXPONENT_CAP,
+};
+pub use law_spec::{
+    describe_parameters, BuiltinLaw, LawKind, LawParameter, LawSpec, ParameterRange,
+    MAX_LAW_PARAMETERS,
+};
 pub use permeability::{ConstantPermeability, KozenyCarman, PowerLaw, DEFAULT_POWER_EXPONENT};
 pub use permeability_law::{PermeabilityKind, PermeabilityLaw};
+
+/// An elasticity law with its parameters, before φ0 is known (`hencky`,
+/// `neo-hookean:lambda_over_g=0.515`).
+pub type ElasticitySpec = LawSpec<ElasticityKind>;
+
+/// A permeability law with its parameters, before φ0 is known (`power-law:n=3`,
+/// `holmes-mow:kappa=1,m=4`).
+pub type PermeabilitySpec = LawSpec<PermeabilityKind>;
 
 use crate::error::{check_open, PoroError};
 
@@ -88,6 +111,21 @@ pub fn check_porosity(law: &str, phi: f64) -> Result<f64, PoroError> {
     }
 }
 
+/// Refuses a volume ratio beyond `max`, the largest an exponential law evaluates
+/// ([`PoroError::BeyondExponentialRange`]); `max = ∞` accepts every J.
+pub fn check_exponential_range(law: &str, phi0: f64, j: f64, max: f64) -> Result<f64, PoroError> {
+    if j <= max {
+        Ok(j)
+    } else {
+        Err(PoroError::BeyondExponentialRange {
+            law: law.to_owned(),
+            j,
+            max,
+            phi_max: porosity_of_volume_ratio(phi0, max),
+        })
+    }
+}
+
 /// Refuses a volume ratio outside (1 − φ0, ∞) (NaN and ∞ included) on behalf of `law`.
 pub fn check_volume_ratio(law: &str, phi0: f64, j: f64) -> Result<f64, PoroError> {
     let min = 1.0 - phi0;
@@ -114,21 +152,33 @@ pub trait Elasticity {
     /// The relaxed porosity φ0 at which σ' = 0.
     fn relaxed_porosity(&self) -> f64;
 
-    /// σ'(J), dσ'/dJ and d²σ'/dJ². Called only with J ∈ (1 − φ0, ∞) by the provided
-    /// methods; implementors may assume that range.
+    /// σ'(J), dσ'/dJ and d²σ'/dJ². Called only with J ∈ (1 − φ0, J_max] by the provided
+    /// methods ([`max_volume_ratio`](Elasticity::max_volume_ratio)); implementors may assume
+    /// that range.
     fn evaluate_j(&self, j: f64) -> Derivatives2;
 
-    /// σ'(J) and its first two J-derivatives, checking J ∈ (1 − φ0, ∞).
+    /// The largest volume ratio J_max the law evaluates: ∞ (the default) for a law whose
+    /// values are finite for every J; an exponential law's factor would approach the overflow
+    /// of double precision beyond it.
+    fn max_volume_ratio(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    /// σ'(J) and its first two J-derivatives, checking J ∈ (1 − φ0, J_max].
     fn response_j(&self, j: f64) -> Result<Derivatives2, PoroError> {
-        let j = check_volume_ratio(self.name(), self.relaxed_porosity(), j)?;
+        let phi0 = self.relaxed_porosity();
+        let j = check_volume_ratio(self.name(), phi0, j)?;
+        let j = check_exponential_range(self.name(), phi0, j, self.max_volume_ratio())?;
         Ok(self.evaluate_j(j))
     }
 
-    /// σ'(φ), dσ'/dφ and d²σ'/dφ², checking φ ∈ (0, 1).
+    /// σ'(φ), dσ'/dφ and d²σ'/dφ², checking φ ∈ (0, 1) (and J ≤ J_max).
     fn response(&self, phi: f64) -> Result<Derivatives2, PoroError> {
         let phi = check_porosity(self.name(), phi)?;
-        let solid0 = 1.0 - self.relaxed_porosity();
+        let phi0 = self.relaxed_porosity();
+        let solid0 = 1.0 - phi0;
         let j = solid0 / (1.0 - phi);
+        let j = check_exponential_range(self.name(), phi0, j, self.max_volume_ratio())?;
         let j_phi = j * j / solid0;
         let j_phiphi = 2.0 * j * j * j / (solid0 * solid0);
         let s = self.evaluate_j(j);
@@ -167,12 +217,24 @@ pub trait Permeability {
     /// The relaxed porosity φ0 at which k = 1.
     fn relaxed_porosity(&self) -> f64;
 
-    /// k(φ) and dk/dφ. Called only with φ ∈ (0, 1) by the provided methods.
+    /// k(φ) and dk/dφ. Called only with φ ∈ (0, 1) and J(φ) ≤ J_max by the provided methods
+    /// ([`max_volume_ratio`](Permeability::max_volume_ratio)).
     fn evaluate(&self, phi: f64) -> Derivatives1;
 
-    /// k(φ) and dk/dφ, checking φ ∈ (0, 1).
+    /// The largest volume ratio J_max the law evaluates (as
+    /// [`Elasticity::max_volume_ratio`]; ∞ by default).
+    fn max_volume_ratio(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    /// k(φ) and dk/dφ, checking φ ∈ (0, 1) (and J ≤ J_max).
     fn response(&self, phi: f64) -> Result<Derivatives1, PoroError> {
         let phi = check_porosity(self.name(), phi)?;
+        let max = self.max_volume_ratio();
+        if max < f64::INFINITY {
+            let phi0 = self.relaxed_porosity();
+            check_exponential_range(self.name(), phi0, volume_ratio(phi0, phi), max)?;
+        }
         Ok(self.evaluate(phi))
     }
 

@@ -6,9 +6,10 @@
 //! | power law (appendix A) | (φ/φ0)^n, n = 3 in the paper | (n/φ0)(φ/φ0)^(n−1) |
 //! | constant | 1 | 0 |
 //!
-//! All three have k(φ0) = 1 and k > 0 on (0, 1).
+//! All three have k(φ0) = 1 and k > 0 on (0, 1). The Holmes–Mow law is in `holmes_mow.rs`.
 
-use super::{check_phi0, Derivatives1, Permeability, PermeabilityKind};
+use super::{check_phi0, BuiltinLaw, Derivatives1, Permeability, PermeabilityKind};
+use super::{LawParameter, ParameterRange, MAX_LAW_PARAMETERS};
 use crate::error::PoroError;
 
 /// The power-law exponent used in the paper's appendix A.
@@ -30,6 +31,16 @@ impl KozenyCarman {
             phi0,
             prefactor: solid0 * solid0 / (phi0 * phi0 * phi0),
         })
+    }
+}
+
+impl BuiltinLaw for KozenyCarman {
+    const PARAMETERS: &'static [LawParameter] = &[];
+    fn with_parameters(phi0: f64, _values: &[f64]) -> Result<Self, PoroError> {
+        Self::new(phi0)
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [0.0; MAX_LAW_PARAMETERS]
     }
 }
 
@@ -82,6 +93,21 @@ impl PowerLaw {
     }
 }
 
+impl BuiltinLaw for PowerLaw {
+    const PARAMETERS: &'static [LawParameter] = &[LawParameter {
+        key: "n",
+        meaning: "exponent of φ/φ0",
+        default: DEFAULT_POWER_EXPONENT,
+        range: ParameterRange::above(0.0),
+    }];
+    fn with_parameters(phi0: f64, values: &[f64]) -> Result<Self, PoroError> {
+        Self::with_exponent(phi0, values[0])
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [self.exponent, 0.0]
+    }
+}
+
 impl Permeability for PowerLaw {
     fn name(&self) -> &str {
         PermeabilityKind::PowerLaw.name()
@@ -112,6 +138,16 @@ impl ConstantPermeability {
         Ok(Self {
             phi0: check_phi0(phi0)?,
         })
+    }
+}
+
+impl BuiltinLaw for ConstantPermeability {
+    const PARAMETERS: &'static [LawParameter] = &[];
+    fn with_parameters(phi0: f64, _values: &[f64]) -> Result<Self, PoroError> {
+        Self::new(phi0)
+    }
+    fn parameter_values(&self) -> [f64; MAX_LAW_PARAMETERS] {
+        [0.0; MAX_LAW_PARAMETERS]
     }
 }
 

@@ -1,6 +1,8 @@
 //! Constitutive laws: derivatives against central differences, the normalisation
 //! k(φ0) = 1, σ'_φ(φ0) = 1/(1 − φ0), D(φ0) = 1, positivity of D, the Lagrangian
-//! diffusivity, and the typed errors.
+//! diffusivity, and the typed errors. Every built-in law is checked, the exponential
+//! (Holmes–Mow) laws within their representable range J ≤ J_max (`holmes_mow.rs`; beyond it
+//! they refuse with a typed error, checked here too).
 
 use approx::{abs_diff_eq, assert_abs_diff_eq};
 use poroelastic::constitutive::{
@@ -31,6 +33,14 @@ fn permeabilities(phi0: f64) -> Vec<PermeabilityLaw> {
         .collect()
 }
 
+/// Whether φ lies well inside the representable range J ≤ `max_j` of the laws checked
+/// (J ≤ 0.99 J_max; every φ for the laws without an exponential, J_max = ∞). Within it the
+/// exponential laws vary on scales ≥ 1/|d ln f/dφ| ≳ 5e-4 ℓ at the grid points, so the
+/// truncation error of the differences below stays ≲ 3e-7.
+fn in_range(phi0: f64, phi: f64, max_j: f64) -> bool {
+    volume_ratio(phi0, phi) <= 0.99 * max_j
+}
+
 /// Central difference with step h = 1e-5 ℓ, ℓ = min(φ, 1 − φ) the distance to the edge of
 /// the domain (the length over which the laws vary by O(1)): truncation (h/ℓ)²/6 ≈ 2e-11
 /// and rounding ε/(h/ℓ) ≈ 2e-11 relative, both far below the 1e-6 asserted. The error is
@@ -53,6 +63,9 @@ fn elasticity_derivatives_match_central_differences() {
     for phi0 in PHI0S {
         for law in elasticities(phi0) {
             for phi in grid() {
+                if !in_range(phi0, phi, law.max_volume_ratio()) {
+                    continue;
+                }
                 let r = law.response(phi).unwrap();
                 let name = format!("{} dσ'/dφ (φ0 = {phi0})", law.name());
                 check_derivative(&name, phi, |p| law.stress(p).unwrap(), r.first);
@@ -91,6 +104,9 @@ fn permeability_derivatives_match_central_differences() {
     for phi0 in PHI0S {
         for law in permeabilities(phi0) {
             for phi in grid() {
+                if !in_range(phi0, phi, law.max_volume_ratio()) {
+                    continue;
+                }
                 let k = law.response(phi).unwrap();
                 let name = format!("{} dk/dφ (φ0 = {phi0})", law.name());
                 check_derivative(&name, phi, |p| law.permeability(p).unwrap(), k.first);
@@ -164,10 +180,18 @@ fn diffusivity_is_positive_on_a_fine_grid_except_hencky_beyond_j_e() {
         for e in elasticities(phi0) {
             for k in permeabilities(phi0) {
                 let c = Constitutive::new(e, k).unwrap();
+                let max_j = e.max_volume_ratio().min(k.max_volume_ratio());
                 for i in 1..10_000 {
                     let phi = i as f64 * 1e-4;
                     let d = c.diffusivity(phi);
-                    if e.kind() == ElasticityKind::Hencky && phi >= hencky_limit(phi0) {
+                    if volume_ratio(phi0, phi) > max_j {
+                        assert!(
+                            matches!(d, Err(PoroError::BeyondExponentialRange { .. })),
+                            "{}/{} at φ = {phi}: {d:?}",
+                            e.name(),
+                            k.name()
+                        );
+                    } else if e.kind() == ElasticityKind::Hencky && phi >= hencky_limit(phi0) {
                         assert!(
                             matches!(d, Err(PoroError::NonPositiveDiffusivity { .. })),
                             "Hencky/{} at φ = {phi}: {d:?}",
@@ -203,8 +227,12 @@ fn diffusivity_derivative_matches_central_differences() {
         for e in elasticities(phi0) {
             for k in permeabilities(phi0) {
                 let c = Constitutive::new(e, k).unwrap();
+                let max_j = e.max_volume_ratio().min(k.max_volume_ratio());
                 for phi in grid() {
                     if e.kind() == ElasticityKind::Hencky && phi > hencky_limit(phi0) - 0.01 {
+                        continue;
+                    }
+                    if !in_range(phi0, phi, max_j) {
                         continue;
                     }
                     let d = c.diffusivity_with_derivative(phi).unwrap();
@@ -224,8 +252,12 @@ fn lagrangian_diffusivity_is_consistent() {
         for e in elasticities(phi0) {
             for k in permeabilities(phi0) {
                 let c = Constitutive::new(e, k).unwrap();
+                let max_j = e.max_volume_ratio().min(k.max_volume_ratio());
                 for phi in grid() {
                     if e.kind() == ElasticityKind::Hencky && phi > hencky_limit(phi0) - 0.01 {
+                        continue;
+                    }
+                    if !in_range(phi0, phi, max_j) {
                         continue;
                     }
                     let j = volume_ratio(phi0, phi);

@@ -7,6 +7,7 @@ mod continuation;
 mod diagnosis;
 mod dimensional;
 mod fresnel;
+mod holmes_mow;
 mod linear_solutions;
 mod loading_parameters;
 mod prop_constitutive;

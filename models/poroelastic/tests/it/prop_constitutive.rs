@@ -1,4 +1,7 @@
-//! Property tests of every constitutive law (proptest): on random φ0 and φ in (0, 1),
+//! Property tests of the paper's constitutive laws (proptest; the first four elasticity and
+//! three permeability kinds, `e in 0..4`, `p in 0..3`; the exponential Holmes–Mow laws, finite
+//! only up to their J_max, are checked in `holmes_mow.rs` and `constitutive.rs`): on random φ0
+//! and φ in (0, 1),
 //!
 //! - every value and derivative is finite on (0, 1), and values outside (0, 1) are refused;
 //! - σ'(φ0) = 0, dσ'/dφ(φ0) = 1/(1 − φ0) (σ'_J(1) = 1 and dJ/dφ = J²/(1 − φ0)), k(φ0) = 1;
