@@ -19,6 +19,10 @@
 //!    ([`error_estimate`]);
 //! 5. **write**: [`output`] writes `summary.json`, `cycle.csv`, `profiles.csv`, `probes.csv`.
 //!
+//! A non-periodic loading protocol (a step, a ramp and hold, a table; stress control) is run
+//! from its static pre-load by [`protocol_run`] and written by [`history_output`]
+//! (`history.csv`).
+//!
 //! ```no_run
 //! use poro_cli::{plan::Plan, run::run, scenario::ScenarioFile};
 //!
@@ -40,9 +44,11 @@ pub mod console;
 pub mod commands;
 pub mod error;
 pub mod error_estimate;
+pub mod history_output;
 pub mod limits;
 pub mod output;
 pub mod plan;
+pub mod protocol_run;
 pub mod refine;
 pub mod request;
 pub mod run;

@@ -236,5 +236,9 @@ pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
     } else {
         write_atomic(&probes, probes_csv(&run.model)?.as_bytes())?;
     }
+    if !run.scenario.protocol.history {
+        // Nor would a history.csv (written beside these files only with `history`).
+        remove_if_present(&dir.join("history.csv"))?;
+    }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

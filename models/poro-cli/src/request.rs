@@ -64,6 +64,15 @@ impl RunRequest {
     /// ([`with_limits`]).
     pub fn run(&self, console: &dyn Console) -> Result<RunResult, CliError> {
         let scenario = self.scenario(console)?;
+        if !scenario.protocol.is_periodic() {
+            return Err(CliError::out_of_range(
+                "waveform",
+                scenario.protocol.waveform.name(),
+                "the periodic sine under displacement control, without offset or t_end, for a \
+                 run to the periodic regime (`poro run` runs the other protocols and writes \
+                 history.csv: crate::protocol_run)",
+            ));
+        }
         let result = match self.target_error {
             Some(target) => {
                 let seconds = run_seconds(self.max_seconds)?;

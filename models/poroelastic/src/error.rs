@@ -126,6 +126,73 @@ pub enum PoroError {
         /// The fixed number of cycles asked for.
         cycles: usize,
     },
+    /// A load table (`t,value` rows) with a bad row: names the file, the line and the value.
+    #[error("table {path}: line {line}: `{value}`: {reason}")]
+    Table {
+        /// The table's file name (as given).
+        path: String,
+        /// The line, from 1.
+        line: usize,
+        /// The offending text.
+        value: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// A jump of the piston position (a displacement `step`, or a displacement table whose
+    /// value at t = 0 is not 0) would need an infinite fluid flux through the piston.
+    #[error(
+        "parameter waveform = {waveform} is not allowed under displacement control: a jump of \
+         the piston position by {jump} at t = 0 needs an infinite fluid flux through the piston \
+         (use a ramp-hold with a short ramp time, or stress control for a load step)"
+    )]
+    DisplacementJump {
+        /// The waveform's name.
+        waveform: &'static str,
+        /// The size of the jump.
+        jump: f64,
+    },
+    /// Stress control asked of a formulation that has no Dirichlet end for it.
+    #[error(
+        "parameter control = stress is not available in the {formulation} formulation: the \
+         piston position is then a global unknown; use formulation = lagrangian, where the \
+         load fixes J at the piston"
+    )]
+    StressControlFormulation {
+        /// The formulation asked for.
+        formulation: &'static str,
+    },
+    /// A load outside what the elasticity law can carry at equilibrium.
+    #[error(
+        "parameter {name} = {value}: the load S = {load} on the piston is outside what the \
+         {law} law allows, ({min}, {max}) ({reason})"
+    )]
+    LoadOutOfRange {
+        /// The parameter that set the load (`amplitude`, `offset` or `table`).
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The load S (compression positive) it implies.
+        load: f64,
+        /// The elasticity law.
+        law: String,
+        /// The smallest admissible load (the largest tension, negative).
+        min: f64,
+        /// The largest admissible load (the compression that closes the pores).
+        max: f64,
+        /// Which limit is passed.
+        reason: &'static str,
+    },
+    /// A run until equilibrium did not reach it within its time budget.
+    #[error(
+        "no equilibrium by t = {t}: the state still departs from the exact static one by \
+         {departure:.3e} times the tolerance rtol |u_∞| + atol; give t_end"
+    )]
+    NoEquilibrium {
+        /// The time reached.
+        t: f64,
+        /// max_k |u_k − u_∞| / (rtol |u_∞| + atol) at t.
+        departure: f64,
+    },
     /// A run setting outside its allowed range.
     #[error("run setting {name} = {value} is outside its allowed range {allowed}")]
     InvalidSetting {

@@ -17,6 +17,8 @@
 //!   ([`ElasticityLaw`], [`PermeabilityLaw`]) and the pair [`Constitutive`] that the model
 //!   code is generic over, with D(φ), D'(φ) and the Lagrangian D_L(J).
 //! - [`loading`]: the piston motion ([`Loading`]; [`CosineLoading`], [`RampHold`], [`Ramped`]).
+//! - [`protocol`]: displacement or stress control, waveforms (sine, step, ramp-hold, table)
+//!   and a static pre-load ([`Protocol`]).
 //! - [`parameters`]: validated (φ0, A, T).
 //! - [`defaults`]: the measured default numerics (resolution, tolerances).
 //! - [`diagnosis`]: what to change after a failed run, with a second integrator's opinion on
@@ -34,6 +36,7 @@ pub mod dimensional;
 pub mod error;
 pub mod loading;
 pub mod parameters;
+pub mod protocol;
 pub mod simulation;
 
 pub use constitutive::{
@@ -43,3 +46,4 @@ pub use constitutive::{
 pub use error::PoroError;
 pub use loading::{CosineLoading, Loading, RampHold, Ramped};
 pub use parameters::Parameters;
+pub use protocol::{Control, Protocol, Waveform, WaveformKind};

@@ -35,6 +35,18 @@ pub trait Loading {
     fn settled_time(&self) -> f64 {
         0.0
     }
+    /// The load S(t) on the piston (compression positive, scaled by M) when the piston is
+    /// stress-controlled ([`crate::protocol::Protocol::stress`]); `None` (the default) when
+    /// [`position`](Self::position) prescribes it. Under stress control the position is an
+    /// outcome of the model, which measures it from the state.
+    fn load(&self, _t: f64) -> Option<f64> {
+        None
+    }
+    /// Under stress control, the load S(0⁻) the layer is in equilibrium with at t = 0 (before
+    /// a step); `None` under displacement control.
+    fn preload(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// The quintic smooth step s(u) = 10u³ − 15u⁴ + 6u⁵ on [0, 1] (u clamped), and its

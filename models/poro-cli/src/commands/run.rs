@@ -5,11 +5,14 @@
 
 use crate::console::Console;
 use crate::error::CliError;
+use crate::history_output::{history_csv, write_protocol_run};
 use crate::output::write_run;
+use crate::protocol_run::{self, ProtocolRun};
 use crate::refine::describe;
 use crate::request::RunRequest;
 use crate::run::RunResult;
-use crate::scenario::{ScenarioArgs, ScenarioFile};
+use crate::scenario::{ProtocolChoice, Scenario, ScenarioArgs, ScenarioFile};
+use mol_io::write_atomic;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -69,8 +72,38 @@ pub fn request(args: &RunArgs) -> Result<RunRequest, CliError> {
 /// Runs `poro run`: scenario, plan, run ([`RunRequest::run`]), write, and the summary lines on
 /// `console`.
 pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
-    let run = request(args)?.run(console)?;
+    let request = request(args)?;
+    let scenario = request
+        .file
+        .clone()
+        .overridden_by(request.options.clone())
+        .resolve()?;
+    if !scenario.protocol.is_periodic() {
+        if let Some(target) = args.target_error {
+            return Err(CliError::out_of_range(
+                "target-error",
+                target,
+                "only for the periodic sine loading (its error is that of φ(a, t) over a cycle)",
+            ));
+        }
+        let run = protocol_run::run(&scenario, args.max_seconds, None)?;
+        write_protocol_run(&args.out, &run)?;
+        report_history(&run, &args.out, console);
+        return Ok(());
+    }
+    let run = request.run(console)?;
+    let history = if run.scenario.protocol.history {
+        Some(periodic_history(&run, args.max_seconds)?)
+    } else {
+        None
+    };
     write_run(&args.out, &run)?;
+    if let Some(history) = &history {
+        write_atomic(
+            &args.out.join("history.csv"),
+            history_csv(&history.result.samples)?.as_bytes(),
+        )?;
+    }
     report(&run, &args.out, console);
     match &run.error_estimate {
         Some(e) if !e.met => Err(CliError::TargetNotReached {
@@ -80,6 +113,80 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         }),
         _ => Ok(()),
     }
+}
+
+/// The history of a periodic run for `--history`: the same scenario integrated from rest over
+/// the cycles the run integrated, as a history run with `samples` rows per cycle (a second
+/// integration; under shooting, the trajectory from rest over as many periods, not the
+/// shooting iterates).
+fn periodic_history(run: &RunResult, max_seconds: Option<f64>) -> Result<ProtocolRun, CliError> {
+    let s = &run.scenario;
+    if s.ramp_cycles > 0 {
+        return Err(CliError::out_of_range(
+            "history",
+            "true",
+            "with ramp_cycles = 0 (the history of a ramped-up run is not available)",
+        ));
+    }
+    let cycles = run.model.cycles.max(1);
+    let scenario = Scenario {
+        samples: (s.samples - 1) * cycles + 1,
+        protocol: ProtocolChoice {
+            t_end: Some(cycles as f64 * s.period),
+            ..s.protocol.clone()
+        },
+        ..s.clone()
+    };
+    protocol_run::run(&scenario, max_seconds, None)
+}
+
+/// The summary lines of a finished history run written to `out`.
+fn report_history(run: &ProtocolRun, out: &Path, console: &dyn Console) {
+    let s = &run.scenario;
+    let p = &s.protocol;
+    let r = &run.result;
+    say!(
+        console,
+        "poro: φ0 = {}, {} control, {} waveform, amplitude {}, offset {} ({} elasticity, {} \
+         permeability, {} on {} n = {}, {})",
+        s.phi0,
+        p.control,
+        p.waveform,
+        s.amplitude,
+        p.offset,
+        s.elasticity,
+        s.permeability,
+        s.formulation,
+        s.discretisation,
+        s.n,
+        s.integrator
+    );
+    let end = if p.t_end.is_some() {
+        format!("to t_end = {}", r.t_end)
+    } else {
+        format!("to equilibrium at t = {:.6}", r.t_end)
+    };
+    say!(
+        console,
+        "  integrated {end}; final settlement a = {:.8} (exact static {:.8})",
+        r.samples.last().map_or(f64::NAN, |x| x.a),
+        r.final_settlement
+    );
+    say!(
+        console,
+        "  mass error {:.1e}; {} steps, {} rejected, {:.2} s",
+        r.mass_error,
+        r.stats.accepted_steps,
+        r.stats.rejected_steps,
+        r.wall_seconds
+    );
+    say!(
+        console,
+        "  wrote {}/summary.json, history.csv ({} rows){}",
+        out.display(),
+        r.samples.len(),
+        if s.probes.is_empty() { "" } else { ", probes.csv" }
+    );
 }
 
 /// The summary lines of a finished run written to `out`.
@@ -171,12 +278,17 @@ fn report(run: &RunResult, out: &Path, console: &dyn Console) {
     );
     say!(
         console,
-        "  wrote {}/summary.json, cycle.csv, profiles.csv{}",
+        "  wrote {}/summary.json, cycle.csv, profiles.csv{}{}",
         out.display(),
         if scenario.probes.is_empty() {
             ""
         } else {
             ", probes.csv"
+        },
+        if scenario.protocol.history {
+            ", history.csv"
+        } else {
+            ""
         }
     );
 }

@@ -2,7 +2,8 @@
 //! (`scenario file`, `[base]` of a sweep), in their declared order. Everything else is derived:
 //!
 //! - [`grid_keys`]: the keys a sweep may vary, the scenario keys without `probes` (a sweep
-//!   records piston values only), in the same order, which is the order of the Cartesian
+//!   records piston values only) and without the [`PROTOCOL_KEYS`] (a sweep runs the periodic
+//!   loading), in the same order, which is the order of the Cartesian
 //!   product (`crate::sweep`);
 //! - [`parameter_columns`]: the parameter columns of `sweep.csv`, the grid keys with `cycles`
 //!   written `requested_cycles` (the `cycles` column is the number integrated).
@@ -14,8 +15,20 @@
 use super::ScenarioFile;
 use serde::de::{self, Deserialize, Deserializer, Visitor};
 
-/// The key of a scenario that a sweep may not vary.
+/// The key of a scenario that a sweep may not vary: a sweep records piston values only.
 pub const NOT_SWEPT: &str = "probes";
+
+/// The keys of the loading protocol (`super::protocol`), which a sweep may not set either: a
+/// sweep runs the paper's periodic loading to its periodic regime.
+pub const PROTOCOL_KEYS: [&str; 7] = [
+    "control",
+    "waveform",
+    "ramp_time",
+    "table",
+    "offset",
+    "t_end",
+    "history",
+];
 
 /// A deserializer that only records the field names of the struct asked for.
 struct FieldNames(Option<&'static [&'static str]>);
@@ -59,7 +72,7 @@ pub fn grid_keys() -> Vec<&'static str> {
     scenario_keys()
         .iter()
         .copied()
-        .filter(|k| *k != NOT_SWEPT)
+        .filter(|k| *k != NOT_SWEPT && !PROTOCOL_KEYS.contains(k))
         .collect()
 }
 
@@ -98,10 +111,20 @@ mod tests {
                 "max_cycles",
                 "probes",
                 "periodic",
-                "ramp_cycles"
+                "ramp_cycles",
+                "control",
+                "waveform",
+                "ramp_time",
+                "table",
+                "offset",
+                "t_end",
+                "history"
             ]
         );
-        assert_eq!(grid_keys().len(), scenario_keys().len() - 1);
+        assert_eq!(
+            grid_keys().len(),
+            scenario_keys().len() - 1 - PROTOCOL_KEYS.len()
+        );
         assert_eq!(parameter_columns()[11], "requested_cycles");
         assert_eq!(parameter_columns().last(), Some(&"ramp_cycles"));
     }

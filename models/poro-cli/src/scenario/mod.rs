@@ -25,23 +25,34 @@
 //! probes = [0.25, 0.5]     # X of the time series in probes.csv (optional)
 //! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
 //! ramp_cycles = 0          # the amplitude grows smoothly from 0 to A over this many cycles
+//! control = "displacement" # displacement | stress (amplitude and offset are then loads)
+//! waveform = "sine"        # sine | step | ramp-hold | table
+//! # ramp_time = 0.5        # ramp-hold: the linear ramp's duration
+//! # table = "load.csv"     # table: rows t,value, interpolated by a monotone cubic
+//! offset = 0.0             # static pre-load at equilibrium before the waveform starts
+//! # t_end = 5.0            # end of a history run (default: until equilibrium)
+//! history = false          # also write history.csv for a periodic run
 //! ```
+//!
+//! The protocol keys are validated together ([`protocol`]).
 
 pub mod choice;
 pub mod error;
 pub mod keys;
 pub mod options;
 pub mod pi_number;
+pub mod protocol;
 pub mod toml_text;
 
 pub use choice::{Choice, Discretisation, Integrator};
 pub use error::ScenarioError;
 pub use options::ScenarioArgs;
 pub use pi_number::{parse_pi_number, PiNumber};
+pub use protocol::ProtocolChoice;
 
 use choice::deserialize_optional;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticityKind, PermeabilityKind};
+use poroelastic::{Control, ElasticityKind, PermeabilityKind, WaveformKind};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -97,6 +108,22 @@ pub struct ScenarioFile {
     pub periodic: Option<PeriodicMethod>,
     /// Cycles over which the amplitude grows smoothly from 0 to A before the run proper.
     pub ramp_cycles: Option<usize>,
+    /// What the piston prescribes: its position or the load on it.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub control: Option<Control>,
+    /// The waveform of the loading.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub waveform: Option<WaveformKind>,
+    /// The ramp time of a ramp-hold.
+    pub ramp_time: Option<f64>,
+    /// The table file of a table waveform.
+    pub table: Option<String>,
+    /// The static pre-load at equilibrium before the waveform starts.
+    pub offset: Option<f64>,
+    /// The end time of a history run.
+    pub t_end: Option<f64>,
+    /// Whether a periodic run also writes `history.csv`.
+    pub history: Option<bool>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -163,6 +190,9 @@ pub struct Scenario {
     /// Cycles over which the amplitude grows smoothly from 0 to A (`poroelastic::Ramped`)
     /// before the run proper (0: the full amplitude from rest, the paper's start).
     pub ramp_cycles: usize,
+    /// The loading protocol (control, waveform, offset, end time; [`protocol`]).
+    #[serde(flatten)]
+    pub protocol: ProtocolChoice,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -191,6 +221,7 @@ impl Default for Scenario {
             probes: Vec::new(),
             periodic: PeriodicMethod::Auto,
             ramp_cycles: 0,
+            protocol: ProtocolChoice::default(),
             n_default: true,
         }
     }
@@ -259,6 +290,13 @@ impl ScenarioFile {
             probes: other.probes.or(self.probes),
             periodic: other.periodic.or(self.periodic),
             ramp_cycles: other.ramp_cycles.or(self.ramp_cycles),
+            control: other.control.or(self.control),
+            waveform: other.waveform.or(self.waveform),
+            ramp_time: other.ramp_time.or(self.ramp_time),
+            table: other.table.or(self.table),
+            offset: other.offset.or(self.offset),
+            t_end: other.t_end.or(self.t_end),
+            history: other.history.or(self.history),
         }
     }
 
@@ -270,13 +308,37 @@ impl ScenarioFile {
             return Err(out_of_range("phi0", phi0, "(0, 1)"));
         }
         let amplitude = self.amplitude.unwrap_or(d.amplitude);
-        if !(amplitude > 0.0 && amplitude < phi0) {
+        let control = self.control.unwrap_or_default();
+        if control == Control::Stress {
+            // A load: its range is the elasticity law's, checked when the plan is made.
+            if !(amplitude.is_finite() && amplitude != 0.0) {
+                return Err(out_of_range(
+                    "amplitude",
+                    amplitude,
+                    "finite and non-zero (the load S, compression positive, scaled by M)",
+                ));
+            }
+        } else if !(amplitude > 0.0 && amplitude < phi0) {
             return Err(out_of_range(
                 "amplitude",
                 amplitude,
                 format!("(0, phi0 = {phi0}): A >= phi0 closes the pores"),
             ));
         }
+        let protocol = protocol::resolve(
+            protocol::ProtocolKeys {
+                control: self.control,
+                waveform: self.waveform,
+                ramp_time: self.ramp_time,
+                table: self.table.clone(),
+                offset: self.offset,
+                t_end: self.t_end,
+                history: self.history,
+            },
+            phi0,
+            amplitude,
+        )?;
+        let formulation = protocol::formulation(control, self.formulation, d.formulation)?;
         let period = match self.period {
             None => d.period,
             Some(PiNumber::Number(x)) => x,
@@ -299,6 +361,10 @@ impl ScenarioFile {
         let n_min = discretisation.min_n();
         let n = self.n.unwrap_or_else(|| match discretisation {
             Discretisation::Chebyshev => default_chebyshev_degree(period),
+            // A history run has no cycle boundary layer to cluster for: uniform cells.
+            Discretisation::FiniteVolume if !protocol.is_periodic() => {
+                poroelastic::defaults::DEFAULT_FINITE_VOLUME_CELLS
+            }
             Discretisation::FiniteVolume => {
                 default_finite_volume_grid(None, phi0, amplitude, period).resolution()
             }
@@ -375,6 +441,7 @@ impl ScenarioFile {
             ));
         }
         Ok(Scenario {
+            protocol,
             ramp_cycles,
             n_default: self.n.is_none(),
             periodic,
@@ -384,7 +451,7 @@ impl ScenarioFile {
             period,
             elasticity: self.elasticity.unwrap_or(d.elasticity),
             permeability: self.permeability.unwrap_or(d.permeability),
-            formulation: self.formulation.unwrap_or(d.formulation),
+            formulation,
             discretisation,
             n,
             integrator: self.integrator.unwrap_or(d.integrator),

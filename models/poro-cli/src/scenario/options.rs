@@ -7,7 +7,7 @@ use super::choice::{parse, Discretisation, Integrator};
 use super::{PiNumber, ScenarioFile};
 use clap::Args;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticityKind, PermeabilityKind};
+use poroelastic::{Control, ElasticityKind, PermeabilityKind, WaveformKind};
 
 /// Options shared by the commands that define a scenario.
 #[derive(Debug, Clone, Default, Args)]
@@ -63,6 +63,33 @@ pub struct ScenarioArgs {
     /// dynamic testing machine ramps its load (default 0: full amplitude from rest).
     #[arg(long)]
     pub ramp_cycles: Option<usize>,
+    /// What the piston prescribes: displacement (default; --amplitude and --offset are
+    /// positions) or stress (they are loads S, compression positive, scaled by M; the
+    /// formulation is then lagrangian).
+    #[arg(long, value_parser = parse::<Control>)]
+    pub control: Option<Control>,
+    /// Waveform: sine (default, the paper's), step (stress control only), ramp-hold (linear
+    /// ramp over --ramp-time, then hold), table (--table FILE).
+    #[arg(long, value_parser = parse::<WaveformKind>)]
+    pub waveform: Option<WaveformKind>,
+    /// Ramp time τ of --waveform ramp-hold: linear from 0 to the amplitude over τ, then held.
+    #[arg(long, value_name = "TAU", allow_hyphen_values = true)]
+    pub ramp_time: Option<f64>,
+    /// CSV file of rows t,value for --waveform table (monotone cubic interpolation; the last
+    /// value held beyond its end).
+    #[arg(long, value_name = "FILE")]
+    pub table: Option<String>,
+    /// Static pre-load reached at equilibrium before the waveform starts (a position, or a
+    /// load under --control stress).
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    pub offset: Option<f64>,
+    /// End time of a non-periodic protocol (default: until equilibrium to the run's
+    /// tolerances).
+    #[arg(long, value_name = "T_END", allow_hyphen_values = true)]
+    pub t_end: Option<f64>,
+    /// Also write history.csv (t = 0 to the end of the run) for a periodic run.
+    #[arg(long)]
+    pub history: bool,
 }
 
 impl ScenarioArgs {
@@ -87,6 +114,13 @@ impl ScenarioArgs {
             probes: self.probes.clone(),
             periodic: self.periodic,
             ramp_cycles: self.ramp_cycles,
+            control: self.control,
+            waveform: self.waveform,
+            ramp_time: self.ramp_time,
+            table: self.table.clone(),
+            offset: self.offset,
+            t_end: self.t_end,
+            history: self.history.then_some(true),
         }
     }
 }

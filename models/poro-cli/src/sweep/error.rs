@@ -39,6 +39,17 @@ pub enum SweepError {
         /// The sweep file.
         path: String,
     },
+    /// A loading-protocol key in a sweep.
+    #[error(
+        "sweep file {path}: `{key}` is not a sweep key: a sweep runs the periodic sine loading \
+         under displacement control to its periodic regime"
+    )]
+    Protocol {
+        /// The sweep file.
+        path: String,
+        /// The key.
+        key: &'static str,
+    },
     /// `[base]` is not a partial scenario.
     #[error("sweep file {path}: [base]: {message}")]
     Base {

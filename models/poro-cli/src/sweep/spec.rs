@@ -17,7 +17,7 @@
 
 use super::error::SweepError;
 use crate::error::CliError;
-use crate::scenario::keys::{grid_keys, NOT_SWEPT};
+use crate::scenario::keys::{grid_keys, NOT_SWEPT, PROTOCOL_KEYS};
 use crate::scenario::{toml_text, ScenarioFile};
 use toml::{Table, Value};
 
@@ -64,6 +64,12 @@ pub fn from_table(path: &str, top: Table) -> Result<SweepSpec, CliError> {
     let grid = table("grid")?;
     if base.contains_key(NOT_SWEPT) || grid.contains_key(NOT_SWEPT) {
         return Err(SweepError::Probes { path }.into());
+    }
+    if let Some(key) = PROTOCOL_KEYS
+        .into_iter()
+        .find(|k| base.contains_key(*k) || grid.contains_key(*k))
+    {
+        return Err(SweepError::Protocol { path, key }.into());
     }
     // Unknown or mistyped base keys are reported by the scenario reader itself.
     base.clone()
@@ -141,6 +147,8 @@ mod tests {
             ),
             ("[base]\ncolour = 1", "colour"),
             ("[base]\nprobes = [0.5]", "probes"),
+            ("[base]\nwaveform = \"step\"", "waveform"),
+            ("[grid]\nt_end = [1.0, 2.0]", "t_end"),
             ("phi0 = 0.5", "phi0"),
             ("base = 3", "base"),
         ];

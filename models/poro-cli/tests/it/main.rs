@@ -6,6 +6,7 @@ mod error_messages;
 mod figure_cli;
 mod limits;
 mod prop_scenario;
+mod protocol_cli;
 mod shooting_summary;
 mod stress_subset;
 mod sweep_cases;

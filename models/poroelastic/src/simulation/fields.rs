@@ -60,6 +60,18 @@ pub struct PointFields {
     pub p: f64,
 }
 
+/// The piston measured from the state, when the loading does not prescribe it (stress
+/// control).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piston {
+    /// Position a = 1 − ∫ J dX.
+    pub a: f64,
+    /// Velocity ȧ = v_s(0, t).
+    pub a_dot: f64,
+    /// The prescribed (Dirichlet) value of the unknown at the piston.
+    pub value: f64,
+}
+
 /// The state at one time, ready to evaluate derived fields.
 pub struct Profile<'a, E, K, L, D> {
     law: &'a PoroLaw<E, K, L>,
@@ -67,6 +79,8 @@ pub struct Profile<'a, E, K, L, D> {
     values: &'a [f64],
     a: f64,
     a_dot: f64,
+    /// The Dirichlet value at the piston, where one is prescribed.
+    piston_value: Option<f64>,
     mean_porosity: f64,
     sigma_piston: f64,
 }
@@ -90,16 +104,45 @@ where
         mean_porosity: f64,
     ) -> Result<Self, PoroError> {
         let loading = law.loading();
+        let piston = Piston {
+            a: loading.position(t),
+            a_dot: loading.velocity(t),
+            value: disc.boundary_value(values, Side::Left),
+        };
+        Self::build(law, disc, values, mean_porosity, piston, None)
+    }
+
+    /// The profile of `values` with the piston measured from the state and the Dirichlet
+    /// value `piston.value` at X = 0 (stress control).
+    pub fn with_piston(
+        law: &'a PoroLaw<E, K, L>,
+        disc: &'a D,
+        values: &'a [f64],
+        mean_porosity: f64,
+        piston: Piston,
+    ) -> Result<Self, PoroError> {
+        Self::build(law, disc, values, mean_porosity, piston, Some(piston.value))
+    }
+
+    fn build(
+        law: &'a PoroLaw<E, K, L>,
+        disc: &'a D,
+        values: &'a [f64],
+        mean_porosity: f64,
+        piston: Piston,
+        piston_value: Option<f64>,
+    ) -> Result<Self, PoroError> {
         let mut profile = Self {
             law,
             disc,
             values,
-            a: loading.position(t),
-            a_dot: loading.velocity(t),
+            a: piston.a,
+            a_dot: piston.a_dot,
+            piston_value,
             mean_porosity,
             sigma_piston: 0.0,
         };
-        let phi_piston = profile.porosity(disc.boundary_value(values, Side::Left));
+        let phi_piston = profile.porosity(piston.value);
         profile.sigma_piston = profile.stress(phi_piston)?;
         Ok(profile)
     }
@@ -126,7 +169,8 @@ where
     /// (second order for finite volumes, where interpolation would extrapolate linearly).
     fn value(&self, xi: f64) -> f64 {
         if xi <= 0.0 {
-            self.disc.boundary_value(self.values, Side::Left)
+            self.piston_value
+                .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Left))
         } else if xi >= 1.0 {
             self.disc.boundary_value(self.values, Side::Right)
         } else {

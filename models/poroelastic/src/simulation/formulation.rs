@@ -13,11 +13,17 @@
 //!   `∂φ/∂x(0) = (1 − φ0) ȧ` (flux `F(0) = −(1 − φ0)ȧ`), `∂φ/∂x(1) = 0`; linear elasticity and
 //!   constant permeability (paper §2.7), `∫ φ dx = φ0 − (1 − φ0) a(t)`.
 //!
+//! Under stress control ([`Loading::load`] is `Some`; Lagrangian only, checked by
+//! `super::model::Model::new`) the piston end is a Dirichlet condition instead,
+//! `J(0, t) = J_S(t)` with `σ'(J_S) = −S(t)` (the drained piston has p = 0, so the effective
+//! stress there carries the whole load; `crate::protocol::statics` inverts the law).
+//!
 //! A constitutive law refusing a state (porosity outside (0, 1), `J ≤ 1 − φ0`, a non-positive
 //! diffusivity) becomes a `StateRefused`, which makes the integrator reject the step.
 
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
+use crate::protocol::StaticBranch;
 use mol_core::StateRefused;
 use mol_space::{BoundaryKind, ConservationLaw, Domain, Dual, Side};
 
@@ -73,6 +79,8 @@ pub struct PoroLaw<E, K, L> {
     formulation: Formulation,
     constitutive: Constitutive<E, K>,
     loading: L,
+    /// The invertible branch of the elasticity law, under stress control.
+    branch: Option<StaticBranch>,
 }
 
 const REFUSAL: &str =
@@ -81,11 +89,29 @@ const REFUSAL: &str =
 impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
     /// The law of `formulation` with the given constitutive pair and loading.
     pub fn new(formulation: Formulation, constitutive: Constitutive<E, K>, loading: L) -> Self {
+        let branch = loading
+            .preload()
+            .map(|_| StaticBranch::of(constitutive.elasticity()));
         Self {
             formulation,
             constitutive,
             loading,
+            branch,
         }
+    }
+
+    /// Under stress control, the volume ratio J_S(t) at the piston (σ'(J_S) = −S(t)).
+    pub fn piston_volume_ratio(&self, t: f64) -> Option<f64> {
+        let branch = self.branch.as_ref()?;
+        let load = self.loading.load(t)?;
+        Some(branch.volume_ratio(self.constitutive.elasticity(), load))
+    }
+
+    /// Under stress control, the volume ratio the layer is in equilibrium with at t = 0.
+    pub fn preload_volume_ratio(&self) -> Option<f64> {
+        let branch = self.branch.as_ref()?;
+        let load = self.loading.preload()?;
+        Some(branch.volume_ratio(self.constitutive.elasticity(), load))
     }
 
     /// The formulation.
@@ -143,13 +169,17 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
         }
     }
 
-    fn boundary_kind(&self, _side: Side) -> BoundaryKind {
-        BoundaryKind::Flux
+    fn boundary_kind(&self, side: Side) -> BoundaryKind {
+        match side {
+            Side::Left if self.branch.is_some() => BoundaryKind::Dirichlet,
+            _ => BoundaryKind::Flux,
+        }
     }
 
     fn boundary_value(&self, side: Side, t: f64) -> f64 {
         match side {
             Side::Right => 0.0,
+            Side::Left if self.branch.is_some() => self.piston_volume_ratio(t).unwrap_or(1.0),
             Side::Left => {
                 let a_dot = self.loading.velocity(t);
                 match self.formulation {

@@ -14,6 +14,7 @@ pub mod grid;
 pub mod history;
 pub mod model;
 pub mod periodic;
+pub mod protocol_run;
 pub mod run;
 pub mod settings;
 pub mod shifted;
@@ -21,9 +22,10 @@ pub mod shifted;
 pub use continuation::{
     continue_in_amplitude, is_breakdown, Continuation, ContinuationSettings, ContinuationStep,
 };
-pub use fields::{PointFields, Profile};
+pub use fields::{Piston, PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
 pub use grid::Grid;
 pub use periodic::{PeriodicMethod, PERIODIC_METHOD_NAMES};
+pub use protocol_run::{run_protocol, ProtocolResult, ProtocolSettings};
 pub use run::{run, run_from, CycleSample, Energy, Extremes, ProfileSnapshot, Range, RunResult};
 pub use settings::{Outputs, RunSettings};

@@ -2,15 +2,23 @@
 //! load-history runner ([`super::history`]): a formulation on a grid as a `MethodOfLines`
 //! system (conserved state `h φ` for the Eulerian form), integrated in the deviation from its
 //! exact total ([`super::shifted`]), and the measurements taken on a state.
+//!
+//! The layer starts in the uniform equilibrium of the loading at t = 0 (`crate::protocol::statics`):
+//! under displacement control `J = 1 − a(0)` (Eulerian `φ = (φ0 − a(0))/(1 − a(0))`, linearised
+//! `φ = φ0 − (1 − φ0) a(0)`), the relaxed state for a(0) = 0; under stress control
+//! `σ'(J) = −S(0⁻)`. Under stress control the total `∫ J dX = 1 − a(t)` is not prescribed (the
+//! piston position is an outcome), so the state is integrated unshifted, and the piston
+//! position and velocity are measured from it: `a = 1 − Σ_k w_k J_k` (the discretisation's
+//! quadrature) and `ȧ = v_s(0, t) = −F(0, t)`, the discrete flux through the Dirichlet end.
 
-use super::fields::{PointFields, Profile};
+use super::fields::{Piston, PointFields, Profile};
 use super::formulation::{Formulation, PoroLaw};
 use super::grid::Grid;
 use super::shifted::{KnownTotal, ShiftedTotal};
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::PoroError;
-use mol_space::{AnyDiscretisation, MethodOfLines, StateForm};
+use mol_space::{AnyDiscretisation, MethodOfLines, Side, StateForm};
 use mol_time::Options;
 
 /// The exact `Σ w_k y_k` of a formulation: `φ0 − a` (Eulerian, conserved), `1 − a`
@@ -24,6 +32,10 @@ pub struct ExactTotal<L> {
 
 impl<L: Loading> KnownTotal for ExactTotal<L> {
     fn total(&self, t: f64) -> (f64, f64) {
+        if self.loading.preload().is_some() {
+            // Stress control: no prescribed total; the state is integrated as is.
+            return (0.0, 0.0);
+        }
         let (a, a_dot) = (self.loading.position(t), self.loading.velocity(t));
         let phi0 = self.phi0;
         match self.formulation {
@@ -80,6 +92,11 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         grid: &Grid,
     ) -> Result<Self, PoroError> {
         let phi0 = constitutive.relaxed_porosity();
+        if loading.preload().is_some() && formulation != Formulation::Lagrangian {
+            return Err(PoroError::StressControlFormulation {
+                formulation: formulation.name(),
+            });
+        }
         let total = ExactTotal {
             formulation,
             phi0,
@@ -91,8 +108,8 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
             _ => StateForm::Primitive,
         };
         let mol = MethodOfLines::new(law, grid.build()?).with_state_form(form);
-        let relaxed = mol.law().relaxed_value();
-        let y0 = mol.initial_state(0.0, |_| relaxed)?;
+        let start = initial_value(mol.law());
+        let y0 = mol.initial_state(0.0, |_| start)?;
         let sys = ShiftedTotal::new(mol, total);
         let z0 = sys.shift(0.0, &y0);
         Ok(Self { sys, z0 })
@@ -140,8 +157,28 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         f: impl FnOnce(&Profile<'_, E, K, L, AnyDiscretisation>) -> Result<R, PoroError>,
     ) -> Result<R, PoroError> {
         let mol = self.sys.inner();
-        let u = mol.field(t, &self.sys.unshift(t, z));
-        let profile = Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?;
+        let y = self.sys.unshift(t, z);
+        let u = mol.field(t, &y);
+        let profile = match mol.law().piston_volume_ratio(t) {
+            None => Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?,
+            Some(j_piston) => {
+                let flux = mol
+                    .probes(t, &y)
+                    .map_err(|refusal| {
+                        PoroError::Integration(mol_time::SolverError::TrajectoryRefused {
+                            t,
+                            refusal,
+                        })
+                    })?
+                    .flux(Side::Left, 0);
+                let piston = Piston {
+                    a: 1.0 - mol.total(t, &y),
+                    a_dot: -flux,
+                    value: j_piston,
+                };
+                Profile::with_piston(mol.law(), mol.discretisation(), &u, mean_porosity, piston)?
+            }
+        };
         f(&profile)
     }
 
@@ -169,6 +206,21 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
                 },
             })
         })
+    }
+}
+
+/// The uniform value of the unknown in equilibrium with the loading at t = 0 (module
+/// documentation).
+fn initial_value<E: Elasticity, K: Permeability, L: Loading>(law: &PoroLaw<E, K, L>) -> f64 {
+    if let Some(j) = law.preload_volume_ratio() {
+        return j;
+    }
+    let a0 = law.loading().position(0.0);
+    let phi0 = law.phi0();
+    match law.formulation() {
+        Formulation::Lagrangian => 1.0 - a0,
+        Formulation::Eulerian => (phi0 - a0) / (1.0 - a0),
+        Formulation::Linearised => phi0 - (1.0 - phi0) * a0,
     }
 }
 

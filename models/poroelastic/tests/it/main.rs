@@ -10,6 +10,7 @@ mod fresnel;
 mod linear_solutions;
 mod loading_parameters;
 mod prop_constitutive;
+mod protocols;
 mod quadrature;
 mod quasi_static;
 mod shooting_brute_force;

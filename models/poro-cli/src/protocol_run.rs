@@ -1,0 +1,117 @@
+//! A `poro run` of a non-periodic protocol (a step, a ramp and hold, a table, a sine with an
+//! offset or under stress control, or anything with `t_end`): the scenario's protocol built
+//! and checked against the laws (`poroelastic::protocol::Protocol`: a load outside what the
+//! elasticity law carries, a displacement jump and a bad table row are bad input), then run
+//! from the static pre-load to `t_end` or to equilibrium
+//! (`poroelastic::simulation::protocol_run`), with the scenario's integrator and tolerances on
+//! [`grid`].
+
+use crate::error::CliError;
+use crate::plan::run_seconds;
+use crate::scenario::{Discretisation, Scenario, ScenarioError};
+use mol_time::{Cancel, Options};
+use poroelastic::protocol::parse_table;
+use poroelastic::simulation::{run_protocol, Grid, ProtocolResult, ProtocolSettings};
+use poroelastic::{Control, Protocol, StandardConstitutive, Waveform, WaveformKind};
+
+/// A completed protocol run.
+#[derive(Debug, Clone)]
+pub struct ProtocolRun {
+    /// The scenario as run.
+    pub scenario: Scenario,
+    /// The grid.
+    pub grid: Grid,
+    /// What the model computed.
+    pub result: ProtocolResult,
+}
+
+/// The waveform of `scenario` (a table is read from its file, relative to the working
+/// directory).
+pub fn waveform(scenario: &Scenario) -> Result<Waveform, CliError> {
+    let p = &scenario.protocol;
+    Ok(match p.waveform {
+        WaveformKind::Sine => Waveform::Sine {
+            period: scenario.period,
+        },
+        WaveformKind::Step => Waveform::Step,
+        WaveformKind::RampHold => Waveform::RampHold {
+            ramp_time: p.ramp_time.unwrap_or(f64::NAN),
+        },
+        WaveformKind::Table => {
+            let path = p.table.clone().unwrap_or_default();
+            let text =
+                std::fs::read_to_string(&path).map_err(|source| ScenarioError::Unreadable {
+                    what: "table",
+                    path: path.clone(),
+                    source,
+                })?;
+            Waveform::Table(parse_table(&path, &text).map_err(CliError::Model)?)
+        }
+    })
+}
+
+/// The protocol of `scenario`, checked against the laws of `constitutive`.
+pub fn protocol(
+    scenario: &Scenario,
+    constitutive: &StandardConstitutive,
+) -> Result<Protocol, CliError> {
+    let p = &scenario.protocol;
+    let waveform = waveform(scenario)?;
+    match p.control {
+        Control::Displacement => {
+            Protocol::displacement(waveform, scenario.amplitude, p.offset, scenario.phi0)
+        }
+        Control::Stress => Protocol::stress(
+            waveform,
+            scenario.amplitude,
+            p.offset,
+            constitutive.elasticity(),
+        ),
+    }
+    .map_err(CliError::Model)
+}
+
+/// The grid of a history run: Chebyshev of degree `n`, or `n` uniform finite-volume cells.
+pub fn grid(scenario: &Scenario) -> Grid {
+    match scenario.discretisation {
+        Discretisation::Chebyshev => Grid::Chebyshev(scenario.n),
+        Discretisation::FiniteVolume => Grid::FiniteVolume(scenario.n),
+    }
+}
+
+/// Runs the protocol of `scenario` within `max_seconds` (`None`: the default budget),
+/// stopping early once `cancel` is raised.
+pub fn run(
+    scenario: &Scenario,
+    max_seconds: Option<f64>,
+    cancel: Option<Cancel>,
+) -> Result<ProtocolRun, CliError> {
+    let constitutive = StandardConstitutive::from_names(
+        scenario.elasticity.name(),
+        scenario.permeability.name(),
+        scenario.phi0,
+    )
+    .map_err(CliError::Model)?;
+    let protocol = protocol(scenario, &constitutive)?;
+    let mut options = Options::with_tolerances(scenario.rtol, scenario.atol);
+    options.cancel = cancel;
+    let settings = ProtocolSettings {
+        formulation: scenario.formulation,
+        grid: grid(scenario),
+        method: scenario.integrator.method(),
+        options,
+        t_end: scenario.protocol.t_end,
+        samples: scenario.samples,
+        probes: scenario.probes.clone(),
+        max_seconds: Some(run_seconds(max_seconds)?),
+    };
+    let result = run_protocol(constitutive, protocol, &settings).map_err(|error| CliError::Run {
+        explanation: error.to_string(),
+        error,
+    })?;
+    Ok(ProtocolRun {
+        scenario: scenario.clone(),
+        grid: settings.grid,
+        result,
+    })
+}

@@ -1,0 +1,158 @@
+//! `poro run` with a loading protocol: `history.csv` has the documented columns and rows (from
+//! t = 0, at least `--samples`, plus the corners), `summary.json` records the protocol, and
+//! bad protocol input exits 2 naming the parameter, writing nothing.
+
+use std::path::Path;
+use std::process::Command;
+
+fn poro(args: &[&str], cwd: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_poro"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("poro runs")
+}
+
+fn rows(path: &Path) -> (String, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_string();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn a_creep_run_writes_history_to_equilibrium_and_records_the_protocol() {
+    let dir = tempfile::tempdir().unwrap();
+    let result = poro(
+        &[
+            "run",
+            "--phi0",
+            "0.5",
+            "--control",
+            "stress",
+            "--waveform",
+            "step",
+            "--amplitude",
+            "0.1",
+            "--elasticity",
+            "linear",
+            "--discretisation",
+            "finite-volume",
+            "--n",
+            "40",
+            "--rtol",
+            "1e-7",
+            "--atol",
+            "1e-9",
+            "--samples",
+            "21",
+            "--out",
+            "out",
+        ],
+        dir.path(),
+    );
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(result.status.success(), "{stderr}");
+    let out = dir.path().join("out");
+    let (header, history) = rows(&out.join("history.csv"));
+    assert_eq!(header, "t,a,phi_piston,sigma_piston,qf_piston,qf_mid");
+    assert_eq!(history.len(), 21);
+    assert_eq!(history[0][0], 0.0);
+    // Linear law: 1 − 1/J = −0.1 at equilibrium, a(∞) = 1 − 1/1.1; the run ends within the
+    // tolerance of it.
+    let exact = 1.0 - 1.0 / 1.1;
+    let last = history.last().unwrap();
+    assert!((last[1] - exact).abs() < 1e-7 * 1.0 + 1e-9, "{} vs {exact}", last[1]);
+    for row in &history {
+        // σ'(a, t) = −S on every row.
+        assert!((row[3] + 0.1).abs() < 1e-12, "{row:?}");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["protocol"]["control"], "stress");
+    assert_eq!(summary["protocol"]["waveform"], "step");
+    assert_eq!(summary["protocol"]["at_equilibrium"], true);
+    assert_eq!(summary["parameters"]["formulation"], "lagrangian");
+    assert!((summary["protocol"]["final_settlement"].as_f64().unwrap() - exact).abs() < 1e-15);
+    assert!(!out.join("cycle.csv").exists());
+}
+
+#[test]
+fn a_ramp_hold_and_a_table_sample_their_corners() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("load.csv"), "t,value\n0,0\n0.3,0.04\n0.7,0.05\n").unwrap();
+    let common = [
+        "--phi0", "0.5", "--n", "16", "--rtol", "1e-7", "--atol", "1e-9", "--samples", "11",
+        "--t-end", "1",
+    ];
+    let cases: [(&[&str], &[f64]); 2] = [
+        (&["--waveform", "ramp-hold", "--ramp-time", "0.25"], &[0.25]),
+        (&["--waveform", "table", "--table", "load.csv"], &[0.3, 0.7]),
+    ];
+    for (args, corners) in cases {
+        let mut full = vec!["run"];
+        full.extend(common);
+        full.extend(args);
+        full.extend(["--out", "out"]);
+        let result = poro(&full, dir.path());
+        assert!(
+            result.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&result.stderr)
+        );
+        let (_, history) = rows(&dir.path().join("out/history.csv"));
+        assert_eq!(history.len(), 11 + corners.len(), "{args:?}");
+        for &c in corners {
+            assert!(history.iter().any(|r| r[0] == c), "{args:?}: {c}");
+        }
+        assert_eq!(history.last().unwrap()[0], 1.0);
+    }
+}
+
+#[test]
+fn bad_protocol_input_exits_2_names_the_parameter_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("back.csv"), "t,value\n0,0\n1,0.1\n0.5,0.2\n").unwrap();
+    let cases: [(&[&str], &str); 9] = [
+        (&["--waveform", "step"], "waveform"),
+        (&["--waveform", "ramp-hold"], "ramp_time"),
+        (&["--waveform", "ramp-hold", "--ramp-time", "-1"], "ramp_time"),
+        (&["--ramp-time", "1"], "ramp_time"),
+        (&["--waveform", "table"], "table"),
+        (&["--waveform", "table", "--table", "back.csv"], "back.csv: line 4"),
+        (&["--waveform", "table", "--table", "missing.csv"], "missing.csv"),
+        (
+            &["--control", "stress", "--waveform", "step", "--amplitude", "10"],
+            "amplitude",
+        ),
+        (
+            &["--control", "stress", "--formulation", "eulerian", "--waveform", "step"],
+            "formulation",
+        ),
+    ];
+    for (args, name) in cases {
+        let mut full = vec!["run"];
+        full.extend(args);
+        full.extend(["--out", "out"]);
+        let result = poro(&full, dir.path());
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert_eq!(result.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(name), "{args:?}: {stderr}");
+        assert!(!dir.path().join("out").exists(), "{args:?} wrote out/");
+    }
+    // A tension beyond Hencky's peak 1/e.
+    let result = poro(
+        &[
+            "run", "--control", "stress", "--waveform", "step", "--amplitude", "-0.5", "--out",
+            "out",
+        ],
+        dir.path(),
+    );
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("stretches past"), "{stderr}");
+    assert!(!dir.path().join("out").exists());
+}

@@ -1,0 +1,255 @@
+//! Loading protocols (`poroelastic::protocol`, `simulation::protocol_run`) against exact
+//! results: Terzaghi's consolidation under a small load step, the exact static settlement
+//! after a load step for every built-in law, the statics of a displacement offset, the mass
+//! identity of displacement protocols, and a displacement run's piston stress fed back as a
+//! stress table.
+
+use mol_time::{Method, Options};
+use poroelastic::protocol::{parse_table, Control, Protocol, Waveform};
+use poroelastic::simulation::{run_protocol, Formulation, Grid, ProtocolResult, ProtocolSettings};
+use poroelastic::{Elasticity, PoroError, StandardConstitutive};
+
+fn settings(formulation: Formulation, grid: Grid, rtol: f64, atol: f64) -> ProtocolSettings {
+    ProtocolSettings {
+        formulation,
+        grid,
+        method: Method::from_name("bdf").unwrap(),
+        options: Options::with_tolerances(rtol, atol),
+        t_end: None,
+        samples: 11,
+        probes: Vec::new(),
+        max_seconds: None,
+    }
+}
+
+fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive {
+    StandardConstitutive::from_names(elasticity, permeability, phi0).unwrap()
+}
+
+/// Terzaghi's degree of consolidation of a layer drained at one end only (drainage length
+/// 1, unit consolidation coefficient): U(t) = 1 − Σ_m (2/M²) e^{−M² t}, M = (2m + 1)π/2.
+fn terzaghi(t: f64) -> f64 {
+    let mut sum = 0.0;
+    for m in 0..200 {
+        let big_m = (2 * m + 1) as f64 * std::f64::consts::FRAC_PI_2;
+        sum += 2.0 / (big_m * big_m) * (-big_m * big_m * t).exp();
+    }
+    1.0 - sum
+}
+
+/// Linear creep: with linear elasticity and constant permeability D_L(J) = 1/J³, which is 1
+/// up to 3S for a load S, so a(t)/a(∞) is Terzaghi's U(t) up to O(S): the time scale changes
+/// by at most 3S, which moves U by at most 3S·max(t U') < 1.5 S = 1.5e-4 at S = 1e-4. The
+/// integration error in U is about rtol/S = 1e-7, the finite-volume error O(1/N²) with
+/// N = 200. Measured: max |U − U_T| = (see the eprintln) over t = 0.02 … 1.
+#[test]
+fn small_load_step_consolidates_like_terzaghi() {
+    let load = 1e-4;
+    let constitutive = laws("linear", "constant", 0.5);
+    let protocol =
+        Protocol::stress(Waveform::Step, load, 0.0, constitutive.elasticity()).unwrap();
+    let mut s = settings(
+        Formulation::Lagrangian,
+        Grid::FiniteVolume(200),
+        1e-11,
+        1e-13,
+    );
+    s.t_end = Some(1.0);
+    s.samples = 51;
+    let r = run_protocol(constitutive, protocol, &s).unwrap();
+    // a(∞) = 1 − J with 1 − 1/J = −S.
+    let final_settlement = 1.0 - 1.0 / (1.0 + load);
+    assert!((r.final_settlement - final_settlement).abs() < 1e-18);
+    let mut worst: f64 = 0.0;
+    for sample in r.samples.iter().filter(|s| s.t >= 0.02) {
+        let u = sample.a / final_settlement;
+        worst = worst.max((u - terzaghi(sample.t)).abs());
+    }
+    eprintln!("max |U − U_Terzaghi| = {worst:e}");
+    assert!(worst < 1.5 * load + 2e-5, "{worst:e}");
+    // The series itself: U(0.2) ≈ 0.504 (Terzaghi's classical table: T_v = 0.197 at U = 50%).
+    assert!((terzaghi(0.197) - 0.5).abs() < 2e-3);
+}
+
+/// The volume ratio with σ'(J) = −s, by bisection on the law's stress (independent of the
+/// protocol module's inversion).
+fn static_volume_ratio(law: &impl Elasticity, phi0: f64, s: f64) -> f64 {
+    let (mut lo, mut hi) = (1.0 - phi0 + 1e-12, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        let phi = 1.0 - (1.0 - phi0) / mid;
+        if law.stress(phi).unwrap() > -s {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// After a load step S the layer settles to the uniform state σ'(J) = −S, a(∞) = 1 − J, for
+/// every built-in law. The run ends at the equilibrium criterion (|J_k − J_∞| ≤ rtol J_∞ +
+/// atol at every node), so the settlement is within that of the exact one.
+#[test]
+fn load_step_settles_to_the_exact_static_settlement_for_every_law() {
+    let (phi0, load) = (0.75, 0.2);
+    for elasticity in ["linear", "hencky", "neo-hookean", "log-neo-hookean"] {
+        let constitutive = laws(elasticity, "kozeny-carman", phi0);
+        let law = *constitutive.elasticity();
+        let protocol = Protocol::stress(Waveform::Step, load, 0.0, &law).unwrap();
+        let s = settings(Formulation::Lagrangian, Grid::FiniteVolume(48), 1e-9, 1e-11);
+        let r = run_protocol(constitutive, protocol, &s).unwrap();
+        let exact = 1.0 - static_volume_ratio(&law, phi0, load);
+        let last = r.samples.last().unwrap();
+        assert!(r.at_equilibrium && r.departure <= 1.0);
+        assert!((r.final_settlement - exact).abs() < 1e-12, "{elasticity}");
+        let bound = 1e-9 * (1.0 - exact) + 1e-11;
+        assert!(
+            (last.a - exact).abs() <= bound,
+            "{elasticity}: a = {} vs {exact} (t = {})",
+            last.a,
+            r.t_end
+        );
+        // The piston carries the load: σ'(a, t) = −S on every sample after t = 0.
+        for sample in &r.samples {
+            assert!((sample.piston.sigma + load).abs() < 1e-12, "{elasticity}");
+        }
+        assert!(r.samples.len() >= 11);
+        eprintln!("{elasticity}: a(∞) = {exact}, equilibrium at t = {}", r.t_end);
+    }
+}
+
+/// A displacement ramp-hold from a static offset o: the layer starts uniform at
+/// φ = (φ0 − o)/(1 − o) and ends uniform at φ = (φ0 − o − A)/(1 − o − A); the mass identity
+/// holds to round-off on every sample, in both formulations; the ramp's end is a sample.
+#[test]
+fn displacement_offset_and_ramp_hold_follow_the_statics() {
+    let (phi0, offset, amplitude, tau) = (0.5, 0.1, 0.05, 0.5);
+    for formulation in [Formulation::Eulerian, Formulation::Lagrangian] {
+        let protocol = Protocol::displacement(
+            Waveform::RampHold { ramp_time: tau },
+            amplitude,
+            offset,
+            phi0,
+        )
+        .unwrap();
+        let s = settings(formulation, Grid::Chebyshev(24), 1e-9, 1e-11);
+        let r = run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap();
+        let first = &r.samples[0];
+        let start = (phi0 - offset) / (1.0 - offset);
+        for p in [first.piston.phi, first.middle.phi, first.wall.phi] {
+            assert!((p - start).abs() < 1e-14, "{formulation}: {p} vs {start}");
+        }
+        assert!(r.samples.iter().any(|s| s.t == tau), "{formulation}");
+        let a_end = offset + amplitude;
+        let end = (phi0 - a_end) / (1.0 - a_end);
+        let last = r.samples.last().unwrap();
+        assert_eq!(last.a, a_end);
+        for p in [last.piston.phi, last.wall.phi] {
+            // Equilibrium criterion: |u − u_∞| ≤ rtol |u_∞| + atol on the nodes.
+            assert!((p - end).abs() < 2e-9, "{formulation}: {p} vs {end}");
+        }
+        assert!(r.mass_error < 1e-13, "{formulation}: {:e}", r.mass_error);
+        assert!((r.final_settlement - a_end).abs() < 1e-15);
+    }
+}
+
+/// A table loading under displacement control: every knot is a sample, the piston follows
+/// the table exactly at the knots, and the mass identity holds to round-off.
+#[test]
+fn table_loading_samples_every_knot_and_conserves_mass() {
+    let phi0 = 0.5;
+    let table = parse_table("ramp.csv", "t,value\n0,0\n0.2,0.02\n0.5,0.05\n0.9,0.04\n").unwrap();
+    let protocol = Protocol::displacement(Waveform::Table(table), 1.0, 0.0, phi0).unwrap();
+    let mut s = settings(Formulation::Eulerian, Grid::Chebyshev(24), 1e-9, 1e-11);
+    s.t_end = Some(1.5);
+    let r = run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap();
+    for (t, a) in [(0.2, 0.02), (0.5, 0.05), (0.9, 0.04)] {
+        let sample = r.samples.iter().find(|s| s.t == t).unwrap();
+        assert_eq!(sample.a, a);
+    }
+    assert_eq!(r.samples.len(), 11 + 3);
+    assert!(r.mass_error < 1e-13, "{:e}", r.mass_error);
+    assert!(!r.at_equilibrium || r.departure <= 1.0);
+}
+
+/// A displacement ramp-hold's piston stress history, fed back as a stress table, reproduces
+/// its piston position. Both are Lagrangian on the same grid; the difference is the table's
+/// interpolation error between the 201 samples (cubic in the spacing, larger where σ'(a, t)
+/// behaves like √t after the ramp starts and ends) plus the two integrations' errors.
+#[test]
+fn piston_stress_fed_back_as_a_load_table_reproduces_the_displacement() {
+    let (phi0, amplitude, tau) = (0.5, 0.05, 0.5);
+    let constitutive = laws("hencky", "kozeny-carman", phi0);
+    let displacement = Protocol::displacement(
+        Waveform::RampHold { ramp_time: tau },
+        amplitude,
+        0.0,
+        phi0,
+    )
+    .unwrap();
+    let mut s = settings(
+        Formulation::Lagrangian,
+        Grid::FiniteVolume(100),
+        1e-10,
+        1e-12,
+    );
+    s.t_end = Some(2.0);
+    s.samples = 201;
+    let forward = run_protocol(constitutive, displacement, &s).unwrap();
+    let text: String = std::iter::once("t,value\n".to_string())
+        .chain(
+            forward
+                .samples
+                .iter()
+                .map(|x| format!("{},{}\n", x.t, -x.piston.sigma)),
+        )
+        .collect();
+    let table = parse_table("stress.csv", &text).unwrap();
+    let stress = Protocol::stress(Waveform::Table(table), 1.0, 0.0, constitutive.elasticity())
+        .unwrap();
+    let back = run_protocol(constitutive, stress, &s).unwrap();
+    let worst = forward
+        .samples
+        .iter()
+        .zip(&back.samples)
+        .map(|(f, b)| {
+            assert_eq!(f.t, b.t);
+            (f.a - b.a).abs()
+        })
+        .fold(0.0, f64::max);
+    eprintln!("round trip: max |a_stress − a_displacement| = {worst:e} (A = {amplitude})");
+    assert!(worst < 1e-4 * amplitude, "{worst:e}");
+}
+
+/// What cannot be run is refused with the parameter named.
+#[test]
+fn refusals_name_the_parameter() {
+    let phi0 = 0.5;
+    let constitutive = laws("hencky", "kozeny-carman", phi0);
+    assert!(matches!(
+        Protocol::displacement(Waveform::Step, 0.1, 0.0, phi0),
+        Err(PoroError::DisplacementJump {
+            waveform: "step",
+            ..
+        })
+    ));
+    // Hencky carries at most S = −2 ln 2 ≈ 1.386 in compression at φ0 = 0.5 and 1/e in tension.
+    for (load, reason) in [(1.5, "closes the pores"), (-0.4, "stretches")] {
+        match Protocol::stress(Waveform::Step, load, 0.0, constitutive.elasticity()) {
+            Err(e @ PoroError::LoadOutOfRange { name: "amplitude", .. }) => {
+                assert!(e.to_string().contains(reason), "{e}")
+            }
+            other => panic!("{load}: {other:?}"),
+        }
+    }
+    let stress = Protocol::stress(Waveform::Step, 0.1, 0.0, constitutive.elasticity()).unwrap();
+    let s = settings(Formulation::Eulerian, Grid::Chebyshev(8), 1e-6, 1e-8);
+    assert!(matches!(
+        run_protocol(constitutive, stress, &s),
+        Err(PoroError::StressControlFormulation {
+            formulation: "eulerian"
+        })
+    ));
+    assert_eq!(Control::parse("Stress"), Some(Control::Stress));
+}
