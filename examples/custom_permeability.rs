@@ -22,9 +22,7 @@ use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::constitutive::{Derivatives1, Hencky};
 use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
-use poroelastic::{
-    Constitutive, Elasticity, Parameters, Permeability, PermeabilityLaw, PoroError,
-};
+use poroelastic::{Constitutive, Elasticity, Parameters, Permeability, PermeabilityLaw, PoroError};
 
 /// Holmes–Mow exponential permeability.
 struct HolmesMow {
@@ -82,10 +80,7 @@ fn main() -> Result<(), PoroError> {
     let builtin = PermeabilityLaw::parse("holmes-mow:kappa=1,m=4", phi0)?;
     for i in 1..=9 {
         let phi = 0.1 * i as f64;
-        let (mine, theirs) = (
-            laws.permeability().response(phi)?,
-            builtin.response(phi)?,
-        );
+        let (mine, theirs) = (laws.permeability().response(phi)?, builtin.response(phi)?);
         assert_abs_diff_eq!(mine.value, theirs.value, epsilon = 1e-14 * mine.value);
         assert_abs_diff_eq!(mine.first, theirs.first, epsilon = 1e-14 * mine.first.abs());
     }

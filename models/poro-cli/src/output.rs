@@ -229,7 +229,10 @@ pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
     // A dimensional scenario adds SI columns (`crate::si_columns`).
     let si = run.scenario.si.scales;
     let (cycle, profiles) = match &si {
-        Some(s) => (cycle_csv_si(&run.model, s)?, profiles_csv_si(&run.model, s)?),
+        Some(s) => (
+            cycle_csv_si(&run.model, s)?,
+            profiles_csv_si(&run.model, s)?,
+        ),
         None => (cycle_csv(&run.model)?, profiles_csv(&run.model)?),
     };
     write_atomic(&dir.join("cycle.csv"), cycle.as_bytes())?;
@@ -244,6 +247,10 @@ pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
             None => probes_csv(&run.model)?,
         };
         write_atomic(&probes, text.as_bytes())?;
+    }
+    if !run.scenario.protocol.history {
+        // Nor would a history.csv (written beside these files only with `history`).
+        remove_if_present(&dir.join("history.csv"))?;
     }
     write_atomic(&dir.join("summary.json"), summary.as_bytes())
 }

@@ -132,7 +132,10 @@ pub fn parse_quantity(text: &str, dimension: Dimension) -> Result<Quantity, Stri
     let Some(split) = split else {
         return Err(dimension.allowed());
     };
-    let value: f64 = text[..split].trim().parse().map_err(|_| dimension.allowed())?;
+    let value: f64 = text[..split]
+        .trim()
+        .parse()
+        .map_err(|_| dimension.allowed())?;
     let unit = text[split..].trim();
     if !(value > 0.0 && value.is_finite()) {
         return Err(dimension.allowed());
@@ -182,7 +185,10 @@ mod tests {
         assert_eq!(si("2s", Dimension::Frequency), 0.5);
         assert_eq!(si("2min", Dimension::Time), 120.0);
         assert_eq!(si("1e-15m^4/Ns", Dimension::HydraulicPermeability), 1e-15);
-        assert_eq!(si("1e-15 m^4/(N·s)", Dimension::HydraulicPermeability), 1e-15);
+        assert_eq!(
+            si("1e-15 m^4/(N·s)", Dimension::HydraulicPermeability),
+            1e-15
+        );
         assert_eq!(si("7.5e-18m^2", Dimension::IntrinsicPermeability), 7.5e-18);
         assert_eq!(si("7.5e-18m²", Dimension::IntrinsicPermeability), 7.5e-18);
         let bare = parse_quantity("1e-15", Dimension::IntrinsicPermeability).unwrap();
@@ -202,7 +208,10 @@ mod tests {
             ("2Pa", Dimension::Frequency),
         ] {
             let message = parse_quantity(text, d).unwrap_err();
-            assert!(message.starts_with("a positive number in "), "{text}: {message}");
+            assert!(
+                message.starts_with("a positive number in "),
+                "{text}: {message}"
+            );
         }
         assert_eq!(
             Dimension::Length.allowed(),

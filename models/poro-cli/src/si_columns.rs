@@ -21,7 +21,12 @@ pub const POINT_SI_HEADER: &str = "X_m,x_m,u_s_m,v_s_m_per_s,v_f_m_per_s,q_f_m_p
 
 /// A row of `cycle.csv` ([`CYCLE_HEADER`]) followed by its SI columns.
 pub fn cycle_row_si(row: [f64; 6], s: &SiScales) -> [f64; 11] {
-    let (t, l, m, v) = (s.poroelastic_time(), s.thickness, s.aggregate_modulus, s.velocity());
+    let (t, l, m, v) = (
+        s.poroelastic_time(),
+        s.thickness,
+        s.aggregate_modulus,
+        s.velocity(),
+    );
     [
         row[0],
         row[1],

@@ -94,7 +94,7 @@ impl Case {
         FigureError::Run {
             figure,
             case: self.label(),
-            source,
+            source: Box::new(source),
         }
     }
 }

@@ -28,8 +28,8 @@ pub enum FigureError {
         figure: &'static str,
         /// The case, e.g. `A = 0.2, T = 0.3π`.
         case: String,
-        /// The model's error.
-        source: poroelastic::PoroError,
+        /// The model's error (boxed: it is large and this variant is rare).
+        source: Box<poroelastic::PoroError>,
     },
     /// A measure of agreement or a rate could not be computed from a figure's data.
     #[error("figure `{figure}`: {what}: {source}")]

@@ -237,7 +237,10 @@ mod tests {
         assert!(a.notes.is_empty() && b.notes.is_empty(), "{:?}", a.notes);
         assert_eq!(
             a.run_line,
-            format!("poro run --phi0 0.8 --amplitude {} --period {}", a.amplitude, a.period)
+            format!(
+                "poro run --phi0 0.8 --amplitude {} --period {}",
+                a.amplitude, a.period
+            )
         );
     }
 
@@ -246,20 +249,50 @@ mod tests {
         // A new user's mistake: cartilage's hydraulic permeability 1e-15 m⁴/(N·s) passed as
         // --permeability gives T_pe 1000× too small; the note says so and gives the other T_pe.
         let line = [
-            "--length", "2mm", "--modulus", "0.5MPa", "--frequency", "1Hz", "--amplitude",
-            "0.2mm", "--porosity", "0.8", "--permeability", "1e-15",
+            "--length",
+            "2mm",
+            "--modulus",
+            "0.5MPa",
+            "--frequency",
+            "1Hz",
+            "--amplitude",
+            "0.2mm",
+            "--porosity",
+            "0.8",
+            "--permeability",
+            "1e-15",
         ];
         let units = convert(&args(&line)).unwrap();
-        approx::assert_relative_eq!(units.t_pe, 1e-3 * 4e-6 / (1e-15 * 5e5), max_relative = 1e-15);
+        approx::assert_relative_eq!(
+            units.t_pe,
+            1e-3 * 4e-6 / (1e-15 * 5e5),
+            max_relative = 1e-15
+        );
         assert_eq!(units.notes.len(), 1, "{:?}", units.notes);
         let note = &units.notes[0];
-        assert!(note.contains("--hydraulic-permeability 1e-15 instead"), "{note}");
-        assert!(note.contains(&format!("T_pe = {:.6e} s", 1000.0 * units.t_pe)), "{note}");
+        assert!(
+            note.contains("--hydraulic-permeability 1e-15 instead"),
+            "{note}"
+        );
+        assert!(
+            note.contains(&format!("T_pe = {:.6e} s", 1000.0 * units.t_pe)),
+            "{note}"
+        );
         assert!(note.contains("1000× larger"), "{note}");
         // An implausible intrinsic permeability is warned of even with its unit.
         let line = [
-            "--length", "2mm", "--modulus", "0.5MPa", "--frequency", "1Hz", "--amplitude",
-            "0.2mm", "--porosity", "0.8", "--permeability", "1e-10m^2",
+            "--length",
+            "2mm",
+            "--modulus",
+            "0.5MPa",
+            "--frequency",
+            "1Hz",
+            "--amplitude",
+            "0.2mm",
+            "--porosity",
+            "0.8",
+            "--permeability",
+            "1e-10m^2",
         ];
         let units = convert(&args(&line)).unwrap();
         assert_eq!(units.notes.len(), 1);
@@ -269,20 +302,37 @@ mod tests {
     #[test]
     fn exactly_one_permeability_is_required() {
         let base = [
-            "--length", "1mm", "--modulus", "1e4", "--frequency", "0.01", "--amplitude", "1e-4",
-            "--porosity", "0.5",
+            "--length",
+            "1mm",
+            "--modulus",
+            "1e4",
+            "--frequency",
+            "0.01",
+            "--amplitude",
+            "1e-4",
+            "--porosity",
+            "0.5",
         ];
         let neither = convert(&args(&base)).unwrap_err().to_string();
         assert!(neither.contains("--hydraulic-permeability"), "{neither}");
         let both = [
             &base[..],
-            &["--permeability", "1e-15", "--hydraulic-permeability", "1e-12"],
+            &[
+                "--permeability",
+                "1e-15",
+                "--hydraulic-permeability",
+                "1e-12",
+            ],
         ]
         .concat();
         let both = convert(&args(&both)).unwrap_err().to_string();
         assert!(both.contains("not both"), "{both}");
         assert!(Command::try_parse_from(
-            ["units"].iter().chain(&base).chain(&["--permeability", "1e-15kg"]).copied()
+            ["units"]
+                .iter()
+                .chain(&base)
+                .chain(&["--permeability", "1e-15kg"])
+                .copied()
         )
         .is_err());
     }

@@ -27,6 +27,13 @@
 //! probes = [0.25, 0.5]     # X of the time series in probes.csv (optional)
 //! periodic = "auto"        # transient | shooting | auto (shooting when the transient is long)
 //! ramp_cycles = 0          # the amplitude grows smoothly from 0 to A over this many cycles
+//! control = "displacement" # displacement | stress (amplitude and offset are then loads)
+//! waveform = "sine"        # sine | step | ramp-hold | table
+//! # ramp_time = 0.5        # ramp-hold: the linear ramp's duration
+//! # table = "load.csv"     # table: rows t,value, interpolated by a monotone cubic
+//! offset = 0.0             # static pre-load at equilibrium before the waveform starts
+//! # t_end = 5.0            # end of a history run (default: until equilibrium)
+//! history = false          # also write history.csv for a periodic run
 //! ```
 //!
 //! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
@@ -42,6 +49,7 @@
 //! displacement = "0.3mm"
 //! frequency = "0.1Hz"
 //! ```
+//! The protocol keys are validated together ([`protocol`]).
 
 pub mod choice;
 pub mod error;
@@ -49,6 +57,7 @@ pub mod keys;
 pub mod laws;
 pub mod options;
 pub mod pi_number;
+pub mod protocol;
 pub mod si;
 pub mod toml_text;
 
@@ -57,13 +66,14 @@ pub use error::ScenarioError;
 pub use laws::Laws;
 pub use options::ScenarioArgs;
 pub use pi_number::{parse_pi_number, PiNumber};
+pub use protocol::ProtocolChoice;
 
 use choice::deserialize_optional;
 use laws::deserialize_optional_law;
-use si::{SiKeys, SiScenario, SiValue};
 use poroelastic::simulation::{Formulation, PeriodicMethod};
-use poroelastic::{ElasticitySpec, PermeabilitySpec};
+use poroelastic::{Control, ElasticitySpec, PermeabilitySpec, WaveformKind};
 use serde::{Deserialize, Serialize};
+use si::{SiKeys, SiScenario, SiValue};
 use std::path::Path;
 
 pub use poroelastic::defaults::{
@@ -133,6 +143,22 @@ pub struct ScenarioFile {
     /// Loading frequency [Hz], or the period as a time (`"10s"`), of a dimensional scenario
     /// (instead of `period`).
     pub frequency: Option<SiValue>,
+    /// What the piston prescribes: its position or the load on it.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub control: Option<Control>,
+    /// The waveform of the loading.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub waveform: Option<WaveformKind>,
+    /// The ramp time of a ramp-hold.
+    pub ramp_time: Option<f64>,
+    /// The table file of a table waveform.
+    pub table: Option<String>,
+    /// The static pre-load at equilibrium before the waveform starts.
+    pub offset: Option<f64>,
+    /// The end time of a history run.
+    pub t_end: Option<f64>,
+    /// Whether a periodic run also writes `history.csv`.
+    pub history: Option<bool>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -203,6 +229,9 @@ pub struct Scenario {
     /// dimensionless scenario).
     #[serde(flatten)]
     pub si: SiScenario,
+    /// The loading protocol (control, waveform, offset, end time; [`protocol`]).
+    #[serde(flatten)]
+    pub protocol: ProtocolChoice,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -231,6 +260,7 @@ impl Default for Scenario {
             periodic: PeriodicMethod::Auto,
             ramp_cycles: 0,
             si: SiScenario::default(),
+            protocol: ProtocolChoice::default(),
             n_default: true,
         }
     }
@@ -306,6 +336,13 @@ impl ScenarioFile {
             viscosity: other.viscosity.or(self.viscosity),
             displacement: other.displacement.or(self.displacement),
             frequency: other.frequency.or(self.frequency),
+            control: other.control.or(self.control),
+            waveform: other.waveform.or(self.waveform),
+            ramp_time: other.ramp_time.or(self.ramp_time),
+            table: other.table.or(self.table),
+            offset: other.offset.or(self.offset),
+            t_end: other.t_end.or(self.t_end),
+            history: other.history.or(self.history),
         }
     }
 
@@ -345,7 +382,24 @@ impl ScenarioFile {
             ));
         }
         let amplitude = si.amplitude().or(self.amplitude).unwrap_or(d.amplitude);
-        if !(amplitude > 0.0 && amplitude < phi0) {
+        let control = self.control.unwrap_or_default();
+        if control == Control::Stress {
+            if let Some(m) = si.displacement {
+                return Err(out_of_range(
+                    "displacement",
+                    format!("{m} m"),
+                    "not with control = stress (the amplitude is then a load)",
+                ));
+            }
+            // A load: its range is the elasticity law's, checked when the plan is made.
+            if !(amplitude.is_finite() && amplitude != 0.0) {
+                return Err(out_of_range(
+                    "amplitude",
+                    amplitude,
+                    "finite and non-zero (the load S, compression positive, scaled by M)",
+                ));
+            }
+        } else if !(amplitude > 0.0 && amplitude < phi0) {
             if let (Some(m), Some(s)) = (si.displacement, si.scales) {
                 return Err(out_of_range(
                     "displacement",
@@ -363,6 +417,20 @@ impl ScenarioFile {
                 format!("(0, phi0 = {phi0}): A >= phi0 closes the pores"),
             ));
         }
+        let protocol = protocol::resolve(
+            protocol::ProtocolKeys {
+                control: self.control,
+                waveform: self.waveform,
+                ramp_time: self.ramp_time,
+                table: self.table.clone(),
+                offset: self.offset,
+                t_end: self.t_end,
+                history: self.history,
+            },
+            phi0,
+            amplitude,
+        )?;
+        let formulation = protocol::formulation(control, self.formulation, d.formulation)?;
         let period = match self.period {
             None => si.period().unwrap_or(d.period),
             Some(PiNumber::Number(x)) => x,
@@ -398,6 +466,10 @@ impl ScenarioFile {
         let n_min = discretisation.min_n();
         let n = self.n.unwrap_or_else(|| match discretisation {
             Discretisation::Chebyshev => default_chebyshev_degree(period),
+            // A history run has no cycle boundary layer to cluster for: uniform cells.
+            Discretisation::FiniteVolume if !protocol.is_periodic() => {
+                poroelastic::defaults::DEFAULT_FINITE_VOLUME_CELLS
+            }
             Discretisation::FiniteVolume => {
                 default_finite_volume_grid(None, phi0, amplitude, period).resolution()
             }
@@ -475,6 +547,7 @@ impl ScenarioFile {
         }
         Ok(Scenario {
             si,
+            protocol,
             ramp_cycles,
             n_default: self.n.is_none(),
             periodic,
@@ -486,7 +559,7 @@ impl ScenarioFile {
                 elasticity: self.elasticity.unwrap_or(d.laws.elasticity),
                 permeability: self.permeability.unwrap_or(d.laws.permeability),
             },
-            formulation: self.formulation.unwrap_or(d.formulation),
+            formulation,
             discretisation,
             n,
             integrator: self.integrator.unwrap_or(d.integrator),

@@ -128,8 +128,11 @@ impl SiKeys {
             )),
         };
         let thickness = need("thickness", &self.thickness, Dimension::Length)?;
-        let aggregate_modulus =
-            need("aggregate_modulus", &self.aggregate_modulus, Dimension::Pressure)?;
+        let aggregate_modulus = need(
+            "aggregate_modulus",
+            &self.aggregate_modulus,
+            Dimension::Pressure,
+        )?;
         let (hydraulic_permeability, intrinsic) =
             match (&self.hydraulic_permeability, &self.intrinsic_permeability) {
                 (Some(kh), None) => {

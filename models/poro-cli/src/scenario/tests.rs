@@ -194,13 +194,11 @@ fn laws_with_parameters_in_a_file_and_bad_ones_located() {
     assert_eq!(s.laws.elasticity.values(), [0.25]);
     assert_eq!(s.laws.permeability.values(), [0.5, 6.0]);
     let plan = crate::plan::Plan::new(&s).unwrap();
-    assert_eq!(
-        plan.constitutive.permeability().spec(),
-        s.laws.permeability
-    );
-    let message = ScenarioFile::from_toml("s.toml", "phi0 = 0.5\nelasticity = \"holmes-mow:beta=11\"")
-        .unwrap_err()
-        .to_string();
+    assert_eq!(plan.constitutive.permeability().spec(), s.laws.permeability);
+    let message =
+        ScenarioFile::from_toml("s.toml", "phi0 = 0.5\nelasticity = \"holmes-mow:beta=11\"")
+            .unwrap_err()
+            .to_string();
     assert!(
         message.starts_with(
             "scenario file s.toml: line 2, column 14: parameter `elasticity`: the elasticity law \

@@ -18,7 +18,12 @@ fn poro(args: &[&str], cwd: &Path) -> std::process::Output {
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
     let rows = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
@@ -38,12 +43,19 @@ fn a_dimensional_scenario_is_its_dimensionless_twin_with_si_columns() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("si.toml"), SCENARIO).unwrap();
     let si = poro(&["run", "si.toml", "--out", "si"], dir.path());
-    assert!(si.status.success(), "{}", String::from_utf8_lossy(&si.stderr));
+    assert!(
+        si.status.success(),
+        "{}",
+        String::from_utf8_lossy(&si.stderr)
+    );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("si/summary.json")).unwrap())
             .unwrap();
     let p = &summary["parameters"];
-    let (amplitude, period) = (p["amplitude"].as_f64().unwrap(), p["period"].as_f64().unwrap());
+    let (amplitude, period) = (
+        p["amplitude"].as_f64().unwrap(),
+        p["period"].as_f64().unwrap(),
+    );
     assert_relative_eq!(amplitude, 0.125, max_relative = 1e-15);
     assert_relative_eq!(period, 1.25, max_relative = 1e-15);
     assert_relative_eq!(
@@ -77,13 +89,29 @@ fn a_dimensional_scenario_is_its_dimensionless_twin_with_si_columns() {
         ],
         dir.path(),
     );
-    assert!(twin.status.success(), "{}", String::from_utf8_lossy(&twin.stderr));
+    assert!(
+        twin.status.success(),
+        "{}",
+        String::from_utf8_lossy(&twin.stderr)
+    );
     for (file, si_columns, scales) in [
         (
             "cycle.csv",
-            vec!["t_s", "a_m", "sigma_piston_Pa", "qf_piston_m_per_s", "qf_mid_m_per_s"],
+            vec![
+                "t_s",
+                "a_m",
+                "sigma_piston_Pa",
+                "qf_piston_m_per_s",
+                "qf_mid_m_per_s",
+            ],
             // t, a, σ'(a), q_f(a), q_f(mid) of the dimensionless columns.
-            vec![(0, T_PE), (1, 2e-3), (3, 5e5), (4, 2e-3 / T_PE), (5, 2e-3 / T_PE)],
+            vec![
+                (0, T_PE),
+                (1, 2e-3),
+                (3, 5e5),
+                (4, 2e-3 / T_PE),
+                (5, 2e-3 / T_PE),
+            ],
         ),
         (
             "probes.csv",
@@ -154,10 +182,15 @@ fn laws_with_parameters_run_and_are_recorded() {
         ],
         dir.path(),
     );
-    assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap())
-            .unwrap();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap(),
+    )
+    .unwrap();
     let p = &summary["parameters"];
     assert_eq!(p["elasticity"], "holmes-mow:beta=0.25");
     assert_eq!(p["elasticity_parameters"]["beta"], 0.25);
@@ -173,12 +206,24 @@ fn laws_with_parameters_run_and_are_recorded() {
             "power-law:n=-1",
             vec!["`permeability`", "`power-law`", "`n`", "-1", "(0, ∞)"],
         ),
-        ("power-law:q=2", vec!["`power-law`", "no parameter `q`", "n ("]),
-        ("holmes-mow:kappa", vec!["`holmes-mow`", "`kappa`", "key=value"]),
+        (
+            "power-law:q=2",
+            vec!["`power-law`", "no parameter `q`", "n ("],
+        ),
+        (
+            "holmes-mow:kappa",
+            vec!["`holmes-mow`", "`kappa`", "key=value"],
+        ),
     ] {
         let out = dir.path().join("bad");
         let bad = poro(
-            &["run", "--permeability", law, "--out", &out.to_string_lossy()],
+            &[
+                "run",
+                "--permeability",
+                law,
+                "--out",
+                &out.to_string_lossy(),
+            ],
             dir.path(),
         );
         assert_eq!(bad.status.code(), Some(2), "{law}");

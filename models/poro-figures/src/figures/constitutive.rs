@@ -75,7 +75,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let err = |source: PoroError| FigureError::Run {
         figure: NAME,
         case: format!("φ0 = {PHI0}"),
-        source,
+        source: Box::new(source),
     };
     let mut measurements = Vec::new();
 

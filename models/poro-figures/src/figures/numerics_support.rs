@@ -44,7 +44,7 @@ pub(crate) fn run_error(
     move |source| FigureError::Run {
         figure,
         case: case_label(phi0, amplitude, period),
-        source,
+        source: Box::new(source),
     }
 }
 

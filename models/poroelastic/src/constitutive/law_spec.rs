@@ -224,7 +224,10 @@ impl<K: LawKind> LawSpec<K> {
 
     /// Each parameter with its value, in order.
     pub fn parameters(&self) -> impl Iterator<Item = (&'static LawParameter, f64)> + '_ {
-        self.kind.parameters().iter().zip(self.values().iter().copied())
+        self.kind
+            .parameters()
+            .iter()
+            .zip(self.values().iter().copied())
     }
 
     /// Whether every parameter has its default value.
@@ -249,9 +252,9 @@ impl<K: LawKind> LawSpec<K> {
         PoroError::MalformedLawParameter {
             family: K::FAMILY,
             law: self.kind.name(),
-            text: text.to_owned(),
+            text: text.into(),
             reason,
-            example: Self::new(self.kind).full_form(),
+            example: Self::new(self.kind).full_form().into(),
         }
     }
 

@@ -2,8 +2,7 @@
 
 use super::builtin::builtin_laws;
 use super::{
-    ConstantPermeability, Derivatives1, HolmesMowPermeability, KozenyCarman, Permeability,
-    PowerLaw,
+    ConstantPermeability, Derivatives1, HolmesMowPermeability, KozenyCarman, Permeability, PowerLaw,
 };
 
 builtin_laws! {

@@ -124,10 +124,15 @@ fn beyond_the_exponential_range_is_a_typed_error() {
         max_relative = 1e-13
     );
     let message = s.response_j(1.01 * j).unwrap_err().to_string();
-    assert!(message.contains("holmes-mow") && message.contains("e^100"), "{message}");
+    assert!(
+        message.contains("holmes-mow") && message.contains("e^100"),
+        "{message}"
+    );
     // No limit without the exponential.
     assert_eq!(
-        HolmesMowSolid::with_beta(phi0, 0.0).unwrap().max_volume_ratio(),
+        HolmesMowSolid::with_beta(phi0, 0.0)
+            .unwrap()
+            .max_volume_ratio(),
         f64::INFINITY
     );
 }
@@ -161,12 +166,9 @@ fn parameters_are_read_and_recorded() {
 /// degree 24, until the cycle-to-cycle RMS difference is below 1e-7.
 fn holmes_mow_run(formulation: Formulation) -> poroelastic::simulation::RunResult {
     let parameters = Parameters::figure2();
-    let laws = StandardConstitutive::from_names(
-        "holmes-mow",
-        "holmes-mow:kappa=1,m=4",
-        parameters.phi0(),
-    )
-    .unwrap();
+    let laws =
+        StandardConstitutive::from_names("holmes-mow", "holmes-mow:kappa=1,m=4", parameters.phi0())
+            .unwrap();
     let settings = RunSettings {
         parameters,
         formulation,
@@ -198,7 +200,11 @@ fn runs_with_both_holmes_mow_laws_reach_the_periodic_state_exactly_conserving_ma
             "{name}: {} cycles, rms {:.1e}, mass error {:.1e}, work {:.6e}, dissipation {:.6e}",
             r.cycles, r.periodic_rms, r.mass_error, e.work_per_cycle, e.dissipation_per_cycle
         );
-        assert!(r.converged, "{name}: not periodic after {} cycles", r.cycles);
+        assert!(
+            r.converged,
+            "{name}: not periodic after {} cycles",
+            r.cycles
+        );
         // The exact mass identity of both formulations (docs/model.md), whatever the law.
         assert!(r.mass_error < 1e-10, "{name}: {}", r.mass_error);
         // Periodic state: the piston's work per cycle is dissipated by the flow, to the

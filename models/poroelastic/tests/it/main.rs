@@ -11,6 +11,7 @@ mod holmes_mow;
 mod linear_solutions;
 mod loading_parameters;
 mod prop_constitutive;
+mod protocols;
 mod quadrature;
 mod quasi_static;
 mod shooting_brute_force;

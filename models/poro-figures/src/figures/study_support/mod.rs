@@ -78,7 +78,7 @@ impl Case {
             FigureError::Run {
                 figure,
                 case: self.label(),
-                source,
+                source: Box::new(source),
             }
         })
     }
@@ -103,7 +103,7 @@ pub(crate) fn solve(
     let fail = |source| FigureError::Run {
         figure,
         case: case.label(),
-        source,
+        source: Box::new(source),
     };
     let params = case.parameters(figure)?;
     let constitutive =
@@ -157,7 +157,7 @@ pub(crate) fn solve_periodic(
     let fail = |source| FigureError::Run {
         figure,
         case: case.label(),
-        source,
+        source: Box::new(source),
     };
     let params = case.parameters(figure)?;
     let constitutive =

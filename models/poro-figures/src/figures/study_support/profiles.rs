@@ -50,11 +50,11 @@ pub(crate) fn profile_family(
                 let raw = mid_cycle_profile(&result).ok_or_else(|| FigureError::Run {
                     figure,
                     case: case.label(),
-                    source: PoroError::InvalidSetting {
+                    source: Box::new(PoroError::InvalidSetting {
                         name: "outputs.profiles",
                         value: f64::NAN,
                         allowed: "on (the mid-cycle profile is missing)",
-                    },
+                    }),
                 })?;
                 let scale = Scales::new(&case.parameters(figure)?).porosity_change;
                 let normalised = raw.iter().map(|&(x, d)| (x, d / scale)).collect();

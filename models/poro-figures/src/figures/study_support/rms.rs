@@ -145,7 +145,7 @@ pub(crate) fn rms_study(figure: &'static str, quality: Quality) -> Result<RmsStu
                 let fail = |source| FigureError::Run {
                     figure,
                     case: case.label(),
-                    source,
+                    source: Box::new(source),
                 };
                 let phi: Vec<f64> = cycle.iter().map(|s| s.piston.phi).collect();
                 let phi_lpe = cycle
