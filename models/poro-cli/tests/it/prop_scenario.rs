@@ -168,6 +168,16 @@ fn options() -> Vec<String> {
         .collect()
 }
 
+/// The options among [`options`] that are flags (`--history`): they take no value.
+fn flags() -> Vec<String> {
+    use clap::Args as _;
+    ScenarioArgs::augment_args(clap::Command::new("run"))
+        .get_arguments()
+        .filter(|a| !a.get_action().takes_values())
+        .filter_map(|a| a.get_long().map(str::to_string))
+        .collect()
+}
+
 proptest! {
     // Each case starts a process; the runs that get through are one cycle on ≤ 12 nodes.
     #![proptest_config(ProptestConfig::with_cases(48))]
@@ -176,13 +186,15 @@ proptest! {
     fn random_arguments_exit_0_2_or_3_never_panic(
         picked in proptest::collection::vec((0usize..options().len(), option_value()), 0..4),
     ) {
-        let options = options();
+        let (options, flags) = (options(), flags());
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("out");
         let mut args: Vec<String> = vec!["run".into()];
         for (k, v) in &picked {
             args.push(format!("--{}", options[*k]));
-            args.push(v.clone());
+            if !flags.contains(&options[*k]) {
+                args.push(v.clone());
+            }
         }
         // Keep the runs that are valid short (later options override earlier ones).
         args.extend(["--n", "12", "--cycles", "1", "--samples", "5", "--discretisation",
@@ -195,8 +207,10 @@ proptest! {
         prop_assert!(matches!(code, Some(0 | 2 | 3)), "{args:?}: {code:?} {stderr}");
         if code == Some(2) {
             prop_assert!(!out.exists(), "{args:?} wrote outputs");
+            // Named as the option (`--ramp-time`) or as its scenario key (`ramp_time`).
             let named = options.iter().any(|o| stderr.contains(&format!("`{o}`"))
-                || stderr.contains(&format!("--{o}")));
+                || stderr.contains(&format!("--{o}"))
+                || stderr.contains(&format!("`{}`", o.replace('-', "_"))));
             prop_assert!(named, "{args:?}: {stderr}");
         }
     }
@@ -204,15 +218,28 @@ proptest! {
 
 #[test]
 fn every_scenario_option_is_a_scenario_key() {
-    // Two keys are file-only: periodic_tol and max_cycles (docs/cli.md).
+    // File-only keys (docs/cli.md): periodic_tol, max_cycles and the dimensional keys.
+    let file_only = [
+        "periodic_tol",
+        "max_cycles",
+        "thickness",
+        "aggregate_modulus",
+        "hydraulic_permeability",
+        "intrinsic_permeability",
+        "viscosity",
+        "displacement",
+        "frequency",
+    ];
     let keys = scenario_keys();
+    assert!(file_only.iter().all(|k| keys.contains(k)));
     let options = options();
-    assert_eq!(options.len(), keys.len() - 2, "{options:?}");
+    assert_eq!(options.len(), keys.len() - file_only.len(), "{options:?}");
     // An option's words are joined by `-`, a key's by `_` (`--ramp-cycles`, `ramp_cycles`).
     assert!(
-        options
-            .iter()
-            .all(|o| keys.contains(&o.replace('-', "_").as_str())),
+        options.iter().all(|o| {
+            let key = o.replace('-', "_");
+            keys.contains(&key.as_str()) && !file_only.contains(&key.as_str())
+        }),
         "{options:?}"
     );
 }

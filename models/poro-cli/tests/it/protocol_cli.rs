@@ -89,7 +89,7 @@ fn a_ramp_hold_and_a_table_sample_their_corners() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(
         dir.path().join("load.csv"),
-        "t,value\n0,0\n0.3,0.04\n0.7,0.05\n",
+        "t,value\n0,0\n0.35,0.04\n0.75,0.05\n",
     )
     .unwrap();
     let common = [
@@ -107,8 +107,23 @@ fn a_ramp_hold_and_a_table_sample_their_corners() {
         "1",
     ];
     let cases: [(&[&str], &[f64]); 2] = [
-        (&["--waveform", "ramp-hold", "--ramp-time", "0.25"], &[0.25]),
-        (&["--waveform", "table", "--table", "load.csv"], &[0.3, 0.7]),
+        // A ramp of 0.2 in 0.25 closes the pores at the piston (a typed numerical failure).
+        (
+            &[
+                "--waveform",
+                "ramp-hold",
+                "--ramp-time",
+                "0.25",
+                "--amplitude",
+                "0.1",
+            ],
+            &[0.25],
+        ),
+        // Knots off the sample grid (0, 0.1, …, 1): a knot on it is that sample's row.
+        (
+            &["--waveform", "table", "--table", "load.csv"],
+            &[0.35, 0.75],
+        ),
     ];
     for (args, corners) in cases {
         let mut full = vec!["run"];

@@ -198,14 +198,18 @@ fn end_state<E: Elasticity, K: Permeability>(
     })
 }
 
-/// `samples` evenly spaced times on `[0, t_end]` merged with the corners inside it.
+/// `samples` evenly spaced times on `[0, t_end]` (the last exactly `t_end`, which the
+/// integration reaches: `t_end · k/(samples − 1)` can round above it) merged with the corners
+/// inside it (a corner within `1e-12 t_end` of a sample is that sample).
 fn sample_times(t_end: f64, samples: usize, corners: &[f64]) -> Vec<f64> {
-    let mut times: Vec<f64> = (0..samples)
+    let close = 1e-12 * t_end;
+    let mut times: Vec<f64> = (0..samples - 1)
         .map(|k| t_end * k as f64 / (samples - 1) as f64)
-        .chain(corners.iter().copied().filter(|&c| c < t_end))
+        .chain(std::iter::once(t_end))
+        .chain(corners.iter().copied().filter(|&c| c < t_end - close))
         .collect();
     times.sort_by(f64::total_cmp);
-    times.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * t_end);
+    times.dedup_by(|x, y| (*x - *y).abs() <= close);
     times
 }
 

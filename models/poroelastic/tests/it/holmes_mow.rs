@@ -79,25 +79,25 @@ fn solid_stress_is_the_derivative_of_febios_energy_in_confined_compression() {
 #[test]
 fn solid_is_linear_with_modulus_m_at_small_strain() {
     // σ'(1 + ε) = ε − ε²/2 + (1/2 + 2β)ε³ + O(ε⁴) (g = (J − 1/J)/2, Q = 2βε² + O(ε³)):
-    // σ'(φ0) = 0, σ'_J(1) = 1 and the next two coefficients, each from the remainder at
-    // ε = ±1e-3 (O(ε) relative error, bound 1e-2 of the coefficient).
+    // σ'(φ0) = 0, σ'_J(1) = 1 and the next two coefficients from σ'(1 ± ε) at ε = 1e-3
+    // (O(ε²) error: a few 1e-5 of the coefficient at β = 3; bound 1e-3).
     for phi0 in [0.25, 0.75] {
         for beta in [0.0, 0.5, 3.0] {
             let law = HolmesMowSolid::with_beta(phi0, beta).unwrap();
             let relaxed = law.response(phi0).unwrap();
             assert_eq!(relaxed.value, 0.0);
             assert_relative_eq!(relaxed.first, 1.0 / (1.0 - phi0), max_relative = 1e-15);
-            for eps in [1e-3, -1e-3] {
-                let s = law.response_j(1.0 + eps).unwrap().value;
-                let quadratic = (s - eps) / (eps * eps);
-                let cubic = (s - eps + 0.5 * eps * eps) / (eps * eps * eps);
-                assert!((quadratic + 0.5).abs() < 1e-2 * 0.5, "{quadratic}");
-                let expected = 0.5 + 2.0 * beta;
-                assert!(
-                    (cubic - expected).abs() < 1e-2 * expected,
-                    "β = {beta}: {cubic} vs {expected}"
-                );
-            }
+            // The even and odd parts of σ'(1 ± ε) isolate the two coefficients up to O(ε²).
+            let eps = 1e-3;
+            let (up, down) = (
+                law.response_j(1.0 + eps).unwrap().value,
+                law.response_j(1.0 - eps).unwrap().value,
+            );
+            let quadratic = 0.5 * (up + down) / (eps * eps);
+            let cubic = (0.5 * (up - down) - eps) / (eps * eps * eps);
+            assert_relative_eq!(quadratic, -0.5, max_relative = 1e-3);
+            let expected = 0.5 + 2.0 * beta;
+            assert_relative_eq!(cubic, expected, max_relative = 1e-3);
         }
     }
 }

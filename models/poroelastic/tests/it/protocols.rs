@@ -41,7 +41,7 @@ fn terzaghi(t: f64) -> f64 {
 /// up to 3S for a load S, so a(t)/a(∞) is Terzaghi's U(t) up to O(S): the time scale changes
 /// by at most 3S, which moves U by at most 3S·max(t U') < 1.5 S = 1.5e-4 at S = 1e-4. The
 /// integration error in U is about rtol/S = 1e-7, the finite-volume error O(1/N²) with
-/// N = 200. Measured: max |U − U_T| = (see the eprintln) over t = 0.02 … 1.
+/// N = 200. Measured: max |U − U_T| = 6.1e-5 over t = 0.02 … 1.
 #[test]
 fn small_load_step_consolidates_like_terzaghi() {
     let load = 1e-4;
@@ -58,7 +58,8 @@ fn small_load_step_consolidates_like_terzaghi() {
     let r = run_protocol(constitutive, protocol, &s).unwrap();
     // a(∞) = 1 − J with 1 − 1/J = −S.
     let final_settlement = 1.0 - 1.0 / (1.0 + load);
-    assert!((r.final_settlement - final_settlement).abs() < 1e-18);
+    // 1 − J with J ≈ 1 is exact to one unit of round-off of 1 (measured 1.1e-16).
+    assert!((r.final_settlement - final_settlement).abs() <= f64::EPSILON);
     let mut worst: f64 = 0.0;
     for sample in r.samples.iter().filter(|s| s.t >= 0.02) {
         let u = sample.a / final_settlement;
@@ -170,17 +171,31 @@ fn table_loading_samples_every_knot_and_conserves_mass() {
         let sample = r.samples.iter().find(|s| s.t == t).unwrap();
         assert_eq!(sample.a, a);
     }
-    assert_eq!(r.samples.len(), 11 + 3);
+    // 11 even samples on [0, 1.5] (0.9 is one of them) and the knots 0.2 and 0.5.
+    assert_eq!(r.samples.len(), 11 + 2);
     assert!(r.mass_error < 1e-13, "{:e}", r.mass_error);
     assert!(!r.at_equilibrium || r.departure <= 1.0);
 }
 
 /// A displacement ramp-hold's piston stress history, fed back as a stress table, reproduces
-/// its piston position. Both are Lagrangian on the same grid; the difference is the table's
-/// interpolation error between the 201 samples (cubic in the spacing, larger where σ'(a, t)
-/// behaves like √t after the ramp starts and ends) plus the two integrations' errors.
+/// its piston position. Both are Lagrangian on the same grid, with integration errors near
+/// rtol = 1e-10; what remains is the table's interpolation error, which is first order in the
+/// spacing h of its rows: σ'(a, t) behaves like √(t − t_c) after the ramp starts and ends
+/// (t_c = 0, τ), where the monotone cubic is exact only to O(√h) on the first interval.
+/// Measured: max |a_stress − a_displacement| = 1.74e-4, 8.83e-5, 4.46e-5 with 201, 401 and
+/// 801 rows (A = 0.05), halving with h.
 #[test]
 fn piston_stress_fed_back_as_a_load_table_reproduces_the_displacement() {
+    let errors: Vec<f64> = [201, 401, 801].map(round_trip_error).to_vec();
+    for pair in errors.windows(2) {
+        let rate = (pair[0] / pair[1]).log2();
+        assert!((0.9..1.1).contains(&rate), "{errors:?}: rate {rate}");
+    }
+    assert!(errors[2] < 1e-3 * 0.05, "{errors:?}");
+}
+
+/// max |a_stress − a_displacement| over the samples of the round trip with `rows` rows.
+fn round_trip_error(rows: usize) -> f64 {
     let (phi0, amplitude, tau) = (0.5, 0.05, 0.5);
     let constitutive = laws("hencky", "kozeny-carman", phi0);
     let displacement =
@@ -193,7 +208,7 @@ fn piston_stress_fed_back_as_a_load_table_reproduces_the_displacement() {
         1e-12,
     );
     s.t_end = Some(2.0);
-    s.samples = 201;
+    s.samples = rows;
     let forward = run_protocol(constitutive, displacement, &s).unwrap();
     let text: String = std::iter::once("t,value\n".to_string())
         .chain(
@@ -207,7 +222,7 @@ fn piston_stress_fed_back_as_a_load_table_reproduces_the_displacement() {
     let stress =
         Protocol::stress(Waveform::Table(table), 1.0, 0.0, constitutive.elasticity()).unwrap();
     let back = run_protocol(constitutive, stress, &s).unwrap();
-    let worst = forward
+    forward
         .samples
         .iter()
         .zip(&back.samples)
@@ -215,9 +230,7 @@ fn piston_stress_fed_back_as_a_load_table_reproduces_the_displacement() {
             assert_eq!(f.t, b.t);
             (f.a - b.a).abs()
         })
-        .fold(0.0, f64::max);
-    eprintln!("round trip: max |a_stress − a_displacement| = {worst:e} (A = {amplitude})");
-    assert!(worst < 1e-4 * amplitude, "{worst:e}");
+        .fold(0.0, f64::max)
 }
 
 /// What cannot be run is refused with the parameter named.
