@@ -105,6 +105,9 @@ pub enum CliError {
     /// error, else 3).
     #[error("{}figures not made: {}", if self.exit_code() == 3 { "numerical failure: " } else { "cannot write outputs: " }, figure_list(.0))]
     Figures(Vec<(&'static str, FigureError)>),
+    /// The run's picture (`crate::plots`) could not be drawn (exit 1).
+    #[error("cannot write outputs: {0}")]
+    Plot(#[from] FigureError),
     /// The font the drawings need is missing (exit 1).
     #[error("cannot write outputs: {0}")]
     Font(#[from] FontNotFound),
@@ -154,7 +157,7 @@ impl CliError {
                     3
                 }
             }
-            CliError::Font(_) | CliError::Io(_) => 1,
+            CliError::Plot(_) | CliError::Font(_) | CliError::Io(_) => 1,
         }
     }
 

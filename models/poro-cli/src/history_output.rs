@@ -4,14 +4,18 @@
 //! * `history.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample from
 //!   t = 0 (at least `samples` rows evenly spaced, plus every corner of the waveform);
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`;
+//! * `run.png`, `run.svg` (output `plots`): the run's picture (`crate::plots`);
 //! * `summary.json`: the parameters (the protocol's keys among them), the protocol as run
 //!   (control, waveform, offset, end time, whether it ended at equilibrium, the exact static
 //!   settlement), grid, stats, mass_error.
 //!
 //! A `cycle.csv` or `profiles.csv` of an earlier periodic run in the same directory is
-//! removed (it would not belong to this run). Every file is written atomically.
+//! removed (it would not belong to this run), and so is a picture of an earlier run when
+//! `plots` is not asked for. Every file is written atomically.
 
+use crate::error::CliError;
 use crate::output::{numbers_document, remove_if_present, PROBES_HEADER};
+use crate::plots;
 use crate::protocol_run::ProtocolRun;
 use crate::refine::describe;
 use mol_io::write_atomic;
@@ -87,10 +91,19 @@ pub fn protocol_summary(run: &ProtocolRun) -> serde_json::Value {
     })
 }
 
-/// Writes the files of a history run into `dir` (created if needed).
-pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> io::Result<()> {
-    std::fs::create_dir_all(dir)?;
+/// Writes the files of a history run into `dir` (created if needed): `history.csv`, the
+/// picture `run.png` and `run.svg` with the output `plots` (drawn in memory before anything is
+/// written; `crate::plots`), `probes.csv` with probes, and `summary.json` last.
+pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> Result<(), CliError> {
+    let picture = run
+        .scenario
+        .outputs
+        .plots
+        .then(|| plots::draw(&plots::history_figure(run)))
+        .transpose()?;
     let summary = serde_json::to_string_pretty(&protocol_summary(run)).map_err(io::Error::other)?;
+    std::fs::create_dir_all(dir)?;
+    plots::write_picture(dir, picture.as_ref())?;
     write_atomic(
         &dir.join("history.csv"),
         history_csv(&run.result.samples)?.as_bytes(),
@@ -121,5 +134,6 @@ pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> io::Result<()> {
     for stale in ["cycle.csv", "profiles.csv"] {
         remove_if_present(&dir.join(stale))?;
     }
-    write_atomic(&dir.join("summary.json"), summary.as_bytes())
+    write_atomic(&dir.join("summary.json"), summary.as_bytes())?;
+    Ok(())
 }

@@ -17,7 +17,8 @@
 //!    finite-volume grid once when the a posteriori check asks for it ([`refine`]);
 //!    a `--target-error` run is refined until its a posteriori estimate meets the target
 //!    ([`error_estimate`]);
-//! 5. **write**: [`output`] writes `summary.json`, `cycle.csv`, `profiles.csv`, `probes.csv`.
+//! 5. **write**: [`output`] writes `summary.json` and the outputs asked for (`cycle.csv`,
+//!    `profiles.csv`, the picture `run.png`/`run.svg` drawn by [`plots`]; `probes.csv`).
 //!
 //! A non-periodic loading protocol (a step, a ramp and hold, a table; stress control) is run
 //! from its static pre-load by [`protocol_run`] and written by [`history_output`]
@@ -48,6 +49,7 @@ pub mod history_output;
 pub mod limits;
 pub mod output;
 pub mod plan;
+pub mod plots;
 pub mod protocol_run;
 pub mod quantity;
 pub mod refine;

@@ -1,12 +1,15 @@
 //! The files a run writes (names and columns are documented in `docs/cli.md` and are a contract):
 //!
-//! * `summary.json`: parameters as run, the grid (description, n, clustering, and the grid
+//! * `summary.json`: parameters as run (with the outputs asked for), the number of profile
+//!   snapshots computed (0 without `profiles`), the grid (description, n, clustering, and the grid
 //!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic
 //!   (method, Newton and Krylov iterations, period integrations), stats, extremes,
 //!   error_estimate (`--target-error`, `crate::error_estimate`), mass_error, energy;
-//! * `cycle.csv`: `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per sample of the
-//!   last cycle;
-//! * `profiles.csv`: `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at t_frac = 0, 0.1, …, 1;
+//! * `cycle.csv` (output `cycle`): `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per
+//!   sample of the last cycle;
+//! * `profiles.csv` (output `profiles`): `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at
+//!   t_frac = 0, 0.1, …, 1;
+//! * `run.png`, `run.svg` (output `plots`): the run's picture (`crate::plots`);
 //! * `probes.csv` (only with probes): `t,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p`, every sample at
 //!   every probe;
 //! * a dimensional scenario adds SI columns after these (`crate::si_columns`).
@@ -22,6 +25,8 @@
 //! of `mol_time::Stats`; `stats.factorizations`, the key of earlier versions, is kept beside it
 //! with the same value for scripts that read it.
 
+use crate::error::CliError;
+use crate::plots;
 use crate::refine::describe;
 use crate::run::RunResult;
 use crate::si_columns::{cycle_csv_si, probes_csv_si, profiles_csv_si};
@@ -139,6 +144,7 @@ pub fn summary_json(run: &RunResult) -> serde_json::Value {
     let e = &result.extremes;
     json!({
         "parameters": run.scenario,
+        "profile_snapshots": result.profiles.len(),
         "grid": {
             "description": describe(grid),
             "n": grid.resolution(),
@@ -222,35 +228,59 @@ pub fn remove_if_present(path: &Path) -> io::Result<()> {
     }
 }
 
-/// Writes the files of a run into `dir` (created if needed).
-pub fn write_run(dir: &Path, run: &RunResult) -> io::Result<()> {
-    std::fs::create_dir_all(dir)?;
+/// Writes `text` to `path` when there is one, else removes a `path` of an earlier run (it would
+/// not belong to this one).
+pub fn write_or_remove(path: &Path, text: Option<&[u8]>) -> io::Result<()> {
+    match text {
+        Some(bytes) => write_atomic(path, bytes),
+        None => remove_if_present(path),
+    }
+}
+
+/// Writes the files of a run into `dir` (created if needed): those of its outputs
+/// (`run.scenario.outputs`: `cycle.csv`, `profiles.csv`, the picture `run.png` and `run.svg`,
+/// drawn in memory before anything is written), `probes.csv` with probes, and `summary.json`
+/// last. A file of these that the run does not write, and a `history.csv` when the run does
+/// not ask for its history (written beside these by `crate::commands::run`), is removed if an
+/// earlier run left it in `dir`.
+pub fn write_run(dir: &Path, run: &RunResult) -> Result<(), CliError> {
+    let outputs = run.scenario.outputs;
+    let picture = outputs
+        .plots
+        .then(|| plots::draw(&plots::periodic_figure(run)))
+        .transpose()?;
     let summary = serde_json::to_string_pretty(&summary_json(run)).map_err(io::Error::other)?;
     // A dimensional scenario adds SI columns (`crate::si_columns`).
     let si = run.scenario.si.scales;
-    let (cycle, profiles) = match &si {
-        Some(s) => (
-            cycle_csv_si(&run.model, s)?,
-            profiles_csv_si(&run.model, s)?,
-        ),
-        None => (cycle_csv(&run.model)?, profiles_csv(&run.model)?),
+    let cycle = match (&si, outputs.cycle) {
+        (_, false) => None,
+        (Some(s), true) => Some(cycle_csv_si(&run.model, s)?),
+        (None, true) => Some(cycle_csv(&run.model)?),
     };
-    write_atomic(&dir.join("cycle.csv"), cycle.as_bytes())?;
-    write_atomic(&dir.join("profiles.csv"), profiles.as_bytes())?;
-    let probes = dir.join("probes.csv");
-    if run.scenario.probes.is_empty() {
-        // A probes.csv of an earlier run in the same directory would not belong to this one.
-        remove_if_present(&probes)?;
-    } else {
-        let text = match &si {
-            Some(s) => probes_csv_si(&run.model, s)?,
-            None => probes_csv(&run.model)?,
-        };
-        write_atomic(&probes, text.as_bytes())?;
-    }
-    if !run.scenario.protocol.history {
-        // Nor would a history.csv (written beside these files only with `history`).
+    let profiles = match (&si, outputs.profiles) {
+        (_, false) => None,
+        (Some(s), true) => Some(profiles_csv_si(&run.model, s)?),
+        (None, true) => Some(profiles_csv(&run.model)?),
+    };
+    let probes = match (&si, run.scenario.probes.is_empty()) {
+        (_, true) => None,
+        (Some(s), false) => Some(probes_csv_si(&run.model, s)?),
+        (None, false) => Some(probes_csv(&run.model)?),
+    };
+    std::fs::create_dir_all(dir)?;
+    write_or_remove(&dir.join("cycle.csv"), cycle.as_deref().map(str::as_bytes))?;
+    write_or_remove(
+        &dir.join("profiles.csv"),
+        profiles.as_deref().map(str::as_bytes),
+    )?;
+    write_or_remove(
+        &dir.join("probes.csv"),
+        probes.as_deref().map(str::as_bytes),
+    )?;
+    plots::write_picture(dir, picture.as_ref())?;
+    if !outputs.history {
         remove_if_present(&dir.join("history.csv"))?;
     }
-    write_atomic(&dir.join("summary.json"), summary.as_bytes())
+    write_atomic(&dir.join("summary.json"), summary.as_bytes())?;
+    Ok(())
 }

@@ -98,6 +98,7 @@ impl Plan {
             stop,
             samples: scenario.samples,
             outputs: Outputs {
+                profiles: scenario.outputs.profiles,
                 probes: scenario.probes.clone(),
                 ..Outputs::default()
             },

@@ -222,9 +222,11 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
     let cycle = numbers_document(CYCLE_HEADER, computed.cycle)?;
     let profiles = numbers_document(PROFILES_HEADER, computed.profiles)?;
     std::fs::create_dir_all(&args.out)?;
-    // A run's summary.json and probes.csv in the same directory would not describe these files.
-    remove_if_present(&args.out.join("summary.json"))?;
-    remove_if_present(&args.out.join("probes.csv"))?;
+    // A run's summary.json, probes.csv and picture in the same directory would not describe
+    // these files.
+    for stale in ["summary.json", "probes.csv", "run.png", "run.svg"] {
+        remove_if_present(&args.out.join(stale))?;
+    }
     write_atomic(&args.out.join("cycle.csv"), cycle.as_bytes())?;
     write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
     say!(

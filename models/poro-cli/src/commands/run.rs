@@ -14,6 +14,7 @@ use crate::run::RunResult;
 use crate::scenario::{ProtocolChoice, Scenario, ScenarioArgs, ScenarioFile};
 use clap::Args;
 use mol_io::write_atomic;
+use poro_figures::render::font::ensure_font;
 use std::path::{Path, PathBuf};
 
 /// `poro run [SCENARIO.toml] [options] --out DIR`.
@@ -78,6 +79,10 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         .clone()
         .overridden_by(request.options.clone())
         .resolve()?;
+    if scenario.outputs.plots {
+        // The picture needs a font: missing, nothing is run or written.
+        ensure_font()?;
+    }
     if !scenario.protocol.is_periodic() {
         if let Some(target) = args.target_error {
             return Err(CliError::out_of_range(
@@ -182,13 +187,18 @@ fn report_history(run: &ProtocolRun, out: &Path, console: &dyn Console) {
     );
     say!(
         console,
-        "  wrote {}/summary.json, history.csv ({} rows){}",
+        "  wrote {}/summary.json, history.csv ({} rows){}{}",
         out.display(),
         r.samples.len(),
         if s.probes.is_empty() {
             ""
         } else {
             ", probes.csv"
+        },
+        if s.outputs.plots {
+            ", run.png, run.svg"
+        } else {
+            ""
         }
     );
 }
@@ -280,19 +290,18 @@ fn report(run: &RunResult, out: &Path, console: &dyn Console) {
         result.stats.rejected_steps,
         result.wall_seconds
     );
-    say!(
-        console,
-        "  wrote {}/summary.json, cycle.csv, profiles.csv{}{}",
-        out.display(),
-        if scenario.probes.is_empty() {
-            ""
-        } else {
-            ", probes.csv"
-        },
-        if scenario.protocol.history {
-            ", history.csv"
-        } else {
-            ""
-        }
-    );
+    let o = &scenario.outputs;
+    let files: Vec<&str> = [
+        (true, "summary.json"),
+        (o.cycle, "cycle.csv"),
+        (o.profiles, "profiles.csv"),
+        (!scenario.probes.is_empty(), "probes.csv"),
+        (o.history, "history.csv"),
+        (o.plots, "run.png"),
+        (o.plots, "run.svg"),
+    ]
+    .into_iter()
+    .filter_map(|(written, name)| written.then_some(name))
+    .collect();
+    say!(console, "  wrote {}/{}", out.display(), files.join(", "));
 }

@@ -2,9 +2,9 @@
 //! (`scenario file`, `[base]` of a sweep), in their declared order. Everything else is derived:
 //!
 //! - [`grid_keys`]: the keys a sweep may vary, the scenario keys without `probes` (a sweep
-//!   records piston values only) and without the [`PROTOCOL_KEYS`] (a sweep runs the periodic
-//!   loading), in the same order, which is the order of the Cartesian
-//!   product (`crate::sweep`);
+//!   records piston values only), without the [`PROTOCOL_KEYS`] (a sweep runs the periodic
+//!   loading) and without [`OUTPUTS_KEY`] (a sweep writes `sweep.csv`), in the same order,
+//!   which is the order of the Cartesian product (`crate::sweep`);
 //! - [`parameter_columns`]: the parameter columns of `sweep.csv`, the grid keys with `cycles`
 //!   written `requested_cycles` (the `cycles` column is the number integrated).
 //!
@@ -17,6 +17,10 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 
 /// The key of a scenario that a sweep may not vary: a sweep records piston values only.
 pub const NOT_SWEPT: &str = "probes";
+
+/// The key choosing a run's output files (`super::outputs`), which a sweep may not set: a
+/// sweep writes one row of `sweep.csv` per case.
+pub const OUTPUTS_KEY: &str = "outputs";
 
 /// The keys of the loading protocol (`super::protocol`), which a sweep may not set either: a
 /// sweep runs the paper's periodic loading to its periodic regime.
@@ -72,7 +76,7 @@ pub fn grid_keys() -> Vec<&'static str> {
     scenario_keys()
         .iter()
         .copied()
-        .filter(|k| *k != NOT_SWEPT && !PROTOCOL_KEYS.contains(k))
+        .filter(|k| *k != NOT_SWEPT && *k != OUTPUTS_KEY && !PROTOCOL_KEYS.contains(k))
         .collect()
 }
 
@@ -125,12 +129,13 @@ mod tests {
                 "table",
                 "offset",
                 "t_end",
-                "history"
+                "history",
+                "outputs"
             ]
         );
         assert_eq!(
             grid_keys().len(),
-            scenario_keys().len() - 1 - PROTOCOL_KEYS.len()
+            scenario_keys().len() - 2 - PROTOCOL_KEYS.len()
         );
         assert_eq!(parameter_columns()[11], "requested_cycles");
         assert_eq!(parameter_columns().last(), Some(&"frequency"));

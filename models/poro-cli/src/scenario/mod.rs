@@ -34,6 +34,8 @@
 //! offset = 0.0             # static pre-load at equilibrium before the waveform starts
 //! # t_end = 5.0            # end of a history run (default: until equilibrium)
 //! history = false          # also write history.csv for a periodic run
+//! outputs = ["cycle", "profiles", "plots"]  # what to write: cycle | profiles | history |
+//!                          # plots (default; a history run: history, plots)
 //! ```
 //!
 //! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
@@ -56,6 +58,7 @@ pub mod error;
 pub mod keys;
 pub mod laws;
 pub mod options;
+pub mod outputs;
 pub mod pi_number;
 pub mod protocol;
 pub mod si;
@@ -65,11 +68,13 @@ pub use choice::{Choice, Discretisation, Integrator};
 pub use error::ScenarioError;
 pub use laws::Laws;
 pub use options::ScenarioArgs;
+pub use outputs::{OutputName, OutputSet};
 pub use pi_number::{parse_pi_number, PiNumber};
 pub use protocol::ProtocolChoice;
 
 use choice::deserialize_optional;
 use laws::deserialize_optional_law;
+use outputs::deserialize_optional_outputs;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
 use poroelastic::{Control, ElasticitySpec, PermeabilitySpec, WaveformKind};
 use serde::{Deserialize, Serialize};
@@ -159,6 +164,9 @@ pub struct ScenarioFile {
     pub t_end: Option<f64>,
     /// Whether a periodic run also writes `history.csv`.
     pub history: Option<bool>,
+    /// The outputs asked for ([`outputs`]): `cycle`, `profiles`, `history`, `plots`.
+    #[serde(default, deserialize_with = "deserialize_optional_outputs")]
+    pub outputs: Option<Vec<OutputName>>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -232,6 +240,9 @@ pub struct Scenario {
     /// The loading protocol (control, waveform, offset, end time; [`protocol`]).
     #[serde(flatten)]
     pub protocol: ProtocolChoice,
+    /// The outputs of the run ([`outputs`]; `protocol.history` is `outputs.history` for a
+    /// periodic run).
+    pub outputs: OutputSet,
     /// Whether `n` is the default (not given): only then may a finite-volume grid be refined
     /// after the run (`crate::refine`).
     #[serde(skip)]
@@ -261,6 +272,7 @@ impl Default for Scenario {
             ramp_cycles: 0,
             si: SiScenario::default(),
             protocol: ProtocolChoice::default(),
+            outputs: OutputSet::default(),
             n_default: true,
         }
     }
@@ -343,6 +355,7 @@ impl ScenarioFile {
             offset: other.offset.or(self.offset),
             t_end: other.t_end.or(self.t_end),
             history: other.history.or(self.history),
+            outputs: other.outputs.or(self.outputs),
         }
     }
 
@@ -417,7 +430,7 @@ impl ScenarioFile {
                 format!("(0, phi0 = {phi0}): A >= phi0 closes the pores"),
             ));
         }
-        let protocol = protocol::resolve(
+        let mut protocol = protocol::resolve(
             protocol::ProtocolKeys {
                 control: self.control,
                 waveform: self.waveform,
@@ -430,6 +443,14 @@ impl ScenarioFile {
             phi0,
             amplitude,
         )?;
+        let outputs = OutputSet::resolve(
+            self.outputs.as_deref(),
+            protocol.history,
+            protocol.is_periodic(),
+        )?;
+        if protocol.is_periodic() {
+            protocol.history = outputs.history;
+        }
         let formulation = protocol::formulation(control, self.formulation, d.formulation)?;
         let period = match self.period {
             None => si.period().unwrap_or(d.period),
@@ -548,6 +569,7 @@ impl ScenarioFile {
         Ok(Scenario {
             si,
             protocol,
+            outputs,
             ramp_cycles,
             n_default: self.n.is_none(),
             periodic,

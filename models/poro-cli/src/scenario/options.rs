@@ -5,6 +5,7 @@
 
 use super::choice::{parse, Discretisation, Integrator};
 use super::laws::parse_law;
+use super::outputs::OutputName;
 use super::{PiNumber, ScenarioFile};
 use clap::Args;
 use poroelastic::simulation::{Formulation, PeriodicMethod};
@@ -97,6 +98,11 @@ pub struct ScenarioArgs {
     /// Also write history.csv (t = 0 to the end of the run) for a periodic run.
     #[arg(long)]
     pub history: bool,
+    /// The outputs, comma-separated among cycle, profiles, history, plots (default
+    /// cycle,profiles,plots; a non-periodic protocol: history,plots). What is not asked for
+    /// is not written (profiles not asked for are not computed).
+    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = parse::<OutputName>)]
+    pub outputs: Option<Vec<OutputName>>,
 }
 
 /// The `--help` text of a law option: what it is and every law with its parameters.
@@ -137,6 +143,7 @@ impl ScenarioArgs {
             offset: self.offset,
             t_end: self.t_end,
             history: self.history.then_some(true),
+            outputs: self.outputs.clone(),
             ..ScenarioFile::default()
         }
     }

@@ -39,6 +39,15 @@ pub enum SweepError {
         /// The sweep file.
         path: String,
     },
+    /// `outputs` in a sweep.
+    #[error(
+        "sweep file {path}: `outputs` is not a sweep key: a sweep writes one row of sweep.csv \
+         per case"
+    )]
+    Outputs {
+        /// The sweep file.
+        path: String,
+    },
     /// A loading-protocol key in a sweep.
     #[error(
         "sweep file {path}: `{key}` is not a sweep key: a sweep runs the periodic sine loading \

@@ -17,7 +17,7 @@
 
 use super::error::SweepError;
 use crate::error::CliError;
-use crate::scenario::keys::{grid_keys, NOT_SWEPT, PROTOCOL_KEYS};
+use crate::scenario::keys::{grid_keys, NOT_SWEPT, OUTPUTS_KEY, PROTOCOL_KEYS};
 use crate::scenario::{toml_text, ScenarioFile};
 use toml::{Table, Value};
 
@@ -64,6 +64,9 @@ pub fn from_table(path: &str, top: Table) -> Result<SweepSpec, CliError> {
     let grid = table("grid")?;
     if base.contains_key(NOT_SWEPT) || grid.contains_key(NOT_SWEPT) {
         return Err(SweepError::Probes { path }.into());
+    }
+    if base.contains_key(OUTPUTS_KEY) || grid.contains_key(OUTPUTS_KEY) {
+        return Err(SweepError::Outputs { path }.into());
     }
     if let Some(key) = PROTOCOL_KEYS
         .into_iter()
