@@ -5,6 +5,7 @@ mod defects;
 mod error_messages;
 mod figure_cli;
 mod limits;
+mod outputs_cli;
 mod prop_scenario;
 mod protocol_cli;
 mod shooting_summary;
