@@ -134,7 +134,7 @@ pub fn periodic_figure(run: &RunResult) -> Figure {
     Figure {
         name: "run",
         title: format!(
-            "poro run: φ0 = {}, A = {}, T = {:.6} ({} elasticity, {} permeability), {} cycles",
+            "poro run: φ0 = {}, A = {}, T = {:.6} ({}, {}), {} cycles",
             s.phi0, s.amplitude, s.period, s.laws.elasticity, s.laws.permeability, run.model.cycles
         ),
         columns: COLUMNS,
@@ -151,13 +151,12 @@ pub fn history_figure(run: &ProtocolRun) -> Figure {
     Figure {
         name: "run",
         title: format!(
-            "poro run: φ0 = {}, {} control, {} waveform, amplitude {}, offset {} ({} elasticity, \
-             {} permeability)",
-            s.phi0,
+            "poro run: {} control, {}, amplitude {}, offset {}, φ0 = {} ({}, {})",
             p.control,
             p.waveform,
             s.amplitude,
             p.offset,
+            s.phi0,
             s.laws.elasticity,
             s.laws.permeability
         ),
