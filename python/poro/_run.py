@@ -121,8 +121,9 @@ def run(
     max_seconds : float
         Wall-clock budget in seconds (default 3600): past it, NumericalError.
     out : path
-        Also write summary.json, cycle.csv, profiles.csv (and probes.csv) there, as
-        ``poro run --out`` does, after the run succeeded.
+        Also write summary.json and the outputs of the scenario (default cycle.csv,
+        profiles.csv, run.png, run.svg; and probes.csv) there, as ``poro run --out`` does,
+        after the run succeeded.
 
     Returns
     -------

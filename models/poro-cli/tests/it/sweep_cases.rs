@@ -8,7 +8,7 @@ use std::path::Path;
 #[test]
 fn a_bad_sweep_file_exits_2_names_key_and_value_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&str, &[&str]); 9] = [
+    let cases: [(&str, &[&str]); 11] = [
         ("[grid]\ncolour = [1, 2]\n", &["`colour`"]),
         (
             "[base]\nphi0 = 0.5\n[grid]\namplitude = [0.1, 0.6]\n",
@@ -26,6 +26,14 @@ fn a_bad_sweep_file_exits_2_names_key_and_value_and_writes_nothing() {
         ("[base]\nrtol = 0.0\n", &["`rtol`"]),
         ("[grid]\namplitude = []\n", &["`amplitude`"]),
         ("[base]\nprobes = [0.5]\n", &["`probes`"]),
+        (
+            "[base]\noutputs = [\"cycle\"]\n",
+            &["`outputs` is not a sweep key"],
+        ),
+        (
+            "[grid]\noutputs = [[\"cycle\"], [\"plots\"]]\n",
+            &["`outputs` is not a sweep key"],
+        ),
         ("[base]\nphi0 = \n", &["bad.toml"]),
     ];
     for (text, needles) in cases {
