@@ -1,7 +1,8 @@
 //! `poro run --outputs`: the outputs chosen are exactly the files in the output directory (a
 //! stale file of an earlier run goes), profiles not asked for are not computed, the picture
-//! `run.png` has the documented 1120 × 1304 pixels and `run.svg` its axis labels, and a bad
-//! name is exit 2 naming `outputs`, the value and the allowed names, with nothing written.
+//! `run.png` has the documented 1120 × 1304 pixels and `run.svg` its axis labels, a bad name
+//! is exit 2 naming `outputs`, the value and the allowed names, with nothing written, and a
+//! missing font is exit 1 before the run when `plots` is asked for.
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -301,4 +302,45 @@ fn the_outputs_key_of_a_scenario_file_is_overridden_by_the_option() {
     );
     assert_eq!(files(&out), set(&["summary.json", "profiles.csv"]));
     assert_eq!(summary(&out)["profile_snapshots"], 11);
+}
+
+#[test]
+fn without_a_font_plots_exit_1_before_the_run_and_other_outputs_need_none() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("no-such-font.ttf");
+    let mut args = vec!["run"];
+    args.extend(QUICK);
+    args.extend(["--out", "out"]);
+    let failed = Command::new(env!("CARGO_BIN_EXE_poro"))
+        .args(&args)
+        .env("POROFONT", &missing)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(failed.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert!(stderr.contains("no usable TrueType font"), "{stderr}");
+    // Nothing was run (no summary lines) or written.
+    assert!(
+        failed.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&failed.stdout)
+    );
+    assert!(!dir.path().join("out").exists());
+    args.extend(["--outputs", "cycle"]);
+    let ok = Command::new(env!("CARGO_BIN_EXE_poro"))
+        .args(&args)
+        .env("POROFONT", &missing)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert_eq!(
+        files(&dir.path().join("out")),
+        set(&["summary.json", "cycle.csv"])
+    );
 }
