@@ -21,7 +21,7 @@ use mol_time::bdf::BdfOptions;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::constitutive::{Derivatives1, Hencky};
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunSettings};
 use poroelastic::{Constitutive, Elasticity, Parameters, Permeability, PermeabilityLaw, PoroError};
 
 /// Holmes–Mow exponential permeability.
@@ -108,6 +108,7 @@ fn main() -> Result<(), PoroError> {
     let settings = RunSettings {
         parameters,
         formulation: Formulation::Eulerian,
+        drainage: Drainage::Piston,
         grid: Grid::Chebyshev(32),
         method: Method::Bdf(BdfOptions::default()),
         options: Options::with_tolerances(1e-8, 1e-10),

@@ -14,7 +14,7 @@
 use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options, METHOD_NAMES};
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunResult, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunResult, RunSettings};
 use poroelastic::{Parameters, StandardConstitutive};
 
 fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> RunResult {
@@ -23,6 +23,7 @@ fn figure2(formulation: Formulation, grid: Grid, method: &str, rtol: f64) -> Run
     let settings = RunSettings {
         parameters,
         formulation,
+        drainage: Drainage::Piston,
         grid,
         method: Method::from_name(method).unwrap(),
         options: Options::with_tolerances(rtol, rtol * 1e-2),

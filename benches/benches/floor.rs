@@ -34,7 +34,7 @@ use mol_linalg::IterationMatrix;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options, Stats, Stepper};
 use poroelastic::simulation::model::Model;
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunSettings};
 use poroelastic::{CosineLoading, Parameters, StandardConstitutive};
 use std::hint::black_box;
 use std::time::Instant;
@@ -205,6 +205,7 @@ fn full_run(grid: &Grid) -> (f64, Stats) {
     let settings = RunSettings {
         parameters: p,
         formulation: Formulation::Eulerian,
+        drainage: Drainage::Piston,
         grid: *grid,
         method: Method::from_name("bdf").expect("bdf"),
         options: Options::with_tolerances(1e-8, 1e-10),

@@ -15,7 +15,7 @@ use mol_core::{JacobianStructure, MassMatrix, Matrix, OdeSystem, StateRefused};
 use mol_time::cycles::{run_cycles, CycleStop};
 use mol_time::{Options, Stats, Stepper};
 use poroelastic::simulation::model::Model;
-use poroelastic::simulation::{run, Formulation, Outputs, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Outputs, RunSettings};
 use poroelastic::PoroError;
 
 /// What a run gives.
@@ -68,6 +68,7 @@ pub fn settings(case: &Case, config: &Configuration) -> Result<RunSettings, Poro
     Ok(RunSettings {
         parameters: case.parameters()?,
         formulation: Formulation::Eulerian,
+        drainage: Drainage::Piston,
         grid: config.discretisation.grid(config.n),
         method: config.method.clone(),
         options: Options::with_tolerances(config.rtol, config.atol),

@@ -92,6 +92,7 @@ impl Plan {
         let settings = RunSettings {
             parameters,
             formulation: scenario.formulation,
+            drainage: scenario.drainage,
             grid: grid(scenario),
             method: scenario.integrator.method(),
             options: Options::with_tolerances(scenario.rtol, scenario.atol),

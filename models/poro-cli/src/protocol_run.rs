@@ -97,6 +97,7 @@ pub fn run(
     options.cancel = cancel;
     let settings = ProtocolSettings {
         formulation: scenario.formulation,
+        drainage: scenario.drainage,
         grid: grid(scenario),
         method: scenario.integrator.method(),
         options,

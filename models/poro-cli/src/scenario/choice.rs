@@ -1,4 +1,4 @@
-//! The named choices of a scenario (formulation, discretisation, integrator, periodic method;
+//! The named choices of a scenario (formulation, drainage, discretisation, integrator, periodic method;
 //! the laws, which also take parameters, are read by `super::laws`) read the same way from a scenario file (serde) and from the
 //! command line (clap): [`parse`] accepts a name in any case (`Hencky` is `hencky`) and refuses
 //! any other word with the scenario key and the allowed names
@@ -7,7 +7,7 @@
 
 use super::error::ScenarioError;
 use mol_time::Method;
-use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::simulation::{Drainage, Formulation, PeriodicMethod};
 use serde::{Deserialize, Deserializer};
 use std::borrow::Cow;
 
@@ -61,6 +61,16 @@ impl Choice for Formulation {
     }
     fn name(self) -> &'static str {
         Formulation::name(self)
+    }
+}
+
+impl Choice for Drainage {
+    const KEY: &'static str = "drainage";
+    fn all() -> &'static [Self] {
+        &Drainage::ALL
+    }
+    fn name(self) -> &'static str {
+        Drainage::name(self)
     }
 }
 
@@ -189,6 +199,7 @@ mod tests {
             }
         }
         round_trip::<Formulation>();
+        round_trip::<Drainage>();
         round_trip::<PeriodicMethod>();
         round_trip::<Discretisation>();
         round_trip::<Integrator>();

@@ -18,9 +18,10 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 /// The key of a scenario that a sweep may not vary: a sweep records piston values only.
 pub const NOT_SWEPT: &str = "probes";
 
-/// The keys of the loading protocol (`super::protocol`), which a sweep may not set either: a
-/// sweep runs the paper's periodic loading to its periodic regime.
-pub const PROTOCOL_KEYS: [&str; 7] = [
+/// The keys of the loading protocol (`super::protocol`) and the drainage, which a sweep may
+/// not set either: a sweep runs the paper's periodic loading of the paper's layer (drained
+/// through the piston) to its periodic regime.
+pub const PROTOCOL_KEYS: [&str; 8] = [
     "control",
     "waveform",
     "ramp_time",
@@ -28,6 +29,7 @@ pub const PROTOCOL_KEYS: [&str; 7] = [
     "offset",
     "t_end",
     "history",
+    "drainage",
 ];
 
 /// A deserializer that only records the field names of the struct asked for.
@@ -125,7 +127,8 @@ mod tests {
                 "table",
                 "offset",
                 "t_end",
-                "history"
+                "history",
+                "drainage"
             ]
         );
         assert_eq!(

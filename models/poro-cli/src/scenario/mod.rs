@@ -34,6 +34,7 @@
 //! offset = 0.0             # static pre-load at equilibrium before the waveform starts
 //! # t_end = 5.0            # end of a history run (default: until equilibrium)
 //! history = false          # also write history.csv for a periodic run
+//! drainage = "piston"      # piston | wall | both: which ends of the layer are permeable
 //! ```
 //!
 //! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
@@ -70,7 +71,7 @@ pub use protocol::ProtocolChoice;
 
 use choice::deserialize_optional;
 use laws::deserialize_optional_law;
-use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::simulation::{Drainage, Formulation, PeriodicMethod};
 use poroelastic::{Control, ElasticitySpec, PermeabilitySpec, WaveformKind};
 use serde::{Deserialize, Serialize};
 use si::{SiKeys, SiScenario, SiValue};
@@ -159,6 +160,9 @@ pub struct ScenarioFile {
     pub t_end: Option<f64>,
     /// Whether a periodic run also writes `history.csv`.
     pub history: Option<bool>,
+    /// Which ends of the layer drain.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub drainage: Option<Drainage>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -193,6 +197,9 @@ pub struct Scenario {
     /// Formulation.
     #[serde(serialize_with = "choice::serialize")]
     pub formulation: Formulation,
+    /// Which ends of the layer drain: `piston` (the paper's), `wall` or `both`.
+    #[serde(serialize_with = "choice::serialize")]
+    pub drainage: Drainage,
     /// Spatial discretisation.
     #[serde(serialize_with = "choice::serialize")]
     pub discretisation: Discretisation,
@@ -247,6 +254,7 @@ impl Default for Scenario {
             period: 0.3 * std::f64::consts::PI,
             laws: Laws::default(),
             formulation: Formulation::Eulerian,
+            drainage: Drainage::Piston,
             discretisation: Discretisation::Chebyshev,
             n: DEFAULT_CHEBYSHEV_DEGREE,
             integrator: Integrator::Bdf,
@@ -343,6 +351,7 @@ impl ScenarioFile {
             offset: other.offset.or(self.offset),
             t_end: other.t_end.or(self.t_end),
             history: other.history.or(self.history),
+            drainage: other.drainage.or(self.drainage),
         }
     }
 
@@ -560,6 +569,7 @@ impl ScenarioFile {
                 permeability: self.permeability.unwrap_or(d.laws.permeability),
             },
             formulation,
+            drainage: self.drainage.unwrap_or(d.drainage),
             discretisation,
             n,
             integrator: self.integrator.unwrap_or(d.integrator),

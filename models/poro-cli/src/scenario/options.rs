@@ -7,7 +7,7 @@ use super::choice::{parse, Discretisation, Integrator};
 use super::laws::parse_law;
 use super::{PiNumber, ScenarioFile};
 use clap::Args;
-use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::simulation::{Drainage, Formulation, PeriodicMethod};
 use poroelastic::{
     Control, ElasticityKind, ElasticitySpec, PermeabilityKind, PermeabilitySpec, WaveformKind,
 };
@@ -97,6 +97,10 @@ pub struct ScenarioArgs {
     /// Also write history.csv (t = 0 to the end of the run) for a periodic run.
     #[arg(long)]
     pub history: bool,
+    /// Which ends of the layer are permeable: piston (default, the paper's: the piston
+    /// drains, the base is sealed), wall (the base drains, the piston is sealed), both.
+    #[arg(long, value_parser = parse::<Drainage>)]
+    pub drainage: Option<Drainage>,
 }
 
 /// The `--help` text of a law option: what it is and every law with its parameters.
@@ -137,6 +141,7 @@ impl ScenarioArgs {
             offset: self.offset,
             t_end: self.t_end,
             history: self.history.then_some(true),
+            drainage: self.drainage,
             ..ScenarioFile::default()
         }
     }

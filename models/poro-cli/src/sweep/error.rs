@@ -39,10 +39,11 @@ pub enum SweepError {
         /// The sweep file.
         path: String,
     },
-    /// A loading-protocol key in a sweep.
+    /// A loading-protocol key (or `drainage`) in a sweep.
     #[error(
         "sweep file {path}: `{key}` is not a sweep key: a sweep runs the periodic sine loading \
-         under displacement control to its periodic regime"
+         under displacement control of the layer drained through the piston to its periodic \
+         regime"
     )]
     Protocol {
         /// The sweep file.

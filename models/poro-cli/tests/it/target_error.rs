@@ -8,7 +8,7 @@
 use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunSettings};
 use poroelastic::{Parameters, StandardConstitutive};
 use std::process::Command;
 
@@ -44,6 +44,7 @@ fn case_reference(case: &Case, n: usize, rtol: f64) -> Vec<f64> {
     let settings = RunSettings {
         parameters,
         formulation: Formulation::Eulerian,
+        drainage: Drainage::Piston,
         grid: Grid::Chebyshev(n),
         method: Method::Bdf(Default::default()),
         options: Options::with_tolerances(rtol, 1e-2 * rtol),

@@ -8,10 +8,15 @@
 //!           Lagrangian x(X) = a + ∫₀^X J dX'
 //!           Linearised X = x
 //!     u_s = x − X          (so u_s(a) = a; equals −∫_x^1 (φ − φ0)/(1 − φ0) dx')
-//!     σ' = σ'(φ),  p = σ' − σ'(φ(a, t)),  Δφ = φ − ⟨φ̄⟩
-//!     v_s = k(φ) σ'_φ ∂φ/∂x  (Lagrangian: D_L(J) ∂J/∂X;  linearised: (∂φ/∂x)/(1 − φ0))
-//!     v_f = −(1 − φ) v_s / φ,   q_f = φ v_f = −(1 − φ) v_s   (linearised: φ0, 1 − φ0 in place of φ, 1 − φ)
+//!     σ' = σ'(φ),  p = σ' − σ,  σ = σ'(φ at a drained end),  Δφ = φ − ⟨φ̄⟩
+//!     v_s = q + k(φ) σ'_φ ∂φ/∂x  (Lagrangian: q + D_L(J) ∂J/∂X;  linearised: q + (∂φ/∂x)/(1 − φ0))
+//!     q_f = φ v_f = q − (1 − φ) v_s,   v_f = q_f / φ   (linearised: φ0, 1 − φ0 in place of φ, 1 − φ)
 //! ```
+//!
+//! with the total flux `q(t)` of the drainage (`super::drainage`; zero for the paper's, where
+//! these reduce to `v_f = −(1 − φ) v_s/φ`). The total stress σ is uniform and the drained end
+//! has p = 0, so σ is the effective stress there (the piston for `piston` and `both`, the base
+//! for `wall`).
 //!
 //! At the piston the boundary condition gives `v_s = ȧ` exactly and at the wall `v_s = 0`; those
 //! values are used there instead of the reconstructed gradient. Gradients elsewhere are central
@@ -25,8 +30,8 @@
 //! exact totals (X(1) = 1, x(1) = 1), which keeps the maps closed at the wall.
 //!
 //! Also: `∫ φ dx` (mass; `φ0 − a` exactly for E and L, `φ0 − (1 − φ0) a` for the linearised
-//! model) and the Darcy dissipation rate `∫ v_s²/k dx` (the energy balance
-//! `−σ'(a) ȧ = dE/dt + ∫ v_s²/k dx`).
+//! model) and the Darcy dissipation rate `∫ w²/k dx`, `w = φ(v_f − v_s) = q − v_s` (the
+//! energy balance `−σ ȧ = dE/dt + ∫ w²/k dx`).
 
 use super::cumulative::Cumulative;
 use super::formulation::{Formulation, PoroLaw};
@@ -60,16 +65,20 @@ pub struct PointFields {
     pub p: f64,
 }
 
-/// The piston measured from the state, when the loading does not prescribe it (stress
-/// control).
+/// The piston and the total flux measured from the state, when the loading does not
+/// prescribe them (stress control).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Piston {
     /// Position a = 1 − ∫ J dX.
     pub a: f64,
     /// Velocity ȧ = v_s(0, t).
     pub a_dot: f64,
-    /// The prescribed (Dirichlet) value of the unknown at the piston.
-    pub value: f64,
+    /// The total flux q = φ v_f + (1 − φ) v_s (the fluid flux through the base).
+    pub q: f64,
+    /// The prescribed (Dirichlet) value of the unknown at the piston, if it is drained.
+    pub left: Option<f64>,
+    /// The prescribed (Dirichlet) value of the unknown at the base, if it is drained.
+    pub right: Option<f64>,
 }
 
 /// The state at one time, ready to evaluate derived fields.
@@ -79,10 +88,14 @@ pub struct Profile<'a, E, K, L, D> {
     values: &'a [f64],
     a: f64,
     a_dot: f64,
+    q: f64,
     /// The Dirichlet value at the piston, where one is prescribed.
     piston_value: Option<f64>,
+    /// The Dirichlet value at the base, where one is prescribed.
+    base_value: Option<f64>,
     mean_porosity: f64,
-    sigma_piston: f64,
+    /// The total stress σ, the effective stress at a drained end.
+    sigma_total: f64,
 }
 
 const GRADIENT_STEP: f64 = 1e-6;
@@ -104,16 +117,19 @@ where
         mean_porosity: f64,
     ) -> Result<Self, PoroError> {
         let loading = law.loading();
+        let a_dot = loading.velocity(t);
         let piston = Piston {
             a: loading.position(t),
-            a_dot: loading.velocity(t),
-            value: disc.boundary_value(values, Side::Left),
+            a_dot,
+            q: law.drainage().total_flux(a_dot),
+            left: None,
+            right: None,
         };
-        Self::build(law, disc, values, mean_porosity, piston, None)
+        Self::with_piston(law, disc, values, mean_porosity, piston)
     }
 
-    /// The profile of `values` with the piston measured from the state and the Dirichlet
-    /// value `piston.value` at X = 0 (stress control).
+    /// The profile of `values` with the piston and the total flux measured from the state
+    /// and the Dirichlet values at the drained ends (stress control).
     pub fn with_piston(
         law: &'a PoroLaw<E, K, L>,
         disc: &'a D,
@@ -121,29 +137,25 @@ where
         mean_porosity: f64,
         piston: Piston,
     ) -> Result<Self, PoroError> {
-        Self::build(law, disc, values, mean_porosity, piston, Some(piston.value))
-    }
-
-    fn build(
-        law: &'a PoroLaw<E, K, L>,
-        disc: &'a D,
-        values: &'a [f64],
-        mean_porosity: f64,
-        piston: Piston,
-        piston_value: Option<f64>,
-    ) -> Result<Self, PoroError> {
         let mut profile = Self {
             law,
             disc,
             values,
             a: piston.a,
             a_dot: piston.a_dot,
-            piston_value,
+            q: piston.q,
+            piston_value: piston.left,
+            base_value: piston.right,
             mean_porosity,
-            sigma_piston: 0.0,
+            sigma_total: 0.0,
         };
-        let phi_piston = profile.porosity(piston.value);
-        profile.sigma_piston = profile.stress(phi_piston)?;
+        let drained = if law.drainage().piston_drained() {
+            0.0
+        } else {
+            1.0
+        };
+        let phi_drained = profile.porosity(profile.value(drained));
+        profile.sigma_total = profile.stress(phi_drained)?;
         Ok(profile)
     }
 
@@ -172,7 +184,8 @@ where
             self.piston_value
                 .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Left))
         } else if xi >= 1.0 {
-            self.disc.boundary_value(self.values, Side::Right)
+            self.base_value
+                .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Right))
         } else {
             self.disc.interpolate(self.values, xi)
         }
@@ -197,9 +210,15 @@ where
         }
     }
 
-    /// σ'(a, t), the stress at the piston (equal to the uniform total stress).
+    /// The uniform total stress σ(t), the effective stress at a drained end (at the piston
+    /// for the paper's drainage); the piston carries it.
     pub fn piston_stress(&self) -> f64 {
-        self.sigma_piston
+        self.sigma_total
+    }
+
+    /// The total flux q(t), the fluid flux through the base.
+    pub fn total_flux(&self) -> f64 {
+        self.q
     }
 
     /// Piston position a(t).
@@ -221,10 +240,10 @@ where
             Formulation::Eulerian => {
                 let s = c.elasticity().response(u)?;
                 let k = c.permeability().permeability(u)?;
-                Ok(k * s.first * grad / self.width())
+                Ok(self.q + k * s.first * grad / self.width())
             }
-            Formulation::Lagrangian => Ok(c.lagrangian_diffusivity(u)?.value * grad),
-            Formulation::Linearised => Ok(grad / (1.0 - self.phi0())),
+            Formulation::Lagrangian => Ok(self.q + c.lagrangian_diffusivity(u)?.value * grad),
+            Formulation::Linearised => Ok(self.q + grad / (1.0 - self.phi0())),
         }
     }
 
@@ -237,6 +256,7 @@ where
             _ => (1.0 - phi, phi),
         };
         let sigma = self.stress(phi)?;
+        let q_f = self.q - solid * v_s;
         Ok(PointFields {
             lagrangian,
             x,
@@ -244,10 +264,10 @@ where
             dphi: phi - self.mean_porosity,
             u_s: x - lagrangian,
             v_s,
-            v_f: -solid * v_s / fluid,
-            q_f: -solid * v_s,
+            v_f: q_f / fluid,
+            q_f,
             sigma,
-            p: sigma - self.sigma_piston,
+            p: sigma - self.sigma_total,
         })
     }
 
@@ -341,7 +361,7 @@ where
         }
     }
 
-    /// Darcy dissipation rate `∫ v_s²/k dx`, by the discretisation's quadrature.
+    /// Darcy dissipation rate `∫ w²/k dx`, `w = q − v_s`, by the discretisation's quadrature.
     pub fn dissipation_rate(&self) -> Result<f64, PoroError> {
         let nodes = self.disc.nodes();
         let weights = self.disc.weights();
@@ -354,7 +374,8 @@ where
                 Formulation::Lagrangian => (c.permeability().permeability(self.porosity(u))?, u),
                 Formulation::Linearised => (1.0, 1.0),
             };
-            sum += w * dx_dnode * v_s * v_s / k;
+            let relative = self.q - v_s;
+            sum += w * dx_dnode * relative * relative / k;
         }
         Ok(sum)
     }

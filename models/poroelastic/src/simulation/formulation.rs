@@ -18,9 +18,19 @@
 //! `J(0, t) = J_S(t)` with `σ'(J_S) = −S(t)` (the drained piston has p = 0, so the effective
 //! stress there carries the whole load; `crate::protocol::statics` inverts the law).
 //!
+//! **Drainage** ([`Drainage`], `docs/theory.md` §3.2). The fluxes above are the paper's
+//! `piston` drainage (total flux q = 0). In general `v_s = q(t) + D_L J_X` (L), so the
+//! diffusive flux `−D_L J_X = q − v_s` is `q − ȧ` at the piston and `q` at the base; the
+//! linearised form has the same with the factor `1 − φ0`. The Eulerian flux gains the
+//! advective part `A = −(1 − φ) q(t)` (the solid flux `−(1 − φ) v_s`), and its ends keep
+//! `G(0) = −ȧ`, `G(1) = 0` (they prescribe the solid velocity). Under stress control every
+//! drained end is the Dirichlet end `J = J_S(t)`, and a sealed end has zero diffusive flux
+//! (`wall`: the sealed piston moves with the fluid, q = ȧ = v_s(0)).
+//!
 //! A constitutive law refusing a state (porosity outside (0, 1), `J ≤ 1 − φ0`, a non-positive
 //! diffusivity) becomes a `StateRefused`, which makes the integrator reject the step.
 
+use super::drainage::Drainage;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::protocol::StaticBranch;
@@ -77,6 +87,7 @@ impl std::fmt::Display for Formulation {
 #[derive(Debug, Clone)]
 pub struct PoroLaw<E, K, L> {
     formulation: Formulation,
+    drainage: Drainage,
     constitutive: Constitutive<E, K>,
     loading: L,
     /// The invertible branch of the elasticity law, under stress control.
@@ -87,20 +98,26 @@ const REFUSAL: &str =
     "porosity must stay in (0, 1) with a positive diffusivity (J > 1 − φ0 in the Lagrangian form)";
 
 impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
-    /// The law of `formulation` with the given constitutive pair and loading.
-    pub fn new(formulation: Formulation, constitutive: Constitutive<E, K>, loading: L) -> Self {
+    /// The law of `formulation` with `drainage`, the given constitutive pair and loading.
+    pub fn new(
+        formulation: Formulation,
+        drainage: Drainage,
+        constitutive: Constitutive<E, K>,
+        loading: L,
+    ) -> Self {
         let branch = loading
             .preload()
             .map(|_| StaticBranch::of(constitutive.elasticity()));
         Self {
             formulation,
+            drainage,
             constitutive,
             loading,
             branch,
         }
     }
 
-    /// Under stress control, the volume ratio J_S(t) at the piston (σ'(J_S) = −S(t)).
+    /// Under stress control, the volume ratio J_S(t) at the drained ends (σ'(J_S) = −S(t)).
     pub fn piston_volume_ratio(&self, t: f64) -> Option<f64> {
         let branch = self.branch.as_ref()?;
         let load = self.loading.load(t)?;
@@ -117,6 +134,25 @@ impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
     /// The formulation.
     pub fn formulation(&self) -> Formulation {
         self.formulation
+    }
+
+    /// Which ends drain.
+    pub fn drainage(&self) -> Drainage {
+        self.drainage
+    }
+
+    /// Whether the loading prescribes the load (stress control) rather than the position.
+    pub fn stress_controlled(&self) -> bool {
+        self.branch.is_some()
+    }
+
+    /// Whether the end `side` is a Dirichlet end: drained, under stress control.
+    fn dirichlet(&self, side: Side) -> bool {
+        self.stress_controlled()
+            && match side {
+                Side::Left => self.drainage.piston_drained(),
+                Side::Right => self.drainage.base_drained(),
+            }
     }
 
     /// The constitutive pair.
@@ -182,24 +218,42 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
         })
     }
 
+    /// The Eulerian solid flux's part carried by the total flux, `−(1 − φ) q(t)` (zero in the
+    /// other forms, whose boundary fluxes carry q instead, and for the `piston` drainage).
+    fn advective_flux(&self, _x: f64, t: f64, u: f64) -> Result<Dual, StateRefused> {
+        if self.formulation != Formulation::Eulerian || self.drainage == Drainage::Piston {
+            return Ok(Dual::ZERO);
+        }
+        let q = self.drainage.total_flux(self.loading.velocity(t));
+        Ok(Dual::new(-(1.0 - u) * q, q))
+    }
+
     fn boundary_kind(&self, side: Side) -> BoundaryKind {
-        match side {
-            Side::Left if self.branch.is_some() => BoundaryKind::Dirichlet,
-            _ => BoundaryKind::Flux,
+        if self.dirichlet(side) {
+            BoundaryKind::Dirichlet
+        } else {
+            BoundaryKind::Flux
         }
     }
 
     fn boundary_value(&self, side: Side, t: f64) -> f64 {
+        if self.dirichlet(side) {
+            return self.piston_volume_ratio(t).unwrap_or(1.0);
+        }
+        if self.stress_controlled() {
+            // A sealed end under stress control: zero diffusive flux (module documentation).
+            return 0.0;
+        }
+        let a_dot = self.loading.velocity(t);
+        let q = self.drainage.total_flux(a_dot);
+        let solid = match self.formulation {
+            Formulation::Eulerian => return if side == Side::Left { -a_dot } else { 0.0 },
+            Formulation::Lagrangian => 1.0,
+            Formulation::Linearised => 1.0 - self.phi0(),
+        };
         match side {
-            Side::Right => 0.0,
-            Side::Left if self.branch.is_some() => self.piston_volume_ratio(t).unwrap_or(1.0),
-            Side::Left => {
-                let a_dot = self.loading.velocity(t);
-                match self.formulation {
-                    Formulation::Eulerian | Formulation::Lagrangian => -a_dot,
-                    Formulation::Linearised => -(1.0 - self.phi0()) * a_dot,
-                }
-            }
+            Side::Left => solid * (q - a_dot),
+            Side::Right => solid * q,
         }
     }
 

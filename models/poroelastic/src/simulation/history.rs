@@ -162,6 +162,7 @@ mod tests {
                 &super::super::settings::RunSettings {
                     parameters: crate::Parameters::new(phi0, amplitude, 1.0).unwrap(),
                     formulation: Formulation::Eulerian,
+                    drainage: super::super::drainage::Drainage::Piston,
                     grid: Grid::Chebyshev(8),
                     method: Method::from_name("bdf").unwrap(),
                     options: Options::default(),

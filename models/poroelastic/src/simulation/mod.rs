@@ -8,6 +8,7 @@
 
 pub mod continuation;
 mod cumulative;
+pub mod drainage;
 pub mod fields;
 pub mod formulation;
 pub mod grid;
@@ -22,6 +23,7 @@ pub mod shifted;
 pub use continuation::{
     continue_in_amplitude, is_breakdown, Continuation, ContinuationSettings, ContinuationStep,
 };
+pub use drainage::{Drainage, DRAINAGE_NAMES};
 pub use fields::{Piston, PointFields, Profile};
 pub use formulation::{Formulation, PoroLaw, FORMULATION_NAMES};
 pub use grid::Grid;

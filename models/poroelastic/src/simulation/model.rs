@@ -9,8 +9,15 @@
 //! `σ'(J) = −S(0⁻)`. Under stress control the total `∫ J dX = 1 − a(t)` is not prescribed (the
 //! piston position is an outcome), so the state is integrated unshifted, and the piston
 //! position and velocity are measured from it: `a = 1 − Σ_k w_k J_k` (the discretisation's
-//! quadrature) and `ȧ = v_s(0, t) = −F(0, t)`, the discrete flux through the Dirichlet end.
+//! quadrature) and `ȧ = −d/dt ∫ J dX = F(1, t) − F(0, t)`, the discrete diffusive fluxes
+//! `F = −D_L J_X` through the two ends (one of them prescribed, zero, at a sealed end); the
+//! total flux is `q = F(1, t)` (`v_s(1) = q − F(1) = 0`; zero for the paper's drainage).
+//!
+//! The drainage ([`Drainage`]) changes only the boundary conditions (`super::formulation`):
+//! the exact totals below hold for every drainage, since the fluid volume in the layer is the
+//! layer's volume less the solid's, `∫ φ dx = (1 − a) − (1 − φ0)`.
 
+use super::drainage::Drainage;
 use super::fields::{Piston, PointFields, Profile};
 use super::formulation::{Formulation, PoroLaw};
 use super::grid::Grid;
@@ -84,11 +91,23 @@ pub struct Model<E, K, L> {
 }
 
 impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
-    /// The model of `formulation` on `grid`, relaxed at t = 0.
+    /// The model of `formulation` on `grid` with the paper's drainage (through the piston),
+    /// relaxed at t = 0.
     pub fn new(
         constitutive: Constitutive<E, K>,
         loading: L,
         formulation: Formulation,
+        grid: &Grid,
+    ) -> Result<Self, PoroError> {
+        Self::drained(constitutive, loading, formulation, Drainage::Piston, grid)
+    }
+
+    /// The model of `formulation` with `drainage` on `grid`, relaxed at t = 0.
+    pub fn drained(
+        constitutive: Constitutive<E, K>,
+        loading: L,
+        formulation: Formulation,
+        drainage: Drainage,
         grid: &Grid,
     ) -> Result<Self, PoroError> {
         let phi0 = constitutive.relaxed_porosity();
@@ -102,7 +121,7 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
             phi0,
             loading: loading.clone(),
         };
-        let law = PoroLaw::new(formulation, constitutive, loading);
+        let law = PoroLaw::new(formulation, drainage, constitutive, loading);
         let form = match formulation {
             Formulation::Eulerian => StateForm::Conserved,
             _ => StateForm::Primitive,
@@ -161,20 +180,18 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         let u = mol.field(t, &y);
         let profile = match mol.law().piston_volume_ratio(t) {
             None => Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?,
-            Some(j_piston) => {
-                let flux = mol
-                    .probes(t, &y)
-                    .map_err(|refusal| {
-                        PoroError::Integration(mol_time::SolverError::TrajectoryRefused {
-                            t,
-                            refusal,
-                        })
-                    })?
-                    .flux(Side::Left, 0);
+            Some(j_drained) => {
+                let probes = mol.probes(t, &y).map_err(|refusal| {
+                    PoroError::Integration(mol_time::SolverError::TrajectoryRefused { t, refusal })
+                })?;
+                let (left, right) = (probes.flux(Side::Left, 0), probes.flux(Side::Right, 0));
+                let drainage = mol.law().drainage();
                 let piston = Piston {
                     a: 1.0 - mol.total(t, &y),
-                    a_dot: -flux,
-                    value: j_piston,
+                    a_dot: right - left,
+                    q: right,
+                    left: drainage.piston_drained().then_some(j_drained),
+                    right: drainage.base_drained().then_some(j_drained),
                 };
                 Profile::with_piston(mol.law(), mol.discretisation(), &u, mean_porosity, piston)?
             }

@@ -29,6 +29,7 @@
 //! control; under stress control, where `a` is measured as `1 − ∫ J dX`, it holds by
 //! definition, and the check that matters is the equilibrium settlement).
 
+use super::drainage::Drainage;
 use super::formulation::Formulation;
 use super::grid::Grid;
 use super::model::{check_probes, Model, Sample};
@@ -48,6 +49,8 @@ pub const EQUILIBRIUM_HORIZON: f64 = 1e5;
 pub struct ProtocolSettings {
     /// The formulation (Lagrangian under stress control).
     pub formulation: Formulation,
+    /// Which ends drain.
+    pub drainage: Drainage,
     /// The grid.
     pub grid: Grid,
     /// The integrator.
@@ -123,10 +126,11 @@ where
             allowed: "given for a sine waveform, which has no equilibrium to run to",
         });
     }
-    let model = Model::new(
+    let model = Model::drained(
         constitutive,
         protocol.clone(),
         settings.formulation,
+        settings.drainage,
         &settings.grid,
     )?;
     let budget = settings

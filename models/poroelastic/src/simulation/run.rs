@@ -189,10 +189,11 @@ where
         }
         CycleStop::Fixed(_) => PeriodicMethod::Transient,
     };
-    let model = Model::new(
+    let model = Model::drained(
         constitutive,
         loading.clone(),
         settings.formulation,
+        settings.drainage,
         &settings.grid,
     )?;
     let sys = model.system();

@@ -2,6 +2,7 @@
 //! parameters, formulation, grid, integrator and its tolerances, when to stop, what to sample
 //! and compute, how the periodic regime is reached, and the wall-clock budget.
 
+use super::drainage::Drainage;
 use super::formulation::Formulation;
 use super::grid::Grid;
 use super::periodic::PeriodicMethod;
@@ -39,6 +40,8 @@ pub struct RunSettings {
     pub parameters: Parameters,
     /// The formulation.
     pub formulation: Formulation,
+    /// Which ends drain.
+    pub drainage: Drainage,
     /// The grid.
     pub grid: Grid,
     /// The integrator.
@@ -62,6 +65,7 @@ pub struct RunSettings {
 
 impl RunSettings {
     /// The measured defaults ([`crate::defaults`]) for `parameters`: the Eulerian formulation
+    /// with the paper's drainage (through the piston)
     /// on Chebyshev collocation of degree `max(48, ⌈3.5/√T⌉)`, BDF at rtol 1e-8, atol 1e-10,
     /// integrated from rest until the cycle-to-cycle difference is below `min(rtol, 3e-6·T)`,
     /// 101 samples of the last cycle, profiles on, no probes.
@@ -70,6 +74,7 @@ impl RunSettings {
         Self {
             parameters,
             formulation: Formulation::Eulerian,
+            drainage: Drainage::Piston,
             grid: Grid::Chebyshev(defaults::default_chebyshev_degree(period)),
             method: Method::Bdf(Default::default()),
             options: Options::with_tolerances(defaults::DEFAULT_RTOL, defaults::DEFAULT_ATOL),

@@ -10,7 +10,7 @@ use mol_time::{Method, Options};
 use poroelastic::constitutive::{
     volume_ratio, HolmesMowPermeability, HolmesMowSolid, DEFAULT_HOLMES_MOW_BETA,
 };
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunSettings};
 use poroelastic::{
     Elasticity, ElasticityLaw, Parameters, Permeability, PermeabilityLaw, PoroError,
     StandardConstitutive,
@@ -172,6 +172,7 @@ fn holmes_mow_run(formulation: Formulation) -> poroelastic::simulation::RunResul
     let settings = RunSettings {
         parameters,
         formulation,
+        drainage: Drainage::Piston,
         grid: Grid::Chebyshev(24),
         method: Method::from_name("bdf").unwrap(),
         options: Options::with_tolerances(1e-8, 1e-10),

@@ -5,6 +5,7 @@ mod common;
 mod constitutive;
 mod continuation;
 mod diagnosis;
+mod drainage;
 mod dimensional;
 mod fresnel;
 mod holmes_mow;

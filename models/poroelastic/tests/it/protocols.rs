@@ -6,12 +6,13 @@
 
 use mol_time::{Method, Options};
 use poroelastic::protocol::{parse_table, Control, Protocol, Waveform};
-use poroelastic::simulation::{run_protocol, Formulation, Grid, ProtocolSettings};
+use poroelastic::simulation::{run_protocol, Drainage, Formulation, Grid, ProtocolSettings};
 use poroelastic::{Elasticity, PoroError, StandardConstitutive};
 
 fn settings(formulation: Formulation, grid: Grid, rtol: f64, atol: f64) -> ProtocolSettings {
     ProtocolSettings {
         formulation,
+        drainage: Drainage::Piston,
         grid,
         method: Method::from_name("bdf").unwrap(),
         options: Options::with_tolerances(rtol, atol),

@@ -25,7 +25,7 @@ use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::defaults::default_periodic_tolerance;
 use poroelastic::simulation::{
-    run, Formulation, Grid, Outputs, PeriodicMethod, RunResult, RunSettings,
+    run, Drainage, Formulation, Grid, Outputs, PeriodicMethod, RunResult, RunSettings,
 };
 use poroelastic::{Parameters, PoroError, StandardConstitutive};
 use std::f64::consts::PI;
@@ -48,6 +48,7 @@ fn run_case(case: Case, periodic: PeriodicMethod) -> Result<RunResult, PoroError
     let settings = RunSettings {
         parameters,
         formulation: case.formulation,
+        drainage: Drainage::Piston,
         grid: case.grid,
         method: Method::from_name(case.integrator).unwrap(),
         options: Options::with_tolerances(RTOL, 1e-10),

@@ -13,7 +13,9 @@
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::analytic::LinearPoroelastic;
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, PeriodicMethod, RunSettings};
+use poroelastic::simulation::{
+    run, Drainage, Formulation, Grid, Outputs, PeriodicMethod, RunSettings,
+};
 use poroelastic::{Parameters, StandardConstitutive};
 use std::f64::consts::PI;
 
@@ -29,6 +31,7 @@ fn linearised_shooting_matches_the_periodic_lpe_solution() {
         let settings = RunSettings {
             parameters,
             formulation: Formulation::Linearised,
+            drainage: Drainage::Piston,
             grid: Grid::Chebyshev(64),
             method: Method::from_name("bdf").unwrap(),
             options: Options::with_tolerances(1e-10, 1e-12),

@@ -4,7 +4,7 @@
 
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
-use poroelastic::simulation::{run, Formulation, Grid, Outputs, RunResult, RunSettings};
+use poroelastic::simulation::{run, Drainage, Formulation, Grid, Outputs, RunResult, RunSettings};
 use poroelastic::{Parameters, StandardConstitutive};
 
 /// π.
@@ -69,6 +69,7 @@ pub fn run_case(phi0: f64, amplitude: f64, period: f64, numerics: Numerics) -> R
     let settings = RunSettings {
         parameters,
         formulation: numerics.formulation,
+        drainage: Drainage::Piston,
         grid: numerics.grid,
         method: Method::from_name("bdf").unwrap(),
         options: Options::with_tolerances(numerics.rtol, numerics.atol),

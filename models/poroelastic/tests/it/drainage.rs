@@ -1,0 +1,270 @@
+//! Drainage through the piston, the base or both (`simulation::Drainage`, `docs/theory.md`
+//! §3.2) against exact results: Terzaghi's consolidation (the base-drained layer on the same
+//! curve as the piston-drained one, the doubly drained one on it at 4t), the mirror symmetry
+//! X → 1 − X between `piston` and `wall`, the exact static settlement for every drainage, the
+//! fluid that leaves through the base, and the Eulerian form against the Lagrangian one.
+
+use mol_time::{Method, Options};
+use poroelastic::protocol::{Protocol, Waveform};
+use poroelastic::simulation::{
+    run_protocol, Drainage, Formulation, Grid, ProtocolResult, ProtocolSettings,
+};
+use poroelastic::{Elasticity, StandardConstitutive};
+
+fn settings(
+    formulation: Formulation,
+    drainage: Drainage,
+    grid: Grid,
+    t_end: f64,
+    samples: usize,
+) -> ProtocolSettings {
+    ProtocolSettings {
+        formulation,
+        drainage,
+        grid,
+        method: Method::from_name("bdf").unwrap(),
+        options: Options::with_tolerances(1e-10, 1e-12),
+        t_end: Some(t_end),
+        samples,
+        probes: vec![0.25, 0.75],
+        max_seconds: None,
+    }
+}
+
+fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive {
+    StandardConstitutive::from_names(elasticity, permeability, phi0).unwrap()
+}
+
+fn stress_run(
+    constitutive: StandardConstitutive,
+    waveform: Waveform,
+    load: f64,
+    s: &ProtocolSettings,
+) -> ProtocolResult {
+    let protocol = Protocol::stress(waveform, load, 0.0, constitutive.elasticity()).unwrap();
+    run_protocol(constitutive, protocol, s).unwrap()
+}
+
+/// Terzaghi's degree of consolidation for drainage length 1 and unit consolidation
+/// coefficient: U(t) = 1 − Σ_m (2/M²) e^{−M² t}, M = (2m + 1)π/2.
+fn terzaghi(t: f64) -> f64 {
+    let mut sum = 0.0;
+    for m in 0..200 {
+        let big_m = (2 * m + 1) as f64 * std::f64::consts::FRAC_PI_2;
+        sum += 2.0 / (big_m * big_m) * (-big_m * big_m * t).exp();
+    }
+    1.0 - sum
+}
+
+/// Linear creep under a small load step S = 1e-4 (linear elasticity, constant permeability,
+/// D_L = 1/J³ = 1 + O(3S)): U = a(t)/a(∞) is Terzaghi's U_T(t) for `piston` and for `wall`
+/// (the mirror image, drainage length 1), and U_T(4t) for `both` (drainage length 1/2), each
+/// within the 1.5 S of the nonlinearity (docs/theory.md §3.1) plus the grid's O(1/N²).
+/// Measured on t ≥ 0.02 (`both`: t ≥ 0.005): max |U − U_T| = 5.0e-5 for every drainage; and
+/// `wall` equals `piston` to 1e-12 relative.
+#[test]
+fn small_load_step_consolidates_like_terzaghi_for_every_drainage() {
+    let load = 1e-4;
+    let final_settlement = 1.0 - 1.0 / (1.0 + load);
+    let mut histories = Vec::new();
+    for (drainage, scale, t_end) in [
+        (Drainage::Piston, 1.0, 1.0),
+        (Drainage::Wall, 1.0, 1.0),
+        (Drainage::Both, 4.0, 0.25),
+    ] {
+        let mut s = settings(
+            Formulation::Lagrangian,
+            drainage,
+            Grid::FiniteVolume(200),
+            t_end,
+            51,
+        );
+        s.options = Options::with_tolerances(1e-11, 1e-13);
+        let r = stress_run(laws("linear", "constant", 0.5), Waveform::Step, load, &s);
+        assert!(
+            (r.final_settlement - final_settlement).abs() < 1e-15,
+            "{drainage}"
+        );
+        let mut worst: f64 = 0.0;
+        for sample in r.samples.iter().filter(|x| scale * x.t >= 0.02) {
+            let u = sample.a / final_settlement;
+            worst = worst.max((u - terzaghi(scale * sample.t)).abs());
+        }
+        eprintln!("{drainage}: max |U − U_Terzaghi| = {worst:e}");
+        assert!(worst < 1.5 * load + 2e-5, "{drainage}: {worst:e}");
+        histories.push(r.samples.iter().map(|x| x.a).collect::<Vec<_>>());
+    }
+    for (p, w) in histories[0].iter().zip(&histories[1]) {
+        assert!((p - w).abs() <= 1e-12 * p.abs().max(1e-12), "{p} vs {w}");
+    }
+}
+
+/// The Lagrangian problem has no explicit X, so a layer drained through the base is the
+/// mirror image X → 1 − X of one drained through the piston, also nonlinearly (Hencky,
+/// Kozeny–Carman) and under either control: a(t) and the porosity at X = 0.25 ↔ 0.75 agree to
+/// the integration error.
+#[test]
+fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
+    let phi0 = 0.75;
+    let ramp = Waveform::RampHold { ramp_time: 0.5 };
+    let stress = |d| {
+        let s = settings(Formulation::Lagrangian, d, Grid::FiniteVolume(64), 2.0, 21);
+        stress_run(laws("hencky", "kozeny-carman", phi0), ramp.clone(), 0.2, &s)
+    };
+    let displacement = |d| {
+        let s = settings(Formulation::Lagrangian, d, Grid::FiniteVolume(64), 2.0, 21);
+        let protocol = Protocol::displacement(ramp.clone(), 0.1, 0.0, phi0).unwrap();
+        run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap()
+    };
+    for (control, piston, wall) in [
+        ("stress", stress(Drainage::Piston), stress(Drainage::Wall)),
+        (
+            "displacement",
+            displacement(Drainage::Piston),
+            displacement(Drainage::Wall),
+        ),
+    ] {
+        let mut worst: f64 = 0.0;
+        for (p, w) in piston.samples.iter().zip(&wall.samples) {
+            assert_eq!(p.t, w.t);
+            worst = worst
+                .max((p.a - w.a).abs())
+                .max((p.probes[0].phi - w.probes[1].phi).abs())
+                .max((p.probes[1].phi - w.probes[0].phi).abs())
+                .max((p.piston.phi - w.wall.phi).abs());
+        }
+        eprintln!("{control}: max mirror difference = {worst:e}");
+        assert!(worst < 1e-8, "{control}: {worst:e}");
+    }
+}
+
+/// The volume ratio with σ'(J) = −s, by bisection on the law's stress.
+fn static_volume_ratio(law: &impl Elasticity, phi0: f64, s: f64) -> f64 {
+    let (mut lo, mut hi) = (1.0 - phi0 + 1e-12, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        let phi = 1.0 - (1.0 - phi0) / mid;
+        if law.stress(phi).unwrap() > -s {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Whichever end drains, the layer under a load step S settles to the uniform σ'(J) = −S,
+/// a(∞) = 1 − J (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2), and the pore pressure vanishes.
+/// At t = 40 the slowest mode has decayed by e^{−40 π² D/4}, D ≥ 0.3 on the path, far below
+/// the tolerances, so a(40) is the integration's end state: within rtol J + atol = 1e-9.
+#[test]
+fn every_drainage_settles_to_the_exact_static_settlement() {
+    let (phi0, load) = (0.75, 0.2);
+    let constitutive = laws("hencky", "kozeny-carman", phi0);
+    let exact = 1.0 - static_volume_ratio(constitutive.elasticity(), phi0, load);
+    for drainage in Drainage::ALL {
+        let s = settings(
+            Formulation::Lagrangian,
+            drainage,
+            Grid::FiniteVolume(48),
+            40.0,
+            11,
+        );
+        let r = stress_run(constitutive, Waveform::Step, load, &s);
+        let last = r.samples.last().unwrap();
+        eprintln!("{drainage}: a(40) − a(∞) = {:e}", last.a - exact);
+        assert!((r.final_settlement - exact).abs() < 1e-12, "{drainage}");
+        assert!((last.a - exact).abs() < 1e-9, "{drainage}: {}", last.a);
+        for fields in [last.piston, last.middle, last.wall] {
+            assert!(fields.p.abs() < 1e-9, "{drainage}: p = {}", fields.p);
+        }
+        // The drained ends carry the load in the effective stress on every sample.
+        for sample in &r.samples[1..] {
+            let drained = match drainage {
+                Drainage::Wall => sample.wall,
+                _ => sample.piston,
+            };
+            assert!((drained.sigma + load).abs() < 1e-12, "{drainage}");
+        }
+    }
+}
+
+/// The fluid volume identity for every drainage: ∫ φ dx = φ0 − a(t) (the layer's volume less
+/// the solid's), and the fluid that left, a(t), splits into Q_base(t) = ∫₀ᵗ q dt through the
+/// base (q = q_f(1, t), the total flux) and a − Q_base through the piston; so Q_base = 0
+/// (`piston`), a (`wall`) and a/2 (`both`, by symmetry). Under a load ramp (S = 0.1 over
+/// τ = 0.5, Hencky, Kozeny–Carman) q is measured at the Dirichlet base and integrated by the
+/// trapezoidal rule over 1201 samples on [0, 3] (error ~ dt² ≈ 6e-6 of q''). Measured:
+/// |Q_base − expected| ≤ 3e-8 for every drainage.
+#[test]
+fn fluid_through_the_base_accounts_for_the_settlement() {
+    let phi0 = 0.5;
+    for drainage in Drainage::ALL {
+        let s = settings(
+            Formulation::Lagrangian,
+            drainage,
+            Grid::FiniteVolume(100),
+            3.0,
+            1201,
+        );
+        let r = stress_run(
+            laws("hencky", "kozeny-carman", phi0),
+            Waveform::RampHold { ramp_time: 0.5 },
+            0.1,
+            &s,
+        );
+        assert!(r.mass_error < 1e-13, "{drainage}: {:e}", r.mass_error);
+        let mut q_base = 0.0;
+        let mut worst: f64 = 0.0;
+        for pair in r.samples.windows(2) {
+            let (x, y) = (&pair[0], &pair[1]);
+            q_base += 0.5 * (y.t - x.t) * (x.wall.q_f + y.wall.q_f);
+            let share = match drainage {
+                Drainage::Piston => 0.0,
+                Drainage::Wall => 1.0,
+                Drainage::Both => 0.5,
+            };
+            worst = worst.max((q_base - share * y.a).abs());
+        }
+        eprintln!("{drainage}: max |Q_base − expected| = {worst:e}");
+        assert!(worst < 1e-6, "{drainage}: {worst:e}");
+    }
+}
+
+/// The Eulerian form (advective flux −(1 − φ) q, q = ȧ or ȧ/2) against the Lagrangian one
+/// under a displacement ramp-hold (A = 0.1 over τ = 0.5, Hencky, Kozeny–Carman, φ0 = 0.75):
+/// the porosity at the piston, X = 0.5 and the base, and the fluid flux through the base,
+/// agree to 1e-6 on Chebyshev grids of degree 32; for `both` the base pressure vanishes,
+/// which the Eulerian form does not impose (it checks q = ȧ/2).
+#[test]
+fn eulerian_drainage_agrees_with_lagrangian() {
+    let phi0 = 0.75;
+    for drainage in [Drainage::Wall, Drainage::Both] {
+        let run = |formulation| {
+            let s = settings(formulation, drainage, Grid::Chebyshev(32), 1.5, 16);
+            let protocol = Protocol::displacement(
+                Waveform::RampHold { ramp_time: 0.5 },
+                0.1,
+                0.0,
+                phi0,
+            )
+            .unwrap();
+            run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap()
+        };
+        let (e, l) = (run(Formulation::Eulerian), run(Formulation::Lagrangian));
+        let mut worst: f64 = 0.0;
+        for (x, y) in e.samples.iter().zip(&l.samples) {
+            worst = worst
+                .max((x.piston.phi - y.piston.phi).abs())
+                .max((x.middle.phi - y.middle.phi).abs())
+                .max((x.wall.phi - y.wall.phi).abs())
+                .max((x.wall.q_f - y.wall.q_f).abs());
+            if drainage == Drainage::Both {
+                worst = worst.max(x.wall.p.abs()).max(y.wall.p.abs());
+            }
+        }
+        eprintln!("{drainage}: max |Eulerian − Lagrangian| = {worst:e}");
+        assert!(worst < 1e-6, "{drainage}: {worst:e}");
+        assert!(e.mass_error < 1e-13 && l.mass_error < 1e-13, "{drainage}");
+    }
+}
