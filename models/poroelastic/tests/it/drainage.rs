@@ -60,8 +60,8 @@ fn terzaghi(t: f64) -> f64 {
 /// D_L = 1/J³ = 1 + O(3S)): U = a(t)/a(∞) is Terzaghi's U_T(t) for `piston` and for `wall`
 /// (the mirror image, drainage length 1), and U_T(4t) for `both` (drainage length 1/2), each
 /// within the 1.5 S of the nonlinearity (docs/theory.md §3.1) plus the grid's O(1/N²).
-/// Measured on t ≥ 0.02 (`both`: t ≥ 0.005): max |U − U_T| = 5.0e-5 for every drainage; and
-/// `wall` equals `piston` to 1e-12 relative.
+/// Measured on t ≥ 0.02 (`both`: t ≥ 0.005): max |U − U_T| = 6.1e-5 (`piston`, `wall`),
+/// 5.8e-5 (`both`); and a(t) of `wall` equals that of `piston` to 1.4e-15 (round-off).
 #[test]
 fn small_load_step_consolidates_like_terzaghi_for_every_drainage() {
     let load = 1e-4;
@@ -94,15 +94,21 @@ fn small_load_step_consolidates_like_terzaghi_for_every_drainage() {
         assert!(worst < 1.5 * load + 2e-5, "{drainage}: {worst:e}");
         histories.push(r.samples.iter().map(|x| x.a).collect::<Vec<_>>());
     }
-    for (p, w) in histories[0].iter().zip(&histories[1]) {
-        assert!((p - w).abs() <= 1e-12 * p.abs().max(1e-12), "{p} vs {w}");
-    }
+    let mirror = histories[0]
+        .iter()
+        .zip(&histories[1])
+        .map(|(p, w)| (p - w).abs())
+        .fold(0.0, f64::max);
+    eprintln!("max |a_piston − a_wall| = {mirror:e}");
+    // a = 1 − Σ w_k J_k: the round-off of a sum of 200 terms near 1.
+    assert!(mirror <= 1e-14, "{mirror:e}");
 }
 
 /// The Lagrangian problem has no explicit X, so a layer drained through the base is the
 /// mirror image X → 1 − X of one drained through the piston, also nonlinearly (Hencky,
-/// Kozeny–Carman) and under either control: a(t) and the porosity at X = 0.25 ↔ 0.75 agree to
-/// the integration error.
+/// Kozeny–Carman) and under either control: a(t) and the porosity at X = 0.25 ↔ 0.75 and at
+/// the two ends agree to the integration error (measured 4.9e-14 under a load ramp, 1.4e-11
+/// under a displacement ramp, at rtol 1e-10).
 #[test]
 fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
     let phi0 = 0.75;
@@ -134,7 +140,7 @@ fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
                 .max((p.piston.phi - w.wall.phi).abs());
         }
         eprintln!("{control}: max mirror difference = {worst:e}");
-        assert!(worst < 1e-8, "{control}: {worst:e}");
+        assert!(worst < 1e-10, "{control}: {worst:e}");
     }
 }
 
@@ -156,7 +162,8 @@ fn static_volume_ratio(law: &impl Elasticity, phi0: f64, s: f64) -> f64 {
 /// Whichever end drains, the layer under a load step S settles to the uniform σ'(J) = −S,
 /// a(∞) = 1 − J (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2), and the pore pressure vanishes.
 /// At t = 40 the slowest mode has decayed by e^{−40 π² D/4}, D ≥ 0.3 on the path, far below
-/// the tolerances, so a(40) is the integration's end state: within rtol J + atol = 1e-9.
+/// round-off, so a(40) is the static state: measured |a(40) − a(∞)| = 2.2e-16 for every
+/// drainage.
 #[test]
 fn every_drainage_settles_to_the_exact_static_settlement() {
     let (phi0, load) = (0.75, 0.2);
@@ -174,7 +181,7 @@ fn every_drainage_settles_to_the_exact_static_settlement() {
         let last = r.samples.last().unwrap();
         eprintln!("{drainage}: a(40) − a(∞) = {:e}", last.a - exact);
         assert!((r.final_settlement - exact).abs() < 1e-12, "{drainage}");
-        assert!((last.a - exact).abs() < 1e-9, "{drainage}: {}", last.a);
+        assert!((last.a - exact).abs() < 1e-14, "{drainage}: {}", last.a);
         for fields in [last.piston, last.middle, last.wall] {
             assert!(fields.p.abs() < 1e-9, "{drainage}: p = {}", fields.p);
         }
@@ -192,10 +199,12 @@ fn every_drainage_settles_to_the_exact_static_settlement() {
 /// The fluid volume identity for every drainage: ∫ φ dx = φ0 − a(t) (the layer's volume less
 /// the solid's), and the fluid that left, a(t), splits into Q_base(t) = ∫₀ᵗ q dt through the
 /// base (q = q_f(1, t), the total flux) and a − Q_base through the piston; so Q_base = 0
-/// (`piston`), a (`wall`) and a/2 (`both`, by symmetry). Under a load ramp (S = 0.1 over
-/// τ = 0.5, Hencky, Kozeny–Carman) q is measured at the Dirichlet base and integrated by the
-/// trapezoidal rule over 1201 samples on [0, 3] (error ~ dt² ≈ 6e-6 of q''). Measured:
-/// |Q_base − expected| ≤ 3e-8 for every drainage.
+/// (`piston`), a (`wall`) and a/2 (`both`, by symmetry). Under one cycle of a smooth load
+/// (sine, S = 0.1, T = 2, Hencky, Kozeny–Carman; a ramp's √t flux would make the time
+/// quadrature the error) q is measured at the Dirichlet base and integrated by the
+/// trapezoidal rule over 801 samples. Measured: max |Q_base − expected| = 0 (`piston`),
+/// 1.3e-7 (`wall`), 1.1e-7 (`both`), falling 4.0× with 1601 samples: the quadrature's O(dt²)
+/// error, not the model's.
 #[test]
 fn fluid_through_the_base_accounts_for_the_settlement() {
     let phi0 = 0.5;
@@ -204,51 +213,49 @@ fn fluid_through_the_base_accounts_for_the_settlement() {
             Formulation::Lagrangian,
             drainage,
             Grid::FiniteVolume(100),
-            3.0,
-            1201,
+            2.0,
+            801,
         );
         let r = stress_run(
             laws("hencky", "kozeny-carman", phi0),
-            Waveform::RampHold { ramp_time: 0.5 },
+            Waveform::Sine { period: 2.0 },
             0.1,
             &s,
         );
         assert!(r.mass_error < 1e-13, "{drainage}: {:e}", r.mass_error);
+        let share = match drainage {
+            Drainage::Piston => 0.0,
+            Drainage::Wall => 1.0,
+            Drainage::Both => 0.5,
+        };
         let mut q_base = 0.0;
-        let mut worst: f64 = 0.0;
+        let (mut worst, mut a_max): (f64, f64) = (0.0, 0.0);
         for pair in r.samples.windows(2) {
             let (x, y) = (&pair[0], &pair[1]);
             q_base += 0.5 * (y.t - x.t) * (x.wall.q_f + y.wall.q_f);
-            let share = match drainage {
-                Drainage::Piston => 0.0,
-                Drainage::Wall => 1.0,
-                Drainage::Both => 0.5,
-            };
             worst = worst.max((q_base - share * y.a).abs());
+            a_max = a_max.max(y.a);
         }
-        eprintln!("{drainage}: max |Q_base − expected| = {worst:e}");
-        assert!(worst < 1e-6, "{drainage}: {worst:e}");
+        eprintln!("{drainage}: max |Q_base − expected| = {worst:e} (max a = {a_max})");
+        assert!(worst < 2e-7, "{drainage}: {worst:e}");
     }
 }
 
 /// The Eulerian form (advective flux −(1 − φ) q, q = ȧ or ȧ/2) against the Lagrangian one
 /// under a displacement ramp-hold (A = 0.1 over τ = 0.5, Hencky, Kozeny–Carman, φ0 = 0.75):
 /// the porosity at the piston, X = 0.5 and the base, and the fluid flux through the base,
-/// agree to 1e-6 on Chebyshev grids of degree 32; for `both` the base pressure vanishes,
-/// which the Eulerian form does not impose (it checks q = ȧ/2).
+/// agree on Chebyshev grids of degree 32 (measured 5.3e-11 for `wall`, 1.0e-11 for `both`, at
+/// rtol 1e-10); for `both` the base pressure vanishes, which the Eulerian form does not impose
+/// (it checks q = ȧ/2).
 #[test]
 fn eulerian_drainage_agrees_with_lagrangian() {
     let phi0 = 0.75;
     for drainage in [Drainage::Wall, Drainage::Both] {
         let run = |formulation| {
             let s = settings(formulation, drainage, Grid::Chebyshev(32), 1.5, 16);
-            let protocol = Protocol::displacement(
-                Waveform::RampHold { ramp_time: 0.5 },
-                0.1,
-                0.0,
-                phi0,
-            )
-            .unwrap();
+            let protocol =
+                Protocol::displacement(Waveform::RampHold { ramp_time: 0.5 }, 0.1, 0.0, phi0)
+                    .unwrap();
             run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap()
         };
         let (e, l) = (run(Formulation::Eulerian), run(Formulation::Lagrangian));
@@ -264,7 +271,7 @@ fn eulerian_drainage_agrees_with_lagrangian() {
             }
         }
         eprintln!("{drainage}: max |Eulerian − Lagrangian| = {worst:e}");
-        assert!(worst < 1e-6, "{drainage}: {worst:e}");
+        assert!(worst < 1e-9, "{drainage}: {worst:e}");
         assert!(e.mass_error < 1e-13 && l.mass_error < 1e-13, "{drainage}");
     }
 }
