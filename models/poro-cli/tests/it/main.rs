@@ -2,6 +2,7 @@
 
 mod cli;
 mod defects;
+mod drainage_cli;
 mod error_messages;
 mod figure_cli;
 mod limits;
