@@ -100,9 +100,10 @@ pub struct Extremes {
 /// Energy balance over the last cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Energy {
-    /// Piston work −∮ σ'(a, t) da.
+    /// Piston work −∮ σ(t) da against the total stress σ = σ' − p (σ'(a, t) when the piston
+    /// drains).
     pub work_per_cycle: f64,
-    /// Darcy dissipation ∮∫ v_s²/k dx dt.
+    /// Darcy dissipation ∮∫ w²/k dx dt, w = φ(v_f − v_s) (= −v_s for the paper's drainage).
     pub dissipation_per_cycle: f64,
 }
 
@@ -325,9 +326,10 @@ where
     let loading = sys.inner().law().loading();
     let dt = period / (m - 1) as f64;
     // Periodic trapezoidal rule: the samples 0..m−1 cover the cycle once (the last repeats the first).
+    // The piston works against the total stress σ = σ' − p (σ' itself where the piston drains).
     let work_per_cycle = -samples[..m - 1]
         .iter()
-        .map(|s| s.piston.sigma * loading.velocity(s.t))
+        .map(|s| (s.piston.sigma - s.piston.p) * loading.velocity(s.t))
         .sum::<f64>()
         * dt;
     let dissipation_per_cycle = samples[..m - 1]

@@ -4,12 +4,14 @@
 //! X → 1 − X between `piston` and `wall`, the exact static settlement for every drainage, the
 //! fluid that leaves through the base, and the Eulerian form against the Lagrangian one.
 
+use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::protocol::{Protocol, Waveform};
 use poroelastic::simulation::{
-    run_protocol, Drainage, Formulation, Grid, ProtocolResult, ProtocolSettings,
+    run, run_protocol, Drainage, Formulation, Grid, PeriodicMethod, ProtocolResult,
+    ProtocolSettings, RunSettings,
 };
-use poroelastic::{Elasticity, StandardConstitutive};
+use poroelastic::{Elasticity, Parameters, StandardConstitutive};
 
 fn settings(
     formulation: Formulation,
@@ -273,5 +275,50 @@ fn eulerian_drainage_agrees_with_lagrangian() {
         eprintln!("{drainage}: max |Eulerian − Lagrangian| = {worst:e}");
         assert!(worst < 1e-9, "{drainage}: {worst:e}");
         assert!(e.mass_error < 1e-13 && l.mass_error < 1e-13, "{drainage}");
+    }
+}
+
+/// In the periodic regime the piston's work against the total stress equals the Darcy
+/// dissipation ∮∫ (q − v_s)²/k dx dt for every drainage (figure-2 case, Chebyshev 48, rtol
+/// 1e-9, Eulerian and Lagrangian), as for the paper's drainage
+/// (`simulation_identities::piston_work_equals_dissipation_chebyshev`, bound 1e-6), and the
+/// base-drained layer, the mirror image of the piston-drained one, does the same work.
+/// Measured: |W − Φ|/Φ ≤ 1.1e-10; W(wall) = W(piston) = 0.0771304 to 2.1e-11 relative,
+/// W(both) = 0.0217889 (E and L agree to 1e-10).
+#[test]
+fn piston_work_equals_dissipation_for_every_drainage() {
+    let p = Parameters::figure2();
+    for formulation in [Formulation::Eulerian, Formulation::Lagrangian] {
+        let mut work = Vec::new();
+        for drainage in Drainage::ALL {
+            let mut s = RunSettings::recommended(p);
+            s.formulation = formulation;
+            s.drainage = drainage;
+            s.grid = Grid::Chebyshev(48);
+            s.options = Options::with_tolerances(1e-9, 1e-11);
+            s.stop = CycleStop::Periodic {
+                tolerance: 1e-9,
+                max_cycles: 2000,
+            };
+            s.periodic = PeriodicMethod::Transient;
+            s.outputs.profiles = false;
+            let c = laws("hencky", "kozeny-carman", p.phi0());
+            let r = run(c, p.loading(), &s).unwrap();
+            let e = r.energy;
+            let mismatch = (e.work_per_cycle - e.dissipation_per_cycle) / e.dissipation_per_cycle;
+            eprintln!(
+                "{formulation} {drainage}: W = {:e}, (W − Φ)/Φ = {mismatch:e}, mass {:e}",
+                e.work_per_cycle, r.mass_error
+            );
+            assert!(r.converged && e.dissipation_per_cycle > 0.0);
+            assert!(
+                mismatch.abs() < 1e-6,
+                "{formulation} {drainage}: {mismatch:e}"
+            );
+            work.push(e.work_per_cycle);
+        }
+        let mirror = (work[1] - work[0]).abs() / work[0];
+        eprintln!("{formulation}: |W_wall − W_piston|/W = {mirror:e}");
+        assert!(mirror < 1e-8, "{formulation}: {mirror:e}");
     }
 }
