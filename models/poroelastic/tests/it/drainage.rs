@@ -110,7 +110,8 @@ fn small_load_step_consolidates_like_terzaghi_for_every_drainage() {
 /// mirror image X → 1 − X of one drained through the piston, also nonlinearly (Hencky,
 /// Kozeny–Carman) and under either control: a(t) and the porosity at X = 0.25 ↔ 0.75 and at
 /// the two ends agree to the integration error (measured 4.9e-14 under a load ramp, 1.4e-11
-/// under a displacement ramp, at rtol 1e-10).
+/// under a displacement ramp, at rtol 1e-10). The linearised form (x = X, flux ends
+/// (1 − φ0)(q − ȧ) and (1 − φ0)q) mirrors the same way (measured 4.2e-11).
 #[test]
 fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
     let phi0 = 0.75;
@@ -119,17 +120,24 @@ fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
         let s = settings(Formulation::Lagrangian, d, Grid::FiniteVolume(64), 2.0, 21);
         stress_run(laws("hencky", "kozeny-carman", phi0), ramp.clone(), 0.2, &s)
     };
-    let displacement = |d| {
-        let s = settings(Formulation::Lagrangian, d, Grid::FiniteVolume(64), 2.0, 21);
+    let displacement = |formulation, d| {
+        let s = settings(formulation, d, Grid::FiniteVolume(64), 2.0, 21);
         let protocol = Protocol::displacement(ramp.clone(), 0.1, 0.0, phi0).unwrap();
         run_protocol(laws("hencky", "kozeny-carman", phi0), protocol, &s).unwrap()
     };
+    let lagrangian = |d| displacement(Formulation::Lagrangian, d);
+    let linearised = |d| displacement(Formulation::Linearised, d);
     for (control, piston, wall) in [
         ("stress", stress(Drainage::Piston), stress(Drainage::Wall)),
         (
             "displacement",
-            displacement(Drainage::Piston),
-            displacement(Drainage::Wall),
+            lagrangian(Drainage::Piston),
+            lagrangian(Drainage::Wall),
+        ),
+        (
+            "displacement, linearised",
+            linearised(Drainage::Piston),
+            linearised(Drainage::Wall),
         ),
     ] {
         let mut worst: f64 = 0.0;
