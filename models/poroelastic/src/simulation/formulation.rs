@@ -118,7 +118,7 @@ impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
     }
 
     /// Under stress control, the volume ratio J_S(t) at the drained ends (σ'(J_S) = −S(t)).
-    pub fn piston_volume_ratio(&self, t: f64) -> Option<f64> {
+    pub fn drained_volume_ratio(&self, t: f64) -> Option<f64> {
         let branch = self.branch.as_ref()?;
         let load = self.loading.load(t)?;
         Some(branch.volume_ratio(self.constitutive.elasticity(), load))
@@ -238,19 +238,25 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
 
     fn boundary_value(&self, side: Side, t: f64) -> f64 {
         if self.dirichlet(side) {
-            return self.piston_volume_ratio(t).unwrap_or(1.0);
+            return self.drained_volume_ratio(t).unwrap_or(1.0);
         }
         if self.stress_controlled() {
             // A sealed end under stress control: zero diffusive flux (module documentation).
             return 0.0;
         }
         let a_dot = self.loading.velocity(t);
-        let q = self.drainage.total_flux(a_dot);
+        if self.formulation == Formulation::Eulerian {
+            // The mapped total flux: the solid velocity at each end (q is in the advective flux).
+            return match side {
+                Side::Left => -a_dot,
+                Side::Right => 0.0,
+            };
+        }
         let solid = match self.formulation {
-            Formulation::Eulerian => return if side == Side::Left { -a_dot } else { 0.0 },
-            Formulation::Lagrangian => 1.0,
             Formulation::Linearised => 1.0 - self.phi0(),
+            _ => 1.0,
         };
+        let q = self.drainage.total_flux(a_dot);
         match side {
             Side::Left => solid * (q - a_dot),
             Side::Right => solid * q,

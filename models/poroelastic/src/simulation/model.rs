@@ -178,7 +178,7 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         let mol = self.sys.inner();
         let y = self.sys.unshift(t, z);
         let u = mol.field(t, &y);
-        let profile = match mol.law().piston_volume_ratio(t) {
+        let profile = match mol.law().drained_volume_ratio(t) {
             None => Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?,
             Some(j_drained) => {
                 let probes = mol.probes(t, &y).map_err(|refusal| {
