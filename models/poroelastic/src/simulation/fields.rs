@@ -216,11 +216,6 @@ where
         self.sigma_total
     }
 
-    /// The total flux q(t), the fluid flux through the base.
-    pub fn total_flux(&self) -> f64 {
-        self.q
-    }
-
     /// Piston position a(t).
     pub fn piston_position(&self) -> f64 {
         self.a
