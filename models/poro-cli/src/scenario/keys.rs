@@ -22,9 +22,10 @@ pub const NOT_SWEPT: &str = "probes";
 /// sweep writes one row of `sweep.csv` per case.
 pub const OUTPUTS_KEY: &str = "outputs";
 
-/// The keys of the loading protocol (`super::protocol`), which a sweep may not set either: a
-/// sweep runs the paper's periodic loading to its periodic regime.
-pub const PROTOCOL_KEYS: [&str; 7] = [
+/// The keys of the loading protocol (`super::protocol`) and the drainage, which a sweep may
+/// not set either: a sweep runs the paper's periodic loading of the paper's layer (drained
+/// through the piston) to its periodic regime.
+pub const PROTOCOL_KEYS: [&str; 8] = [
     "control",
     "waveform",
     "ramp_time",
@@ -32,6 +33,7 @@ pub const PROTOCOL_KEYS: [&str; 7] = [
     "offset",
     "t_end",
     "history",
+    "drainage",
 ];
 
 /// A deserializer that only records the field names of the struct asked for.
@@ -130,7 +132,8 @@ mod tests {
                 "offset",
                 "t_end",
                 "history",
-                "outputs"
+                "outputs",
+                "drainage"
             ]
         );
         assert_eq!(

@@ -36,6 +36,7 @@
 //! history = false          # also write history.csv for a periodic run
 //! outputs = ["cycle", "profiles", "plots"]  # what to write: cycle | profiles | history |
 //!                          # plots (default; a history run: history, plots)
+//! drainage = "piston"      # piston | wall | both: which ends of the layer are permeable
 //! ```
 //!
 //! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
@@ -75,7 +76,7 @@ pub use protocol::ProtocolChoice;
 use choice::deserialize_optional;
 use laws::deserialize_optional_law;
 use outputs::deserialize_optional_outputs;
-use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::simulation::{Drainage, Formulation, PeriodicMethod};
 use poroelastic::{Control, ElasticitySpec, PermeabilitySpec, WaveformKind};
 use serde::{Deserialize, Serialize};
 use si::{SiKeys, SiScenario, SiValue};
@@ -167,6 +168,9 @@ pub struct ScenarioFile {
     /// The outputs asked for ([`outputs`]): `cycle`, `profiles`, `history`, `plots`.
     #[serde(default, deserialize_with = "deserialize_optional_outputs")]
     pub outputs: Option<Vec<OutputName>>,
+    /// Which ends of the layer drain.
+    #[serde(default, deserialize_with = "deserialize_optional")]
+    pub drainage: Option<Drainage>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -201,6 +205,9 @@ pub struct Scenario {
     /// Formulation.
     #[serde(serialize_with = "choice::serialize")]
     pub formulation: Formulation,
+    /// Which ends of the layer drain: `piston` (the paper's), `wall` or `both`.
+    #[serde(serialize_with = "choice::serialize")]
+    pub drainage: Drainage,
     /// Spatial discretisation.
     #[serde(serialize_with = "choice::serialize")]
     pub discretisation: Discretisation,
@@ -258,6 +265,7 @@ impl Default for Scenario {
             period: 0.3 * std::f64::consts::PI,
             laws: Laws::default(),
             formulation: Formulation::Eulerian,
+            drainage: Drainage::Piston,
             discretisation: Discretisation::Chebyshev,
             n: DEFAULT_CHEBYSHEV_DEGREE,
             integrator: Integrator::Bdf,
@@ -356,6 +364,7 @@ impl ScenarioFile {
             t_end: other.t_end.or(self.t_end),
             history: other.history.or(self.history),
             outputs: other.outputs.or(self.outputs),
+            drainage: other.drainage.or(self.drainage),
         }
     }
 
@@ -582,6 +591,7 @@ impl ScenarioFile {
                 permeability: self.permeability.unwrap_or(d.laws.permeability),
             },
             formulation,
+            drainage: self.drainage.unwrap_or(d.drainage),
             discretisation,
             n,
             integrator: self.integrator.unwrap_or(d.integrator),

@@ -8,7 +8,7 @@ use super::laws::parse_law;
 use super::outputs::OutputName;
 use super::{PiNumber, ScenarioFile};
 use clap::Args;
-use poroelastic::simulation::{Formulation, PeriodicMethod};
+use poroelastic::simulation::{Drainage, Formulation, PeriodicMethod};
 use poroelastic::{
     Control, ElasticityKind, ElasticitySpec, PermeabilityKind, PermeabilitySpec, WaveformKind,
 };
@@ -103,6 +103,10 @@ pub struct ScenarioArgs {
     /// is not written (profiles not asked for are not computed).
     #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = parse::<OutputName>)]
     pub outputs: Option<Vec<OutputName>>,
+    /// Which ends of the layer are permeable: piston (default, the paper's: the piston
+    /// drains, the base is sealed), wall (the base drains, the piston is sealed), both.
+    #[arg(long, value_parser = parse::<Drainage>)]
+    pub drainage: Option<Drainage>,
 }
 
 /// The `--help` text of a law option: what it is and every law with its parameters.
@@ -144,6 +148,7 @@ impl ScenarioArgs {
             t_end: self.t_end,
             history: self.history.then_some(true),
             outputs: self.outputs.clone(),
+            drainage: self.drainage,
             ..ScenarioFile::default()
         }
     }

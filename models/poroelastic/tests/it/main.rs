@@ -6,6 +6,7 @@ mod constitutive;
 mod continuation;
 mod diagnosis;
 mod dimensional;
+mod drainage;
 mod fresnel;
 mod holmes_mow;
 mod linear_solutions;
