@@ -41,6 +41,27 @@ pub fn history_rows(samples: &[Sample]) -> impl Iterator<Item = [f64; 6]> + '_ {
     })
 }
 
+/// The rows of `probes.csv` of a history run ([`PROBES_HEADER`]): every probe at every sample.
+pub fn probe_rows(samples: &[Sample]) -> impl Iterator<Item = [f64; 11]> + '_ {
+    samples.iter().flat_map(|s| {
+        s.probes.iter().map(|p| {
+            [
+                s.t,
+                p.lagrangian,
+                p.x,
+                p.phi,
+                p.dphi,
+                p.u_s,
+                p.v_s,
+                p.v_f,
+                p.q_f,
+                p.sigma,
+                p.p,
+            ]
+        })
+    })
+}
+
 /// `history.csv` of `samples`.
 pub fn history_csv(samples: &[Sample]) -> io::Result<String> {
     numbers_document(HISTORY_HEADER, history_rows(samples))
@@ -112,23 +133,7 @@ pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> Result<(), CliError>
     if run.scenario.probes.is_empty() {
         remove_if_present(&probes)?;
     } else {
-        let rows = run.result.samples.iter().flat_map(|s| {
-            s.probes.iter().map(|p| {
-                [
-                    s.t,
-                    p.lagrangian,
-                    p.x,
-                    p.phi,
-                    p.dphi,
-                    p.u_s,
-                    p.v_s,
-                    p.v_f,
-                    p.q_f,
-                    p.sigma,
-                    p.p,
-                ]
-            })
-        });
+        let rows = probe_rows(&run.result.samples);
         write_atomic(&probes, numbers_document(PROBES_HEADER, rows)?.as_bytes())?;
     }
     for stale in ["cycle.csv", "profiles.csv"] {

@@ -47,6 +47,7 @@ pub mod error;
 pub mod error_estimate;
 pub mod history_output;
 pub mod limits;
+pub mod outcome;
 pub mod output;
 pub mod plan;
 pub mod plots;

@@ -8,7 +8,8 @@
 
 use crate::error::CliError;
 use crate::plan::run_seconds;
-use crate::scenario::{Discretisation, Scenario, ScenarioError};
+use crate::run::RunResult;
+use crate::scenario::{Discretisation, ProtocolChoice, Scenario, ScenarioError};
 use mol_time::{Cancel, Options};
 use poroelastic::protocol::parse_table;
 use poroelastic::simulation::{run_protocol, Grid, ProtocolResult, ProtocolSettings};
@@ -116,4 +117,33 @@ pub fn run(
         grid: settings.grid,
         result,
     })
+}
+
+/// The history of a periodic run for `--history`: the same scenario integrated from rest over
+/// the cycles the run integrated, as a history run with `samples` rows per cycle (a second
+/// integration; under shooting, the trajectory from rest over as many periods, not the
+/// shooting iterates), stopping early once `cancel` is raised.
+pub fn periodic_history(
+    run: &RunResult,
+    max_seconds: Option<f64>,
+    cancel: Option<Cancel>,
+) -> Result<ProtocolRun, CliError> {
+    let s = &run.scenario;
+    if s.ramp_cycles > 0 {
+        return Err(CliError::out_of_range(
+            "history",
+            "true",
+            "with ramp_cycles = 0 (the history of a ramped-up run is not available)",
+        ));
+    }
+    let cycles = run.model.cycles.max(1);
+    let scenario = Scenario {
+        samples: (s.samples - 1) * cycles + 1,
+        protocol: ProtocolChoice {
+            t_end: Some(cycles as f64 * s.period),
+            ..s.protocol.clone()
+        },
+        ..s.clone()
+    };
+    self::run(&scenario, max_seconds, cancel)
 }

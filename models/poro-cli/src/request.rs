@@ -38,13 +38,19 @@ pub struct RunRequest {
 }
 
 impl RunRequest {
-    /// The scenario: the options over the file, resolved, then the target error's pick.
-    pub fn scenario(&self, console: &dyn Console) -> Result<Scenario, CliError> {
-        let scenario = self
+    /// The scenario as given: the options over the file, resolved (before any pick of
+    /// `--target-error`).
+    pub fn resolved(&self) -> Result<Scenario, CliError> {
+        Ok(self
             .file
             .clone()
             .overridden_by(self.options.clone())
-            .resolve()?;
+            .resolve()?)
+    }
+
+    /// The scenario: the options over the file, resolved, then the target error's pick.
+    pub fn scenario(&self, console: &dyn Console) -> Result<Scenario, CliError> {
+        let scenario = self.resolved()?;
         match self.target_error {
             Some(target) => target_error::apply(target, &scenario, &self.options, console),
             None => Ok(scenario),

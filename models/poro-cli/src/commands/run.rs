@@ -5,15 +5,13 @@
 
 use crate::console::Console;
 use crate::error::CliError;
-use crate::history_output::{history_csv, write_protocol_run};
-use crate::output::write_run;
-use crate::protocol_run::{self, ProtocolRun};
+use crate::outcome::Outcome;
+use crate::protocol_run::ProtocolRun;
 use crate::refine::describe;
 use crate::request::RunRequest;
 use crate::run::RunResult;
-use crate::scenario::{ProtocolChoice, Scenario, ScenarioArgs, ScenarioFile};
+use crate::scenario::{ScenarioArgs, ScenarioFile};
 use clap::Args;
-use mol_io::write_atomic;
 use poro_figures::render::font::ensure_font;
 use std::path::{Path, PathBuf};
 
@@ -74,75 +72,29 @@ pub fn request(args: &RunArgs) -> Result<RunRequest, CliError> {
 /// `console`.
 pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
     let request = request(args)?;
-    let scenario = request
-        .file
-        .clone()
-        .overridden_by(request.options.clone())
-        .resolve()?;
-    if scenario.outputs.plots {
+    if request.resolved()?.outputs.plots {
         // The picture needs a font: missing, nothing is run or written.
         ensure_font()?;
     }
-    if !scenario.protocol.is_periodic() {
-        if let Some(target) = args.target_error {
-            return Err(CliError::out_of_range(
-                "target-error",
-                target,
-                "only for the periodic sine loading (its error is that of φ(a, t) over a cycle)",
-            ));
+    let outcome = request.execute(console)?;
+    outcome.write(&args.out)?;
+    match &outcome {
+        Outcome::History(run) => {
+            report_history(run, &args.out, console);
+            Ok(())
         }
-        let run = protocol_run::run(&scenario, args.max_seconds, None)?;
-        write_protocol_run(&args.out, &run)?;
-        report_history(&run, &args.out, console);
-        return Ok(());
+        Outcome::Periodic { run, .. } => {
+            report(run, &args.out, console);
+            match &run.error_estimate {
+                Some(e) if !e.met => Err(CliError::TargetNotReached {
+                    target: e.target,
+                    estimate: e.value,
+                    runs: e.runs,
+                }),
+                _ => Ok(()),
+            }
+        }
     }
-    let run = request.run(console)?;
-    let history = if run.scenario.protocol.history {
-        Some(periodic_history(&run, args.max_seconds)?)
-    } else {
-        None
-    };
-    write_run(&args.out, &run)?;
-    if let Some(history) = &history {
-        write_atomic(
-            &args.out.join("history.csv"),
-            history_csv(&history.result.samples)?.as_bytes(),
-        )?;
-    }
-    report(&run, &args.out, console);
-    match &run.error_estimate {
-        Some(e) if !e.met => Err(CliError::TargetNotReached {
-            target: e.target,
-            estimate: e.value,
-            runs: e.runs,
-        }),
-        _ => Ok(()),
-    }
-}
-
-/// The history of a periodic run for `--history`: the same scenario integrated from rest over
-/// the cycles the run integrated, as a history run with `samples` rows per cycle (a second
-/// integration; under shooting, the trajectory from rest over as many periods, not the
-/// shooting iterates).
-fn periodic_history(run: &RunResult, max_seconds: Option<f64>) -> Result<ProtocolRun, CliError> {
-    let s = &run.scenario;
-    if s.ramp_cycles > 0 {
-        return Err(CliError::out_of_range(
-            "history",
-            "true",
-            "with ramp_cycles = 0 (the history of a ramped-up run is not available)",
-        ));
-    }
-    let cycles = run.model.cycles.max(1);
-    let scenario = Scenario {
-        samples: (s.samples - 1) * cycles + 1,
-        protocol: ProtocolChoice {
-            t_end: Some(cycles as f64 * s.period),
-            ..s.protocol.clone()
-        },
-        ..s.clone()
-    };
-    protocol_run::run(&scenario, max_seconds, None)
 }
 
 /// The summary lines of a finished history run written to `out`.
