@@ -2,7 +2,7 @@
 //! the dimensionless amplitude A = amplitude/L (the peak compression) and period
 //! T = (1/f)/T_pe (paper §2.8, Table 1), with the `poro run` line of the dimensionless case.
 //!
-//! The permeability is either intrinsic, k0 [m²] (`--permeability`, with the fluid viscosity μ
+//! The permeability is either intrinsic, k0 (m²) (`--permeability`, with the fluid viscosity μ
 //! [Pa·s], `--viscosity`, water by default), or hydraulic, k_h = k0/μ [m⁴/(N·s)]
 //! (`--hydraulic-permeability`), the form in which cartilage permeabilities are usually
 //! reported. The modulus is the aggregate (oedometric, confined-compression) modulus
@@ -40,10 +40,10 @@ fn si_reader(dimension: Dimension) -> impl Fn(&str) -> Result<f64, String> + Clo
 #[derive(Debug, Clone, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct UnitsArgs {
-    /// Relaxed thickness of the layer L [m], e.g. 2mm.
+    /// Relaxed thickness of the layer L (m), e.g. 2mm.
     #[arg(long, value_parser = si_reader(Dimension::Length))]
     pub length: f64,
-    /// Intrinsic permeability k0 [m²], e.g. 7.5e-18m^2 (with --viscosity); or give
+    /// Intrinsic permeability k0 (m²), e.g. 7.5e-18m^2 (with --viscosity); or give
     /// --hydraulic-permeability.
     #[arg(long, value_parser = reader(Dimension::IntrinsicPermeability))]
     pub permeability: Option<Quantity>,
@@ -51,16 +51,16 @@ pub struct UnitsArgs {
     /// cartilage); replaces --permeability and --viscosity.
     #[arg(long, value_parser = si_reader(Dimension::HydraulicPermeability))]
     pub hydraulic_permeability: Option<f64>,
-    /// Aggregate (oedometric, confined-compression) modulus H_A = M [Pa], e.g. 0.5MPa.
+    /// Aggregate (oedometric, confined-compression) modulus H_A = M (Pa), e.g. 0.5MPa.
     #[arg(long, visible_alias = "aggregate-modulus", value_parser = si_reader(Dimension::Pressure))]
     pub modulus: f64,
     /// Fluid viscosity μ [Pa·s] (default: water, 1e-3), with --permeability.
     #[arg(long, default_value_t = WATER_VISCOSITY, value_parser = si_reader(Dimension::Viscosity))]
     pub viscosity: f64,
-    /// Loading frequency f [Hz], e.g. 1Hz, or the loading period with a time unit, e.g. 2s.
+    /// Loading frequency f (Hz), e.g. 1Hz, or the loading period with a time unit, e.g. 2s.
     #[arg(long, value_parser = si_reader(Dimension::Frequency))]
     pub frequency: f64,
-    /// Peak piston compression [m], e.g. 0.3mm: the amplitude of a(t) = (A/2)(1 − cos 2πft) in
+    /// Peak piston compression (m), e.g. 0.3mm: the amplitude of a(t) = (A/2)(1 − cos 2πft) in
     /// metres (mean half of it).
     #[arg(long, value_parser = si_reader(Dimension::Length))]
     pub amplitude: f64,

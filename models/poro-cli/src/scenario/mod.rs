@@ -41,8 +41,8 @@
 //!
 //! A scenario may be dimensional ([`si`]): `thickness`, `aggregate_modulus` and
 //! `hydraulic_permeability` (or `intrinsic_permeability` with `viscosity`), numbers in SI base
-//! units or strings with a unit, and then `displacement` [m] instead of `amplitude` and
-//! `frequency` [Hz] (or `"10s"`, the period) instead of `period`:
+//! units or strings with a unit, and then `displacement` (m) instead of `amplitude` and
+//! `frequency` (Hz) (or `"10s"`, the period) instead of `period`:
 //!
 //! ```toml
 //! phi0 = 0.8
@@ -134,19 +134,19 @@ pub struct ScenarioFile {
     pub periodic: Option<PeriodicMethod>,
     /// Cycles over which the amplitude grows smoothly from 0 to A before the run proper.
     pub ramp_cycles: Option<usize>,
-    /// Relaxed thickness L [m] of a dimensional scenario ([`si`]).
+    /// Relaxed thickness L (m) of a dimensional scenario ([`si`]).
     pub thickness: Option<SiValue>,
-    /// Aggregate (oedometric) modulus H_A = M [Pa] of a dimensional scenario.
+    /// Aggregate (oedometric) modulus H_A = M (Pa) of a dimensional scenario.
     pub aggregate_modulus: Option<SiValue>,
     /// Hydraulic permeability k0/μ [m⁴/(N·s)] of a dimensional scenario.
     pub hydraulic_permeability: Option<SiValue>,
-    /// Intrinsic permeability k0 [m²] of a dimensional scenario (with `viscosity`).
+    /// Intrinsic permeability k0 (m²) of a dimensional scenario (with `viscosity`).
     pub intrinsic_permeability: Option<SiValue>,
     /// Fluid viscosity μ [Pa·s] with `intrinsic_permeability` (default water, 1e-3).
     pub viscosity: Option<SiValue>,
-    /// Peak piston compression [m] of a dimensional scenario (instead of `amplitude`).
+    /// Peak piston compression (m) of a dimensional scenario (instead of `amplitude`).
     pub displacement: Option<SiValue>,
-    /// Loading frequency [Hz], or the period as a time (`"10s"`), of a dimensional scenario
+    /// Loading frequency (Hz), or the period as a time (`"10s"`), of a dimensional scenario
     /// (instead of `period`).
     pub frequency: Option<SiValue>,
     /// What the piston prescribes: its position or the load on it.

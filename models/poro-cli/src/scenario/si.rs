@@ -1,8 +1,8 @@
 //! Dimensional scenarios: the keys in SI units and the scales they define.
 //!
-//! A scenario is dimensional when it gives `thickness` L [m], `aggregate_modulus` H_A = M [Pa]
+//! A scenario is dimensional when it gives `thickness` L (m), `aggregate_modulus` H_A = M (Pa)
 //! and one permeability: `hydraulic_permeability` k_h [m⁴/(N·s)], or
-//! `intrinsic_permeability` k0 [m²] with `viscosity` μ [Pa·s] (water, 1e-3, by default). Each
+//! `intrinsic_permeability` k0 (m²) with `viscosity` μ (Pa·s) (water, 1e-3, by default). Each
 //! value is a number in SI base units or a string with a unit (`crate::quantity`: `"2mm"`,
 //! `"0.5MPa"`, `"1e-15m^4/Ns"`). The scales of the model (paper §2.9) are then
 //!
@@ -11,8 +11,8 @@
 //! velocity and flux L/T_pe,
 //! ```
 //!
-//! and the loading may be given in SI units: `displacement` [m], the peak compression
-//! (A = displacement/L, instead of `amplitude`), and `frequency` [Hz] or the loading period as
+//! and the loading may be given in SI units: `displacement` (m), the peak compression
+//! (A = displacement/L, instead of `amplitude`), and `frequency` (Hz) or the loading period as
 //! a time (`"10s"`) (T = 1/(f T_pe), instead of `period`). [`SiScales`] converts both ways;
 //! the stress amplitude of stress-controlled loading, when there is one, converts by
 //! [`SiScales::stress_to_model`] (a load in Pa over M).
@@ -53,37 +53,37 @@ impl SiValue {
 /// The dimensional keys of a scenario file, as written (each optional).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct SiKeys {
-    /// `thickness` [m].
+    /// `thickness` (m).
     pub thickness: Option<SiValue>,
-    /// `aggregate_modulus` [Pa].
+    /// `aggregate_modulus` (Pa).
     pub aggregate_modulus: Option<SiValue>,
     /// `hydraulic_permeability` [m⁴/(N·s)].
     pub hydraulic_permeability: Option<SiValue>,
-    /// `intrinsic_permeability` [m²].
+    /// `intrinsic_permeability` (m²).
     pub intrinsic_permeability: Option<SiValue>,
     /// `viscosity` [Pa·s].
     pub viscosity: Option<SiValue>,
-    /// `displacement` [m].
+    /// `displacement` (m).
     pub displacement: Option<SiValue>,
-    /// `frequency` [Hz] (or a period, a time).
+    /// `frequency` (Hz) (or a period, a time).
     pub frequency: Option<SiValue>,
 }
 
 /// The scales of a dimensional scenario, and the SI inputs it was given.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SiScales {
-    /// L [m].
+    /// L (m).
     pub thickness: f64,
-    /// H_A = M [Pa].
+    /// H_A = M (Pa).
     pub aggregate_modulus: f64,
     /// k_h = k0/μ [m⁴/(N·s)].
     pub hydraulic_permeability: f64,
-    /// The intrinsic permeability k0 [m²] and viscosity μ [Pa·s], when given that way.
+    /// The intrinsic permeability k0 (m²) and viscosity μ (Pa·s), when given that way.
     pub intrinsic: Option<(f64, f64)>,
 }
 
 impl SiScales {
-    /// T_pe = L²/(k_h M) [s].
+    /// T_pe = L²/(k_h M) (s).
     pub fn poroelastic_time(&self) -> f64 {
         self.thickness * self.thickness / (self.hydraulic_permeability * self.aggregate_modulus)
     }
@@ -217,9 +217,9 @@ fn needs_scales(key: &'static str) -> ScenarioError {
 pub struct SiScenario {
     /// The scales; `None` for a dimensionless scenario.
     pub scales: Option<SiScales>,
-    /// The peak compression [m], when given as `displacement` (then `scales` is set).
+    /// The peak compression (m), when given as `displacement` (then `scales` is set).
     pub displacement: Option<f64>,
-    /// The loading frequency [Hz], when given as `frequency` (then `scales` is set).
+    /// The loading frequency (Hz), when given as `frequency` (then `scales` is set).
     pub frequency: Option<f64>,
 }
 
@@ -236,7 +236,7 @@ impl SiScenario {
 }
 
 impl Serialize for SiScenario {
-    /// The dimensional keys (null when not given) and `poroelastic_time` [s] (null for a
+    /// The dimensional keys (null when not given) and `poroelastic_time` in seconds (null for a
     /// dimensionless scenario), in SI base units.
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let s = self.scales;
