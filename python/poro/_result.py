@@ -66,42 +66,53 @@ class Fields:
 
 
 class Result:
-    """A periodic cycle of the model (``poro.run``) or of an analytical solution
-    (``poro.analytic``).
+    """A periodic cycle of the model (``poro.run``), a history run of a non-periodic protocol
+    (``poro.run`` with a step, ramp-hold or table waveform, stress control, an offset or
+    ``t_end``), or an analytical solution (``poro.analytic``).
 
     Attributes
     ----------
     t, a, phi_piston, sigma_piston, qf_piston, qf_mid : 1-D arrays
         The columns of cycle.csv: time, piston position a(t), porosity phi(a, t), effective
         stress sigma'(a, t) and fluid flux q_f(a, t) at the piston, and q_f at X = 0.5, at
-        ``samples`` times evenly over the last cycle (first and last at its ends).
+        ``samples`` times evenly over the last cycle (first and last at its ends). For a
+        history run, the same columns of history.csv, from t = 0.
+    history : dict or None
+        history.csv as columns (a history run, or a periodic run with ``history=True``).
     summary : dict or None
         summary.json of the run (None for an analytical solution): parameters, grid, cycles,
         converged, periodic, stats, extremes, mass_error, energy (docs/cli.md).
-    profiles : Fields
+    profiles : Fields or None
         profiles.csv as 2-D arrays: t_frac = 0, 0.1, ..., 1 of the last cycle (rows; also
-        ``profiles.t_frac``) x 101 evenly spaced X (columns).
+        ``profiles.t_frac``) x 101 evenly spaced X (columns); None for a history run and
+        when ``outputs`` leaves out ``profiles`` (they are then not computed).
     probes : Fields or None
         probes.csv as 2-D arrays, samples (rows) x probes (columns), when probes were asked
         for.
     tables : dict
         Each file's table as columns: ``tables["cycle"]``, ``tables["profiles"]``,
-        ``tables["probes"]``, a dict of 1-D arrays in the file's row order.
+        ``tables["history"]``, ``tables["probes"]``, a dict of 1-D arrays in the file's row
+        order (the tables the run has).
     """
 
     def __init__(self, raw: Mapping[str, Any]) -> None:
         self.summary: Optional[Dict[str, Any]] = raw["summary"]
         self.tables: Dict[str, Dict[str, np.ndarray]] = dict(raw["tables"])
-        cycle = self.tables["cycle"]
-        self.t: np.ndarray = cycle["t"]
-        self.a: np.ndarray = cycle["a"]
-        self.phi_piston: np.ndarray = cycle["phi_piston"]
-        self.sigma_piston: np.ndarray = cycle["sigma_piston"]
-        self.qf_piston: np.ndarray = cycle["qf_piston"]
-        self.qf_mid: np.ndarray = cycle["qf_mid"]
+        self.history: Optional[Dict[str, np.ndarray]] = self.tables.get("history")
+        series = self.tables.get("cycle", self.history)
+        self.t: np.ndarray = series["t"]
+        self.a: np.ndarray = series["a"]
+        self.phi_piston: np.ndarray = series["phi_piston"]
+        self.sigma_piston: np.ndarray = series["sigma_piston"]
+        self.qf_piston: np.ndarray = series["qf_piston"]
+        self.qf_mid: np.ndarray = series["qf_mid"]
         shapes = raw["shapes"]
-        self.profiles = Fields(self.tables["profiles"], shapes["profiles"], raw["profile_times"])
-        self.profiles.t_frac = self.profiles["t_frac"][:, 0]
+        self.profiles: Optional[Fields] = None
+        if "profiles" in self.tables:
+            self.profiles = Fields(
+                self.tables["profiles"], shapes["profiles"], raw["profile_times"]
+            )
+            self.profiles.t_frac = self.profiles["t_frac"][:, 0]
         self.probes: Optional[Fields] = None
         if "probes" in self.tables:
             probes = self.tables["probes"]
@@ -113,13 +124,16 @@ class Result:
         """The scenario as run (``summary["parameters"]``; None for an analytical solution)."""
         return None if self.summary is None else self.summary["parameters"]
 
-    def to_pandas(self, table: str = "cycle"):
-        """The table ``cycle``, ``profiles`` or ``probes`` as a pandas DataFrame with the
-        columns and rows of its CSV file. Needs pandas."""
+    def to_pandas(self, table: Optional[str] = None):
+        """The table ``cycle``, ``profiles``, ``history`` or ``probes`` as a pandas DataFrame
+        with the columns and rows of its CSV file (default ``cycle``, or ``history`` for a
+        history run). Needs pandas."""
         try:
             import pandas
         except ImportError as e:  # pragma: no cover - depends on the environment
             raise ImportError("Result.to_pandas needs pandas: pip install pandas") from e
+        if table is None:
+            table = "cycle" if "cycle" in self.tables else "history"
         if table not in self.tables:
             raise KeyError(f"no table {table!r}: allowed {', '.join(self.tables)}")
         return pandas.DataFrame(self.tables[table])
@@ -128,11 +142,14 @@ class Result:
         """Draws the panels of the paper's figure 2 (``poro figure example``) for this cycle,
         in model units: profiles of u_s, dphi, v_s and v_f against X at t_frac = 0 ... 1 (dark
         to light), sigma'(a, t) against t/T over the cycle, and the loop sigma'(a, t) against
-        a. Returns the matplotlib Figure (``figure`` if given). Needs matplotlib."""
+        a. A history run has no profiles: a(t), phi(a, t) and sigma'(a, t) against t. Returns
+        the matplotlib Figure (``figure`` if given). Needs matplotlib."""
         try:
             import matplotlib.pyplot as plt
         except ImportError as e:  # pragma: no cover - depends on the environment
             raise ImportError("Result.plot needs matplotlib: pip install matplotlib") from e
+        if self.profiles is None:
+            return self._plot_history(plt, figure)
         fig = figure if figure is not None else plt.figure(figsize=(10, 11))
         axes = fig.subplots(3, 2)
         shades = plt.get_cmap("viridis")(np.linspace(0.0, 0.9, len(self.profiles.t)))
@@ -155,11 +172,29 @@ class Result:
         fig.tight_layout()
         return fig
 
+    def _plot_history(self, plt, figure):
+        fig = figure if figure is not None else plt.figure(figsize=(8, 9))
+        axes = fig.subplots(3, 1, sharex=True)
+        for ax, (column, label) in zip(
+            axes, [(self.a, "a"), (self.phi_piston, "φ(a, t)"), (self.sigma_piston, "σ'(a, t)")]
+        ):
+            ax.plot(self.t, column, color="black")
+            ax.set_ylabel(label)
+        axes[-1].set_xlabel("t")
+        fig.tight_layout()
+        return fig
+
     def __repr__(self) -> str:
         if self.summary is None:
             return f"<poro.Result: analytical solution, {len(self.t)} samples>"
         s = self.summary
         p = s["parameters"]
+        if "protocol" in s:
+            q = s["protocol"]
+            return (
+                f"<poro.Result: phi0 = {p['phi0']}, {q['control']} control, {q['waveform']} "
+                f"waveform, {len(self.t)} rows to t = {q['t_end']:.6g}>"
+            )
         return (
             f"<poro.Result: phi0 = {p['phi0']}, A = {p['amplitude']}, T = {p['period']:.6g}, "
             f"{s['cycles']} cycles, converged = {s['converged']}>"

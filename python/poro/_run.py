@@ -46,11 +46,21 @@ def run(
     viscosity: Union[float, str, None] = None,
     displacement: Union[float, str, None] = None,
     frequency: Union[float, str, None] = None,
+    control: Optional[str] = None,
+    waveform: Optional[str] = None,
+    ramp_time: Union[float, str, None] = None,
+    table: Optional[PathLike] = None,
+    offset: Optional[float] = None,
+    t_end: Union[float, str, None] = None,
+    history: Optional[bool] = None,
+    outputs: Optional[Sequence[str]] = None,
+    drainage: Optional[str] = None,
     target_error: Optional[float] = None,
     max_seconds: Optional[float] = None,
     out: Optional[PathLike] = None,
 ) -> Result:
-    """Runs the model to its periodic regime (or a fixed number of cycles), as ``poro run``.
+    """Runs the model to its periodic regime (or a fixed number of cycles), or a history run of
+    a non-periodic protocol, as ``poro run``.
 
     Every keyword is the ``poro run`` option (or scenario key) of the same name, with the same
     default, allowed range and messages (docs/cli.md); a keyword left at None takes the
@@ -111,6 +121,17 @@ def run(
     frequency : float or str
         Loading frequency [Hz] of a dimensional scenario (or the period as a time, "10s"),
         instead of ``period``.
+    control, waveform, ramp_time, table, offset, t_end, history : str, float, path or bool
+        The loading protocol, as ``poro run``'s options of the same names (docs/protocols.md).
+        The periodic sine under displacement control without offset or t_end (the default)
+        runs to its periodic regime; every other protocol is a history run from t = 0, whose
+        Result holds history.csv's columns (``Result.history``) and no profiles.
+        ``history=True`` also computes the history of a periodic run from rest.
+    outputs : sequence of str
+        The files ``out`` writes, among "cycle", "profiles", "history", "plots" (default
+        cycle, profiles, plots); the arrays of the result are returned whatever it is.
+    drainage : str
+        Which ends of the layer are permeable: "piston" (default), "wall", "both".
     target_error : float
         Pick the cheapest measured configuration with RMS relative error of phi(a, t) at most
         this (``--target-error``); explicit keywords override the pick. The run is then
@@ -123,7 +144,7 @@ def run(
     out : path
         Also write summary.json and the outputs of the scenario (default cycle.csv,
         profiles.csv, run.png, run.svg; and probes.csv) there, as ``poro run --out`` does,
-        after the run succeeded.
+        after the run succeeded (the picture needs the font of docs/cli.md).
 
     Returns
     -------
@@ -142,6 +163,8 @@ def run(
     The GIL is released while the model runs.
     """
     options = _given(locals(), _poro.scenario_keys())
+    if "table" in options:
+        options["table"] = os.fspath(options["table"])
     return Result(
         _poro.run(
             scenario,

@@ -4,10 +4,11 @@
 //! array holds exactly the numbers of its column.
 //!
 //! The result is a dict that `poro/_result.py` wraps: `summary` (the `summary.json` of the
-//! run, `None` for an analytical solution), `tables` (`cycle`, `profiles`, and `probes` when
-//! probes were asked for: one 1-D array per column, the rows in file order), `shapes` (the
-//! profiles as snapshots × points, the probes as samples × probes) and `profile_times` (the
-//! time of each profile).
+//! run, `None` for an analytical solution), `tables` (`cycle`; `profiles` when they were
+//! computed; `history` when a history was computed; `probes` when probes were asked for: one
+//! 1-D array per column, the rows in file order), `shapes` (the profiles as snapshots ×
+//! points, the probes as samples × probes) and `profile_times` (the time of each profile). A
+//! history run (a non-periodic protocol) has `history` and `probes` only.
 
 use crate::console::PyConsole;
 use crate::convert::{from_json, to_table};
@@ -15,10 +16,15 @@ use crate::errors::raise;
 use crate::interrupt::interruptible;
 use numpy::PyArray1;
 use poro_cli::commands::analytic::{compute, Solution};
+use poro_cli::history_output::{
+    history_rows, probe_rows as history_probe_rows, protocol_summary, HISTORY_HEADER,
+};
+use poro_cli::outcome::Outcome;
 use poro_cli::output::{
-    cycle_rows, probe_rows, profile_rows, summary_json, write_run, CYCLE_HEADER, PROBES_HEADER,
+    cycle_rows, probe_rows, profile_rows, summary_json, CYCLE_HEADER, PROBES_HEADER,
     PROFILES_HEADER,
 };
+use poro_cli::protocol_run::ProtocolRun;
 use poro_cli::request::RunRequest;
 use poro_cli::run::RunResult;
 use poro_cli::scenario::{ScenarioError, ScenarioFile};
@@ -68,12 +74,23 @@ fn scenario_file(py: Python<'_>, scenario: Option<&Bound<'_, PyAny>>) -> PyResul
     }
 }
 
-/// The dict of a finished run (see the module documentation).
-fn run_dict<'py>(py: Python<'py>, run: &RunResult) -> PyResult<Bound<'py, PyDict>> {
+/// The dict of a finished run to the periodic regime (see the module documentation), with the
+/// table `history` of its history from rest when one was computed.
+fn run_dict<'py>(
+    py: Python<'py>,
+    run: &RunResult,
+    history: Option<&ProtocolRun>,
+) -> PyResult<Bound<'py, PyDict>> {
     let model = &run.model;
     let tables = PyDict::new(py);
     tables.set_item("cycle", table(py, CYCLE_HEADER, cycle_rows(model))?)?;
-    tables.set_item("profiles", table(py, PROFILES_HEADER, profile_rows(model))?)?;
+    if !model.profiles.is_empty() {
+        tables.set_item("profiles", table(py, PROFILES_HEADER, profile_rows(model))?)?;
+    }
+    if let Some(history) = history {
+        let rows = history_rows(&history.result.samples);
+        tables.set_item("history", table(py, HISTORY_HEADER, rows)?)?;
+    }
     let shapes = PyDict::new(py);
     let points = model.profiles.first().map_or(0, |p| p.points.len());
     shapes.set_item("profiles", (model.profiles.len(), points))?;
@@ -87,6 +104,26 @@ fn run_dict<'py>(py: Python<'py>, run: &RunResult) -> PyResult<Bound<'py, PyDict
     dict.set_item("tables", tables)?;
     dict.set_item("shapes", shapes)?;
     dict.set_item("profile_times", PyArray1::from_vec(py, times))?;
+    Ok(dict)
+}
+
+/// The dict of a history run: `summary` its summary.json, `tables` `history` (and `probes`,
+/// samples × probes in `shapes`), no profiles.
+fn history_dict<'py>(py: Python<'py>, run: &ProtocolRun) -> PyResult<Bound<'py, PyDict>> {
+    let samples = &run.result.samples;
+    let tables = PyDict::new(py);
+    tables.set_item("history", table(py, HISTORY_HEADER, history_rows(samples))?)?;
+    let shapes = PyDict::new(py);
+    if !run.scenario.probes.is_empty() {
+        let rows = history_probe_rows(samples);
+        tables.set_item("probes", table(py, PROBES_HEADER, rows)?)?;
+        shapes.set_item("probes", (samples.len(), run.scenario.probes.len()))?;
+    }
+    let dict = PyDict::new(py);
+    dict.set_item("summary", from_json(py, &protocol_summary(run))?)?;
+    dict.set_item("tables", tables)?;
+    dict.set_item("shapes", shapes)?;
+    dict.set_item("profile_times", PyArray1::from_vec(py, Vec::<f64>::new()))?;
     Ok(dict)
 }
 
@@ -118,13 +155,16 @@ pub fn run<'py>(
             cancel: Some(cancel.clone()),
             ..request
         };
-        let run = request.run(&console)?;
+        let outcome = request.execute(&console)?;
         if let Some(dir) = &out {
-            write_run(dir, &run)?;
+            outcome.write(dir)?;
         }
-        Ok::<_, CliError>(run)
+        Ok::<_, CliError>(outcome)
     })?;
-    run_dict(py, &outcome.map_err(raise)?)
+    match outcome.map_err(raise)? {
+        Outcome::Periodic { run, history } => run_dict(py, &run, history.as_ref()),
+        Outcome::History(run) => history_dict(py, &run),
+    }
 }
 
 /// Evaluates the analytical solution `kind` (`lpe`, `et`, `vf`, `qs`) for the scenario keys in

@@ -70,11 +70,21 @@ def test_units_is_poro_units():
     assert code == 0, stderr
     units = poro.units(**args)
     # T_pe = mu L^2 / (k0 M) = 1e-3 * 1e-6 / (1e-15 * 1e5) = 10 s; A = 0.1; T = 1 s / T_pe.
-    assert units == pytest.approx({"T_pe": 10.0, "A": 0.1, "T": 0.1}, rel=1e-12)
-    # The command line prints seven digits of the same numbers.
+    scales = {key: units[key] for key in ("T_pe", "A", "T")}
+    assert scales == pytest.approx({"T_pe": 10.0, "A": 0.1, "T": 0.1}, rel=1e-12)
+    # k0/mu with water's viscosity 1e-3 Pa s.
+    assert units["hydraulic_permeability"] == pytest.approx(1e-12, rel=1e-12)
+    # The command line prints seven digits of the same numbers and the same run line.
+    lines = stdout.splitlines()
     printed = {line.split(" = ")[0]: float(line.split(" = ")[1].split()[0])
-               for line in stdout.splitlines()}
-    assert printed == pytest.approx(units, rel=5e-7)
+               for line in lines[:3]}
+    assert printed == pytest.approx(scales, rel=5e-7)
+    assert units["run"] in lines
+    assert units["run"] == "poro run --phi0 0.8 --amplitude 0.1 --period 0.1"
+    # The keyword `permeability` states its unit (m^2): no note that 1e-15 may have been meant
+    # as a hydraulic permeability, which the command line adds for a bare number.
+    assert units["notes"] == []
+    assert "--hydraulic-permeability" in stderr
 
 
 def test_figure_writes_the_files_of_poro_figure(tmp_path, capsys):

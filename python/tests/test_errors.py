@@ -102,12 +102,17 @@ def test_analytic_and_units_refuse_bad_input_like_the_command_line(tmp_path):
     with pytest.raises(poro.InputError) as raised:
         poro.analytic("lpe", phi0=1.5)
     assert (code, str(raised.value)) == (2, cli_message(stderr))
-    args = dict(length=-1.0, permeability=1e-15, modulus=1e5, frequency=1.0, amplitude=1e-4,
-                porosity=0.8)
+    args = dict(length=1e-3, permeability=1e-15, modulus=1e5, frequency=1.0, amplitude=1e-4,
+                porosity=1.5)
     code, _, stderr = cli("units", *cli_options(args))
     with pytest.raises(poro.InputError) as raised:
         poro.units(**args)
     assert (code, str(raised.value)) == (2, cli_message(stderr))
+    # The command line's parser reads a length with its unit and refuses -1 before the library
+    # sees it (in clap's words); from Python the library names the parameter and its range.
+    with pytest.raises(poro.InputError, match=r"^parameter L \(length\) \(m\) = -1 is outside "
+                                              r"its allowed range \(0, ∞\)$"):
+        poro.units(**{**args, "porosity": 0.8, "length": -1.0})
 
 
 def test_cheap_scenario_runs():

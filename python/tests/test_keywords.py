@@ -118,4 +118,55 @@ def test_max_seconds_is_the_wall_clock_budget():
 def test_out_writes_the_files_of_poro_run(tmp_path):
     run(out=tmp_path / "out", probes=[0.5])
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
-    assert names == ["cycle.csv", "probes.csv", "profiles.csv", "summary.json"]
+    assert names == [
+        "cycle.csv", "probes.csv", "profiles.csv", "run.png", "run.svg", "summary.json"
+    ]
+
+
+def test_outputs_and_history_choose_the_files_of_out(tmp_path):
+    r = run(out=tmp_path / "out", outputs=["cycle"], history=True)
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == ["cycle.csv", "history.csv", "summary.json"]
+    assert r.scenario["outputs"] == ["cycle", "history"]
+    # history.csv runs from t = 0 to the end of the last cycle, whose samples are cycle.csv's.
+    header, *rows = (tmp_path / "out" / "history.csv").read_text().splitlines()
+    assert header == "t,a,phi_piston,sigma_piston,qf_piston,qf_mid"
+    history = np.array([[float(x) for x in row.split(",")] for row in rows])
+    assert history[0, 0] == 0.0
+    np.testing.assert_allclose(history[-1, 0], r.t[-1], rtol=1e-12)
+
+
+def test_drainage_through_both_ends_halves_the_drainage_path():
+    piston = run(drainage="piston")
+    both = run(drainage="both")
+    assert (piston.scenario["drainage"], both.scenario["drainage"]) == ("piston", "both")
+    # The base drains too: the fluid leaves through X = 1, so the flux there is not zero.
+    assert np.max(np.abs(both.profiles.q_f[:, -1])) > 1e-3
+    np.testing.assert_allclose(piston.profiles.q_f[:, -1], 0.0, atol=1e-9)
+
+
+def test_a_creep_test_is_the_history_run_of_poro_run(tmp_path):
+    options = dict(
+        phi0=0.5, elasticity="linear", permeability="constant", discretisation="finite-volume",
+        n=40, control="stress", waveform="step", amplitude=0.01, t_end=2.0, samples=41,
+    )
+    r = poro.run(**options, out=tmp_path / "py")
+    assert r.profiles is None and r.summary["protocol"]["waveform"] == "step"
+    assert r.t[0] == 0.0 and r.t[-1] == 2.0
+    # Under a load step, the effective stress at the drained piston is the load at once.
+    np.testing.assert_allclose(r.sigma_piston[1:], -0.01, rtol=1e-6)
+    # The settlement grows towards the exact static one, never past it.
+    assert np.all(np.diff(r.a) >= -1e-12)
+    assert r.a[-1] <= r.summary["protocol"]["final_settlement"] + 1e-12
+    code, _, stderr = cli("run", *cli_options(options), "--out", tmp_path / "cli")
+    assert code == 0, stderr
+    for name in ("history.csv", "summary.json"):
+        py, rs = (tmp_path / d / name for d in ("py", "cli"))
+        if name == "summary.json":
+            a, b = json.loads(py.read_text()), json.loads(rs.read_text())
+            a["stats"].pop("wall_seconds"), b["stats"].pop("wall_seconds")
+            assert a == b
+        else:
+            assert py.read_text() == rs.read_text()
+    with pytest.raises(poro.InputError, match="target-error"):
+        poro.run(**options, target_error=1e-4)
