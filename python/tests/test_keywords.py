@@ -149,6 +149,7 @@ def test_a_creep_test_is_the_history_run_of_poro_run(tmp_path):
     options = dict(
         phi0=0.5, elasticity="linear", permeability="constant", discretisation="finite-volume",
         n=40, control="stress", waveform="step", amplitude=0.01, t_end=2.0, samples=41,
+        probes=[0.0, 0.5],
     )
     r = poro.run(**options, out=tmp_path / "py")
     assert r.profiles is None and r.summary["protocol"]["waveform"] == "step"
@@ -158,9 +159,12 @@ def test_a_creep_test_is_the_history_run_of_poro_run(tmp_path):
     # The settlement grows towards the exact static one, never past it.
     assert np.all(np.diff(r.a) >= -1e-12)
     assert r.a[-1] <= r.summary["protocol"]["final_settlement"] + 1e-12
+    # The probe at X = 0 is the piston, sample for sample.
+    np.testing.assert_array_equal(r.probes.t, r.t)
+    np.testing.assert_array_equal(r.probes.phi[:, 0], r.phi_piston)
     code, _, stderr = cli("run", *cli_options(options), "--out", tmp_path / "cli")
     assert code == 0, stderr
-    for name in ("history.csv", "summary.json"):
+    for name in ("history.csv", "probes.csv", "summary.json"):
         py, rs = (tmp_path / d / name for d in ("py", "cli"))
         if name == "summary.json":
             a, b = json.loads(py.read_text()), json.loads(rs.read_text())

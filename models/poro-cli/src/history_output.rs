@@ -14,7 +14,7 @@
 //! `plots` is not asked for. Every file is written atomically.
 
 use crate::error::CliError;
-use crate::output::{numbers_document, remove_if_present, PROBES_HEADER};
+use crate::output::{numbers_document, point_row, remove_if_present, PROBES_HEADER};
 use crate::plots;
 use crate::protocol_run::ProtocolRun;
 use crate::refine::describe;
@@ -43,23 +43,9 @@ pub fn history_rows(samples: &[Sample]) -> impl Iterator<Item = [f64; 6]> + '_ {
 
 /// The rows of `probes.csv` of a history run ([`PROBES_HEADER`]): every probe at every sample.
 pub fn probe_rows(samples: &[Sample]) -> impl Iterator<Item = [f64; 11]> + '_ {
-    samples.iter().flat_map(|s| {
-        s.probes.iter().map(|p| {
-            [
-                s.t,
-                p.lagrangian,
-                p.x,
-                p.phi,
-                p.dphi,
-                p.u_s,
-                p.v_s,
-                p.v_f,
-                p.q_f,
-                p.sigma,
-                p.p,
-            ]
-        })
-    })
+    samples
+        .iter()
+        .flat_map(|s| s.probes.iter().map(move |p| point_row(s.t, p)))
 }
 
 /// `history.csv` of `samples`.
