@@ -4,6 +4,7 @@
 //! X → 1 − X between `piston` and `wall`, the exact static settlement for every drainage, the
 //! fluid that leaves through the base, and the Eulerian form against the Lagrangian one.
 
+use crate::consolidation::{laws, static_volume_ratio, terzaghi};
 use mol_time::cycles::CycleStop;
 use mol_time::{Method, Options};
 use poroelastic::protocol::{Protocol, Waveform};
@@ -11,7 +12,7 @@ use poroelastic::simulation::{
     run, run_protocol, Drainage, Formulation, Grid, PeriodicMethod, ProtocolResult,
     ProtocolSettings, RunSettings,
 };
-use poroelastic::{Elasticity, Parameters, StandardConstitutive};
+use poroelastic::{Parameters, StandardConstitutive};
 
 fn settings(
     formulation: Formulation,
@@ -33,10 +34,6 @@ fn settings(
     }
 }
 
-fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive {
-    StandardConstitutive::from_names(elasticity, permeability, phi0).unwrap()
-}
-
 fn stress_run(
     constitutive: StandardConstitutive,
     waveform: Waveform,
@@ -45,17 +42,6 @@ fn stress_run(
 ) -> ProtocolResult {
     let protocol = Protocol::stress(waveform, load, 0.0, constitutive.elasticity()).unwrap();
     run_protocol(constitutive, protocol, s).unwrap()
-}
-
-/// Terzaghi's degree of consolidation for drainage length 1 and unit consolidation
-/// coefficient: U(t) = 1 − Σ_m (2/M²) e^{−M² t}, M = (2m + 1)π/2.
-fn terzaghi(t: f64) -> f64 {
-    let mut sum = 0.0;
-    for m in 0..200 {
-        let big_m = (2 * m + 1) as f64 * std::f64::consts::FRAC_PI_2;
-        sum += 2.0 / (big_m * big_m) * (-big_m * big_m * t).exp();
-    }
-    1.0 - sum
 }
 
 /// Linear creep under a small load step S = 1e-4 (linear elasticity, constant permeability,
@@ -152,21 +138,6 @@ fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
         eprintln!("{control}: max mirror difference = {worst:e}");
         assert!(worst < 1e-10, "{control}: {worst:e}");
     }
-}
-
-/// The volume ratio with σ'(J) = −s, by bisection on the law's stress.
-fn static_volume_ratio(law: &impl Elasticity, phi0: f64, s: f64) -> f64 {
-    let (mut lo, mut hi) = (1.0 - phi0 + 1e-12, 1.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        let phi = 1.0 - (1.0 - phi0) / mid;
-        if law.stress(phi).unwrap() > -s {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 /// Whichever end drains, the layer under a load step S settles to the uniform σ'(J) = −S,

@@ -2,6 +2,7 @@
 
 mod alloc_step_loop;
 mod common;
+mod consolidation;
 mod constitutive;
 mod continuation;
 mod diagnosis;

@@ -4,10 +4,11 @@
 //! identity of displacement protocols, and a displacement run's piston stress fed back as a
 //! stress table.
 
+use crate::consolidation::{laws, static_volume_ratio, terzaghi};
 use mol_time::{Method, Options};
 use poroelastic::protocol::{parse_table, Control, Protocol, Waveform};
 use poroelastic::simulation::{run_protocol, Drainage, Formulation, Grid, ProtocolSettings};
-use poroelastic::{Elasticity, PoroError, StandardConstitutive};
+use poroelastic::PoroError;
 
 fn settings(formulation: Formulation, grid: Grid, rtol: f64, atol: f64) -> ProtocolSettings {
     ProtocolSettings {
@@ -21,21 +22,6 @@ fn settings(formulation: Formulation, grid: Grid, rtol: f64, atol: f64) -> Proto
         probes: Vec::new(),
         max_seconds: None,
     }
-}
-
-fn laws(elasticity: &str, permeability: &str, phi0: f64) -> StandardConstitutive {
-    StandardConstitutive::from_names(elasticity, permeability, phi0).unwrap()
-}
-
-/// Terzaghi's degree of consolidation of a layer drained at one end only (drainage length
-/// 1, unit consolidation coefficient): U(t) = 1 − Σ_m (2/M²) e^{−M² t}, M = (2m + 1)π/2.
-fn terzaghi(t: f64) -> f64 {
-    let mut sum = 0.0;
-    for m in 0..200 {
-        let big_m = (2 * m + 1) as f64 * std::f64::consts::FRAC_PI_2;
-        sum += 2.0 / (big_m * big_m) * (-big_m * big_m * t).exp();
-    }
-    1.0 - sum
 }
 
 /// Linear creep: with linear elasticity and constant permeability D_L(J) = 1/J³, which is 1
@@ -70,22 +56,6 @@ fn small_load_step_consolidates_like_terzaghi() {
     assert!(worst < 1.5 * load + 2e-5, "{worst:e}");
     // The series itself: U(0.2) ≈ 0.504 (Terzaghi's classical table: T_v = 0.197 at U = 50%).
     assert!((terzaghi(0.197) - 0.5).abs() < 2e-3);
-}
-
-/// The volume ratio with σ'(J) = −s, by bisection on the law's stress (independent of the
-/// protocol module's inversion).
-fn static_volume_ratio(law: &impl Elasticity, phi0: f64, s: f64) -> f64 {
-    let (mut lo, mut hi) = (1.0 - phi0 + 1e-12, 1.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        let phi = 1.0 - (1.0 - phi0) / mid;
-        if law.stress(phi).unwrap() > -s {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 /// After a load step S the layer settles to the uniform state σ'(J) = −S, a(∞) = 1 − J, for
