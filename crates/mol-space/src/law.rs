@@ -97,6 +97,14 @@ pub trait ConservationLaw {
         Ok(Dual::ZERO)
     }
 
+    /// The potential form `−D u_x = −K(x, t, u) ∂ψ(x, t, u)/∂x` of the diffusive flux
+    /// (`D = K ψ_u` where the coefficients are smooth), for coefficients that jump in `x`:
+    /// finite-volume faces on declared interfaces take the two-point flux of `ψ` with the
+    /// harmonic mean of `K` ([`PdeSystem::potential`]). `None` unless overridden.
+    fn potential(&self, _x: f64, _t: f64, _u: f64) -> Result<Option<Potential>, StateRefused> {
+        Ok(None)
+    }
+
     /// Kind of condition at `side`; must not change with time.
     fn boundary_kind(&self, side: Side) -> BoundaryKind;
 
@@ -107,6 +115,16 @@ pub trait ConservationLaw {
     fn domain(&self, _t: f64) -> Domain {
         Domain::UNIT
     }
+}
+
+/// The potential `ψ` and the mobility `K` of a law at one point, each with its derivative in
+/// `u` ([`ConservationLaw::potential`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Potential {
+    /// `ψ` and `ψ_u`.
+    pub potential: Dual,
+    /// `K > 0` and `K_u`.
+    pub mobility: Dual,
 }
 
 /// The mapped total flux `G` and its partial derivatives at one point.
@@ -163,6 +181,21 @@ impl<L: ConservationLaw> PdeSystem<1> for L {
         let u = p.u[0];
         let a = self.advective_flux(p.x.re(), p.t, u.re())?;
         Ok(SVector::from_element(lift(u, a.value, a.du)))
+    }
+
+    fn potential<T: Scalar>(
+        &self,
+        p: &Point<'_, T, 1>,
+    ) -> Result<Option<(SVector<T, 1>, SVector<T, 1>)>, StateRefused> {
+        let u = p.u[0];
+        Ok(
+            ConservationLaw::potential(self, p.x.re(), p.t, u.re())?.map(|q| {
+                (
+                    SVector::from_element(lift(u, q.potential.value, q.potential.du)),
+                    SVector::from_element(lift(u, q.mobility.value, q.mobility.du)),
+                )
+            }),
+        )
     }
 
     fn condition(&self, side: Side, _field: usize) -> Condition {

@@ -64,7 +64,7 @@ pub use discretisation::{AnyDiscretisation, Discretisation};
 pub use domain::{Domain, Side};
 pub use error::SpaceError;
 pub use finite_volume::{FaceMean, FiniteVolume, Grid};
-pub use law::{total_flux, BoundaryKind, ConservationLaw, Dual, TotalFlux};
+pub use law::{total_flux, BoundaryKind, ConservationLaw, Dual, Potential, TotalFlux};
 pub use pde::{Condition, Geometry, PdeSystem, Point, ProbeKind, Probes};
 pub use scalar::{lift, Scalar};
 pub use system::{FieldValues, JacobianSource, MethodOfLines, StateForm, JACOBIAN_WARNING};

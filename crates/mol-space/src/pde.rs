@@ -242,6 +242,22 @@ pub trait PdeSystem<const M: usize> {
         Ok(SVector::zeros())
     }
 
+    /// The potential form of the diffusive flux, field by field: a potential `ψ(x, t, u, z)`
+    /// and a mobility `K(x, t, u, z) > 0` with `(D u_x)_a = K_a ∂ψ_a/∂x` where the coefficients
+    /// are smooth (so `D_ab = K_a ∂ψ_a/∂u_b`), returned as `(ψ, K)`. It is what stays
+    /// continuous across a material interface where `D` and `u` jump (the flux and `ψ`), and
+    /// finite volumes use it on the faces declared interfaces
+    /// ([`FiniteVolume::with_interfaces`](crate::FiniteVolume::with_interfaces)): the
+    /// two-point flux `−(ψ_R − ψ_L)/(d_L/K_L + d_R/K_R)`. `None` (the default): the system has
+    /// no potential form, and interface faces are ordinary faces.
+    #[allow(clippy::type_complexity)]
+    fn potential<T: Scalar>(
+        &self,
+        _p: &Point<'_, T, M>,
+    ) -> Result<Option<(SVector<T, M>, SVector<T, M>)>, StateRefused> {
+        Ok(None)
+    }
+
     /// The source `S(x, t, u, u_x, z)`, `ux = ∂u/∂x` (zero unless overridden).
     fn source<T: Scalar>(
         &self,

@@ -122,6 +122,59 @@ impl FiniteVolume {
         })
     }
 
+    /// The face between cells `l = cell` and `r = cell + 1` at `xi` on a material interface:
+    /// the two-point flux of the system's potential (module documentation), evaluated at the
+    /// cells' centres `(xl, xr)`; an ordinary face if the system has no potential form.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn interface_face<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        xi: f64,
+        gap: &Gap,
+        (xl, xr): (T, T),
+        (ul, ur): (&SVector<T, M>, &SVector<T, M>),
+        (dml, dmr): (&SMatrix<T, M, M>, &SMatrix<T, M, M>),
+        cell: usize,
+    ) -> Result<Face<T, M>, StateRefused> {
+        let left = frame
+            .sys
+            .potential(&frame.point(xl, *ul))
+            .map_err(|e| at(e, cell * M))?;
+        let right = frame
+            .sys
+            .potential(&frame.point(xr, *ur))
+            .map_err(|e| at(e, (cell + 1) * M))?;
+        let (Some((pl, kl)), Some((pr, kr))) = (left, right) else {
+            return self.interior_face(frame, xi, gap, (ul, ur), (dml, dmr), cell * M);
+        };
+        let grad = SVector::<T, M>::from_fn(|a, _| gap.gradient(ul[a], ur[a]));
+        let value = SVector::<T, M>::from_fn(|a, _| gap.mean(ul[a], ur[a]));
+        let x = frame.domain.x(xi);
+        let a = frame
+            .sys
+            .advection(&frame.point(x, value))
+            .map_err(|e| at(e, cell * M))?;
+        let v = frame.domain.map_velocity(xi);
+        let physical = SVector::<T, M>::from_fn(|i, _| {
+            let resistance =
+                (T::from(gap.dl).quotient(kl[i]) + T::from(gap.dr).quotient(kr[i])) * frame.h;
+            -(pr[i] - pl[i]).quotient(resistance) + a[i]
+        });
+        let flux = SVector::<T, M>::from_fn(|i, _| {
+            if frame.algebraic[i] {
+                physical[i]
+            } else {
+                physical[i] - v * value[i]
+            }
+        });
+        Ok(Face {
+            flux,
+            grad,
+            value,
+            physical,
+        })
+    }
+
     /// `(near, far, s1, s2, ξ_b, sign)`: the two cells next to `side`, their centres' distances
     /// from it, the end's `ξ` and the sign of `∂/∂ξ` against `∂/∂s`.
     fn end_cells(&self, side: Side) -> (usize, usize, f64, f64, f64, f64) {

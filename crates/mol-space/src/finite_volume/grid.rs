@@ -88,6 +88,45 @@ impl Grid {
         })
     }
 
+    /// The same number of cells with, for each point of `points` (strictly inside (0, 1),
+    /// increasing), the face nearest to it moved onto it: a grid whose faces include given
+    /// interior points (material interfaces). Two points with the same nearest face need
+    /// more cells.
+    pub fn with_faces_at(&self, points: &[f64]) -> Result<Self, SpaceError> {
+        let mut faces = self.faces.clone();
+        let mut last = 0;
+        for &p in points {
+            if !(p > 0.0 && p < 1.0) {
+                return Err(SpaceError::InvalidParameter {
+                    name: "interface",
+                    value: p,
+                    allowed: "strictly inside (0, 1)",
+                });
+            }
+            let k = (1..faces.len() - 1)
+                .min_by(|&i, &j| {
+                    (self.faces[i] - p)
+                        .abs()
+                        .total_cmp(&(self.faces[j] - p).abs())
+                })
+                .ok_or(SpaceError::TooFew {
+                    what: "interior faces",
+                    found: 0,
+                    minimum: points.len(),
+                })?;
+            if k <= last {
+                return Err(SpaceError::InvalidParameter {
+                    name: "interface",
+                    value: p,
+                    allowed: "increasing, each nearest to its own face (more cells needed)",
+                });
+            }
+            faces[k] = p;
+            last = k;
+        }
+        Self::from_faces(faces)
+    }
+
     /// Number of cells.
     pub fn cells(&self) -> usize {
         self.volumes.len()
@@ -147,5 +186,22 @@ mod tests {
         assert!(Grid::uniform(2).is_err());
         assert!(Grid::from_faces(vec![0.0, 0.5, 0.4, 1.0]).is_err());
         assert!(Grid::from_faces(vec![0.0, 0.3, 0.6, 0.9]).is_err());
+    }
+
+    #[test]
+    fn faces_move_onto_the_interfaces() {
+        let g = Grid::uniform(10)
+            .unwrap()
+            .with_faces_at(&[0.33, 0.57])
+            .unwrap();
+        assert_eq!(g.faces()[3], 0.33);
+        assert_eq!(g.faces()[6], 0.57);
+        assert_eq!(g.faces()[5], 0.5);
+        assert_eq!(g.cells(), 10);
+        assert!(Grid::uniform(10)
+            .unwrap()
+            .with_faces_at(&[0.31, 0.33])
+            .is_err());
+        assert!(Grid::uniform(10).unwrap().with_faces_at(&[1.0]).is_err());
     }
 }

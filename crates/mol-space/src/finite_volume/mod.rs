@@ -33,6 +33,20 @@
 //!   condition by Newton's method (the `faces` module);
 //! * periodic: an interior face between the last and the first cell.
 //!
+//! On a face declared a material interface ([`FiniteVolume::with_interfaces`]), where the
+//! coefficients and the solution jump, the system's potential form
+//! `(D u_x)_a = K_a ∂ψ_a/∂x` ([`PdeSystem::potential`](crate::PdeSystem::potential)) gives
+//! the two-point flux of the continuous potential with the harmonic mean of the mobility
+//! (the two-point flux approximation of porous-media codes; Aziz & Settari, *Petroleum
+//! Reservoir Simulation* (1979) §5.3):
+//!
+//! ```text
+//!     G_f = −(ψ_R − ψ_L) / (h (d_L/K_L + d_R/K_R)) + A(x_f, t, u_f) − v_f u_f,
+//! ```
+//!
+//! `ψ`, `K` evaluated in each cell (at its centre, so by the material on its side). It is
+//! exact for the steady flux through layers of piecewise-constant `K` and `ψ = u`.
+//!
 //! A field without a boundary value of its own at an end (flux condition) enters another
 //! field's boundary flux with the linear extrapolation of its two nearest centres. Every face
 //! depends on two neighbouring cells, so `∂r/∂u` is block-tridiagonal (bandwidth `2M − 1`
@@ -70,6 +84,10 @@ pub enum FaceMean {
 pub struct FiniteVolume {
     grid: Grid,
     mean: FaceMean,
+    /// The interior faces (`k` is the face between cells `k` and `k + 1`) on material
+    /// interfaces, increasing, followed by `usize::MAX` so that the residual's loop compares
+    /// one index per face.
+    interfaces: Vec<usize>,
     /// The boundary reconstruction of each end as weights ([`reconstruct::boundary_weights`]).
     end_weights: [([usize; 3], [f64; 3], [f64; 3]); 2],
     /// The grid's face and cell factors of the residual.
@@ -113,8 +131,42 @@ impl FiniteVolume {
             stencil: Stencil::new(&grid),
             grid,
             mean: FaceMean::default(),
+            interfaces: vec![usize::MAX],
             end_weights,
         }
+    }
+
+    /// The same discretisation with the faces at `points` (each an interior face of the grid,
+    /// to 1e-12: [`Grid::with_faces_at`] makes such a grid) declared material interfaces:
+    /// their flux is the two-point flux of the system's potential (module documentation).
+    pub fn with_interfaces(mut self, points: &[f64]) -> Result<Self, SpaceError> {
+        let f = self.grid.faces();
+        let mut interfaces = Vec::with_capacity(points.len() + 1);
+        for &p in points {
+            let k = (1..f.len() - 1)
+                .find(|&k| (f[k] - p).abs() <= 1e-12)
+                .ok_or(SpaceError::InvalidParameter {
+                    name: "interface",
+                    value: p,
+                    allowed: "an interior face of the grid",
+                })?;
+            interfaces.push(k - 1);
+        }
+        interfaces.sort_unstable();
+        interfaces.dedup();
+        interfaces.push(usize::MAX);
+        self.interfaces = interfaces;
+        Ok(self)
+    }
+
+    /// The positions `ξ` of the interface faces.
+    pub fn interfaces(&self) -> Vec<f64> {
+        let f = self.grid.faces();
+        self.interfaces
+            .iter()
+            .filter(|&&k| k != usize::MAX)
+            .map(|&k| f[k + 1])
+            .collect()
     }
 
     /// `cells` uniform cells.

@@ -91,13 +91,20 @@ impl FiniteVolume {
         };
         let weight = |xi: f64| frame.geometry.weight(x(xi));
         let mut wl = weight(0.0);
+        let mut interfaces = self.interfaces.iter().copied();
+        let mut interface = interfaces.next().unwrap_or(usize::MAX);
         for i in 0..n {
             let (right, next): (Face<T, M>, _) = if i + 1 < n {
                 let un = cell(i + 1);
                 let dn = diffusion.at(frame, i + 1, x(c[i + 1]), &un)?;
                 let gap = &self.stencil.gaps[i];
-                let face =
-                    self.interior_face(frame, f[i + 1], gap, (&ui, &un), (&di, &dn), i * M)?;
+                let face = if i == interface {
+                    interface = interfaces.next().unwrap_or(usize::MAX);
+                    let centres = (x(c[i]), x(c[i + 1]));
+                    self.interface_face(frame, f[i + 1], gap, centres, (&ui, &un), (&di, &dn), i)?
+                } else {
+                    self.interior_face(frame, f[i + 1], gap, (&ui, &un), (&di, &dn), i * M)?
+                };
                 (face, Some((un, dn)))
             } else {
                 match periodic {

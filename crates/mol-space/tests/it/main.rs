@@ -9,6 +9,7 @@ mod conservation;
 mod cross_diffusion;
 mod exact_solutions;
 mod integrators;
+mod layers;
 mod operators;
 mod radial;
 mod stefan;
