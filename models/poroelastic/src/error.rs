@@ -252,6 +252,27 @@ pub enum PoroError {
         /// max_k |u_k − u_∞| / (rtol |u_∞| + atol) at t.
         departure: f64,
     },
+    /// Layer thicknesses that do not sum to the whole (or no layer at all).
+    #[error(
+        "parameter layer.thickness = {thicknesses:?}: the layers' thicknesses sum to {sum}, \
+         must sum to the layer's (1 as fractions, within a relative 1e-9)"
+    )]
+    LayerThicknesses {
+        /// The thicknesses given (fractions).
+        thicknesses: Vec<f64>,
+        /// Their sum.
+        sum: f64,
+    },
+    /// A setting a layered material cannot be run with.
+    #[error("parameter {name} = {value}: a layered material needs {allowed}")]
+    LayeredSetting {
+        /// The setting.
+        name: &'static str,
+        /// Its value.
+        value: String,
+        /// What layers need.
+        allowed: &'static str,
+    },
     /// A run setting outside its allowed range.
     #[error("run setting {name} = {value} is outside its allowed range {allowed}")]
     InvalidSetting {

@@ -29,6 +29,11 @@
 //! integral differs from the cell-average total at second order, so they are rescaled to the
 //! exact totals (X(1) = 1, x(1) = 1), which keeps the maps closed at the wall.
 //!
+//! A layered material (`super::layers`) takes each point's laws from its layer (φ0, σ', k,
+//! D_L), and its values and gradients from the linear interpolant of the cells of that layer
+//! alone (`Layered::interpolate`), so that φ jumps at an interface; its mass is
+//! `∫ φ dx = φ̄0 − a`.
+//!
 //! Also: `∫ φ dx` (mass; `φ0 − a` exactly for E and L, `φ0 − (1 − φ0) a` for the linearised
 //! model) and the Darcy dissipation rate `∫ w²/k dx`, `w = φ(v_f − v_s) = q − v_s` (the
 //! energy balance `−σ ȧ = dE/dt + ∫ w²/k dx`).
@@ -154,8 +159,8 @@ where
         } else {
             1.0
         };
-        let phi_drained = profile.porosity(profile.value(drained));
-        profile.sigma_total = profile.stress(phi_drained)?;
+        let phi_drained = profile.porosity(drained, profile.value(drained));
+        profile.sigma_total = profile.stress(drained, phi_drained)?;
         Ok(profile)
     }
 
@@ -163,14 +168,20 @@ where
         self.law.phi0()
     }
 
-    fn porosity(&self, u: f64) -> f64 {
+    fn porosity(&self, xi: f64, u: f64) -> f64 {
+        if let Some(layers) = self.law.layers() {
+            return layers.porosity(xi, u);
+        }
         match self.law.formulation() {
             Formulation::Lagrangian => 1.0 - (1.0 - self.phi0()) / u,
             _ => u,
         }
     }
 
-    fn stress(&self, phi: f64) -> Result<f64, PoroError> {
+    fn stress(&self, xi: f64, phi: f64) -> Result<f64, PoroError> {
+        if let Some(layers) = self.law.layers() {
+            return layers.stress(xi, phi);
+        }
         match self.law.formulation() {
             Formulation::Linearised => Ok((phi - self.phi0()) / (1.0 - self.phi0())),
             _ => self.law.constitutive().elasticity().stress(phi),
@@ -180,18 +191,30 @@ where
     /// The field at `xi`; at the two ends the discretisation's boundary reconstruction
     /// (second order for finite volumes, where interpolation would extrapolate linearly).
     fn value(&self, xi: f64) -> f64 {
+        let layered = self.law.layers().map(|layers| {
+            layers
+                .interpolate(self.disc.nodes(), self.values, xi.clamp(0.0, 1.0))
+                .0
+        });
         if xi <= 0.0 {
             self.piston_value
+                .or(layered)
                 .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Left))
         } else if xi >= 1.0 {
             self.base_value
+                .or(layered)
                 .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Right))
+        } else if let Some(v) = layered {
+            v
         } else {
             self.disc.interpolate(self.values, xi)
         }
     }
 
     fn gradient(&self, xi: f64) -> f64 {
+        if let Some(layers) = self.law.layers() {
+            return layers.interpolate(self.disc.nodes(), self.values, xi).1;
+        }
         if xi <= GRADIENT_STEP {
             self.disc.boundary_gradient(self.values, Side::Left)
         } else if xi >= 1.0 - GRADIENT_STEP {
@@ -237,20 +260,26 @@ where
                 let k = c.permeability().permeability(u)?;
                 Ok(self.q + k * s.first * grad / self.width())
             }
-            Formulation::Lagrangian => Ok(self.q + c.lagrangian_diffusivity(u)?.value * grad),
+            Formulation::Lagrangian => {
+                let d = match self.law.layers() {
+                    Some(layers) => layers.lagrangian_diffusivity(xi, u)?,
+                    None => c.lagrangian_diffusivity(u)?,
+                };
+                Ok(self.q + d.value * grad)
+            }
             Formulation::Linearised => Ok(self.q + grad / (1.0 - self.phi0())),
         }
     }
 
     fn fields_at_node(&self, xi: f64, lagrangian: f64, x: f64) -> Result<PointFields, PoroError> {
         let u = self.value(xi);
-        let phi = self.porosity(u);
+        let phi = self.porosity(xi, u);
         let v_s = self.solid_velocity(xi, u)?;
         let (solid, fluid) = match self.law.formulation() {
             Formulation::Linearised => (1.0 - self.phi0(), self.phi0()),
             _ => (1.0 - phi, phi),
         };
-        let sigma = self.stress(phi)?;
+        let sigma = self.stress(xi, phi)?;
         let q_f = self.q - solid * v_s;
         Ok(PointFields {
             lagrangian,
@@ -334,6 +363,15 @@ where
     /// `∫ φ dx` over the layer, by the discretisation's quadrature.
     pub fn porosity_integral(&self) -> f64 {
         let w = self.disc.weights();
+        if let Some(layers) = self.law.layers() {
+            let nodes = self.disc.nodes();
+            return (0..w.len())
+                .map(|k| {
+                    let solid0 = 1.0 - layers.porosity(nodes[k], 1.0);
+                    w[k] * (self.values[k] - solid0)
+                })
+                .sum();
+        }
         let phi0 = self.phi0();
         let sum: f64 = match self.law.formulation() {
             // φ dx = (J − (1 − φ0)) dX.
@@ -350,6 +388,9 @@ where
     /// The exact value of [`porosity_integral`](Self::porosity_integral) implied by mass
     /// conservation.
     pub fn porosity_integral_exact(&self) -> f64 {
+        if let Some(layers) = self.law.layers() {
+            return layers.mean_porosity() - self.a;
+        }
         match self.law.formulation() {
             Formulation::Linearised => self.phi0() - (1.0 - self.phi0()) * self.a,
             _ => self.phi0() - self.a,
@@ -366,7 +407,10 @@ where
             let v_s = self.solid_velocity(xi, u)?;
             let (k, dx_dnode) = match self.law.formulation() {
                 Formulation::Eulerian => (c.permeability().permeability(u)?, self.width()),
-                Formulation::Lagrangian => (c.permeability().permeability(self.porosity(u))?, u),
+                Formulation::Lagrangian => match self.law.layers() {
+                    Some(layers) => (layers.permeability(xi, self.porosity(xi, u))?, u),
+                    None => (c.permeability().permeability(self.porosity(xi, u))?, u),
+                },
                 Formulation::Linearised => (1.0, 1.0),
             };
             let relative = self.q - v_s;

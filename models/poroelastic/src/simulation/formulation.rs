@@ -27,15 +27,20 @@
 //! drained end is the Dirichlet end `J = J_S(t)`, and a sealed end has zero diffusive flux
 //! (`wall`: the sealed piston moves with the fluid, q = ȧ = v_s(0)).
 //!
+//! **Layers** ([`Layered`], Lagrangian only): the laws are those of the layer at X, and the
+//! law has the potential form `−D_L J_X = −K ∂ψ/∂X` for the faces on interfaces
+//! (`super::layers`); under stress control each drained end's `J_S` is its own layer's.
+//!
 //! A constitutive law refusing a state (porosity outside (0, 1), `J ≤ 1 − φ0`, a non-positive
 //! diffusivity) becomes a `StateRefused`, which makes the integrator reject the step.
 
 use super::drainage::Drainage;
+use super::layers::Layered;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::protocol::StaticBranch;
 use mol_core::StateRefused;
-use mol_space::{BoundaryKind, ConservationLaw, Domain, Dual, Side};
+use mol_space::{BoundaryKind, ConservationLaw, Domain, Dual, Potential, Side};
 
 /// Which form of the model is solved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -92,6 +97,8 @@ pub struct PoroLaw<E, K, L> {
     loading: L,
     /// The invertible branch of the elasticity law, under stress control.
     branch: Option<StaticBranch>,
+    /// The layers of a layered material (Lagrangian form), which replace `constitutive`.
+    layers: Option<Layered<E, K>>,
 }
 
 const REFUSAL: &str =
@@ -114,6 +121,29 @@ impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
             constitutive,
             loading,
             branch,
+            layers: None,
+        }
+    }
+
+    /// The same law on the layered material `layers` (Lagrangian form).
+    pub fn with_layers(mut self, layers: Layered<E, K>) -> Self {
+        self.layers = Some(layers);
+        self
+    }
+
+    /// The layers of a layered material.
+    pub fn layers(&self) -> Option<&Layered<E, K>> {
+        self.layers.as_ref()
+    }
+
+    /// Under stress control, the volume ratio J_S(t) at the drained end `side` (its layer's).
+    pub fn drained_volume_ratio_at(&self, side: Side, t: f64) -> Option<f64> {
+        match &self.layers {
+            Some(layers) if self.branch.is_some() => {
+                let load = self.loading.load(t)?;
+                Some(layers.volume_ratio(layers.end_index(side), load))
+            }
+            _ => self.drained_volume_ratio(t),
         }
     }
 
@@ -180,12 +210,16 @@ impl<E: Elasticity, K: Permeability, L: Loading> PoroLaw<E, K, L> {
 }
 
 impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, K, L> {
-    fn diffusivity(&self, _x: f64, _t: f64, u: f64) -> Result<Dual, StateRefused> {
+    fn diffusivity(&self, x: f64, _t: f64, u: f64) -> Result<Dual, StateRefused> {
         let refuse = |_| StateRefused {
             index: 0,
             value: u,
             reason: REFUSAL,
         };
+        if let Some(layers) = &self.layers {
+            let d = layers.lagrangian_diffusivity(x, u).map_err(refuse)?;
+            return Ok(Dual::new(d.value, d.first));
+        }
         match self.formulation {
             Formulation::Eulerian => {
                 let d = self
@@ -205,8 +239,12 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
         }
     }
 
-    fn diffusivity_value(&self, _x: f64, _t: f64, u: f64) -> Result<f64, StateRefused> {
+    fn diffusivity_value(&self, x: f64, _t: f64, u: f64) -> Result<f64, StateRefused> {
         let value = match self.formulation {
+            _ if self.layers.is_some() => self
+                .layers
+                .as_ref()
+                .and_then(|layers| layers.lagrangian_diffusivity_value(x, u)),
             Formulation::Eulerian => self.constitutive.diffusivity_value(u),
             Formulation::Lagrangian => self.constitutive.lagrangian_diffusivity_value(u),
             Formulation::Linearised => Some(1.0),
@@ -216,6 +254,22 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
             value: u,
             reason: REFUSAL,
         })
+    }
+
+    /// The potential form of a layered material (`super::layers`); none otherwise.
+    fn potential(&self, x: f64, _t: f64, u: f64) -> Result<Option<Potential>, StateRefused> {
+        let Some(layers) = &self.layers else {
+            return Ok(None);
+        };
+        let (psi, k) = layers.potential(x, u).map_err(|_| StateRefused {
+            index: 0,
+            value: u,
+            reason: REFUSAL,
+        })?;
+        Ok(Some(Potential {
+            potential: Dual::new(psi.value, psi.first),
+            mobility: Dual::new(k.value, k.first),
+        }))
     }
 
     /// The Eulerian solid flux's part carried by the total flux, `−(1 − φ) q(t)` (zero in the
@@ -238,7 +292,7 @@ impl<E: Elasticity, K: Permeability, L: Loading> ConservationLaw for PoroLaw<E, 
 
     fn boundary_value(&self, side: Side, t: f64) -> f64 {
         if self.dirichlet(side) {
-            return self.drained_volume_ratio(t).unwrap_or(1.0);
+            return self.drained_volume_ratio_at(side, t).unwrap_or(1.0);
         }
         if self.stress_controlled() {
             // A sealed end under stress control: zero diffusive flux (module documentation).

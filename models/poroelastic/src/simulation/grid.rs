@@ -24,6 +24,34 @@ impl Grid {
         }
     }
 
+    /// Builds the finite volumes of a layered material: the face nearest to each of
+    /// `boundaries` moved onto it (`mol_space::Grid::with_faces_at`) and those of
+    /// `interfaces` (ends between different materials) taking the two-point potential flux.
+    /// Chebyshev collocation is refused: its polynomial cannot follow the jumps of `J` (a
+    /// [`PoroError::LayeredSetting`] naming `discretisation` and the finite volumes).
+    pub fn build_layered(
+        &self,
+        boundaries: &[f64],
+        interfaces: &[f64],
+    ) -> Result<AnyDiscretisation, PoroError> {
+        let grid = match *self {
+            Grid::Chebyshev(_) => {
+                return Err(PoroError::LayeredSetting {
+                    name: "discretisation",
+                    value: "chebyshev".into(),
+                    allowed: "finite-volume (J and φ jump at the interfaces, which a single \
+                              polynomial cannot follow; the finite volumes put faces on them)",
+                })
+            }
+            Grid::FiniteVolume(n) => mol_space::Grid::uniform(n)?,
+            Grid::FiniteVolumeClustered(n, beta) => {
+                mol_space::Grid::clustered(n, Side::Left, beta)?
+            }
+        };
+        let grid = grid.with_faces_at(boundaries)?;
+        Ok(FiniteVolume::new(grid).with_interfaces(interfaces)?.into())
+    }
+
     /// Builds the discretisation.
     pub fn build(&self) -> Result<AnyDiscretisation, PoroError> {
         Ok(match *self {

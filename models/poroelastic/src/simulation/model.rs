@@ -21,6 +21,7 @@ use super::drainage::Drainage;
 use super::fields::{Piston, PointFields, Profile};
 use super::formulation::{Formulation, PoroLaw};
 use super::grid::Grid;
+use super::layers::Layered;
 use super::shifted::{KnownTotal, ShiftedTotal};
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
@@ -134,6 +135,43 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         Ok(Self { sys, z0 })
     }
 
+    /// The model of the layered material `layers` (Lagrangian form, finite volumes with faces
+    /// on the layers' ends: [`Grid::build_layered`]) with `drainage` on `grid`, starting in the
+    /// static equilibrium of the loading at t = 0: `J_i(S)` in each layer, `S` the pre-load
+    /// under stress control, else the load of the settlement a(0) (`super::layers`).
+    pub fn layered(
+        layers: Layered<E, K>,
+        loading: L,
+        drainage: Drainage,
+        grid: &Grid,
+    ) -> Result<Self, PoroError>
+    where
+        E: Clone,
+        K: Clone,
+    {
+        let formulation = Formulation::Lagrangian;
+        let disc = grid.build_layered(layers.boundaries(), layers.interfaces())?;
+        let s0 = loading
+            .preload()
+            .unwrap_or_else(|| layers.load_of_settlement(loading.position(0.0)));
+        let start: Vec<f64> = (0..layers.layers().len())
+            .map(|i| layers.volume_ratio(i, s0))
+            .collect();
+        let total = ExactTotal {
+            formulation,
+            phi0: layers.mean_porosity(),
+            loading: loading.clone(),
+        };
+        let constitutive = layers.layers()[0].constitutive.clone();
+        let law =
+            PoroLaw::new(formulation, drainage, constitutive, loading).with_layers(layers.clone());
+        let mol = MethodOfLines::new(law, disc);
+        let y0 = mol.initial_state(0.0, |x| start[layers.index(x)])?;
+        let sys = ShiftedTotal::new(mol, total);
+        let z0 = sys.shift(0.0, &y0);
+        Ok(Self { sys, z0 })
+    }
+
     /// The system to integrate.
     pub fn system(&self) -> &System<E, K, L> {
         &self.sys
@@ -180,7 +218,8 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         let u = mol.field(t, &y);
         let profile = match mol.law().drained_volume_ratio(t) {
             None => Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?,
-            Some(j_drained) => {
+            Some(_) => {
+                let drained = |side| mol.law().drained_volume_ratio_at(side, t);
                 let probes = mol.probes(t, &y).map_err(|refusal| {
                     PoroError::Integration(mol_time::SolverError::TrajectoryRefused { t, refusal })
                 })?;
@@ -190,8 +229,8 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
                     a: 1.0 - mol.total(t, &y),
                     a_dot: right - left,
                     q: right,
-                    left: drainage.piston_drained().then_some(j_drained),
-                    right: drainage.base_drained().then_some(j_drained),
+                    left: drained(Side::Left).filter(|_| drainage.piston_drained()),
+                    right: drained(Side::Right).filter(|_| drainage.base_drained()),
                 };
                 Profile::with_piston(mol.law(), mol.discretisation(), &u, mean_porosity, piston)?
             }

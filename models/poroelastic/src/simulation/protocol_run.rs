@@ -23,6 +23,10 @@
 //! it, a second samples `[0, t_eq]` evenly); a run that has not reached it by
 //! [`EQUILIBRIUM_HORIZON`] past the last change fails with [`PoroError::NoEquilibrium`].
 //!
+//! A layered material ([`run_layered_protocol`], `super::layers`) ends in each layer's own
+//! uniform `J_i`, with the settlement `a(∞) = 1 − Σ h_i J_i`, and its mass identity is
+//! `∫ φ dx = φ̄0 − a(t)`.
+//!
 //! **Samples.** `samples` rows evenly spaced on `[0, t_end]` (first at 0, last at `t_end`),
 //! merged with every corner of the waveform in `(0, t_end)`, each by dense output. The mass
 //! identity `∫ φ dx = φ0 − a(t)` is measured on every sample (to round-off under displacement
@@ -32,10 +36,12 @@
 use super::drainage::Drainage;
 use super::formulation::Formulation;
 use super::grid::Grid;
+use super::layers::Layered;
 use super::model::{check_probes, Model, Sample};
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::protocol::{Control, Protocol, StaticBranch};
 use crate::PoroError;
+use mol_space::Discretisation;
 use mol_time::{Method, Options, Stats, Stepper, WallClock};
 use std::time::Instant;
 
@@ -100,6 +106,68 @@ where
     K: Permeability,
 {
     let start = Instant::now();
+    check_settings(settings)?;
+    let phi0 = constitutive.relaxed_porosity();
+    let end_state = end_state(&constitutive, &protocol, settings.formulation);
+    let model = Model::drained(
+        constitutive,
+        protocol.clone(),
+        settings.formulation,
+        settings.drainage,
+        &settings.grid,
+    )?;
+    let end_state = end_state.map(|(value, settlement)| EndState {
+        values: vec![value; model.system().inner().discretisation().len()],
+        settlement,
+    });
+    finish(&model, &protocol, settings, end_state, phi0, start)
+}
+
+/// Runs `protocol` on the layered material `layers` (Lagrangian form on finite volumes;
+/// module documentation).
+pub fn run_layered_protocol<E, K>(
+    layers: Layered<E, K>,
+    protocol: Protocol,
+    settings: &ProtocolSettings,
+) -> Result<ProtocolResult, PoroError>
+where
+    E: Elasticity + Clone,
+    K: Permeability + Clone,
+{
+    let start = Instant::now();
+    check_settings(settings)?;
+    if settings.formulation != Formulation::Lagrangian {
+        return Err(PoroError::LayeredSetting {
+            name: "formulation",
+            value: settings.formulation.name().into(),
+            allowed: "lagrangian (the layers are fixed in X; in x they move with the solid)",
+        });
+    }
+    // The final load and settlement.
+    let last = protocol.final_value().map(|last| match protocol.control() {
+        Control::Displacement => (layers.load_of_settlement(last), last),
+        Control::Stress => (last, layers.settlement(last)),
+    });
+    let phi0 = layers.mean_porosity();
+    let model = Model::layered(
+        layers.clone(),
+        protocol.clone(),
+        settings.drainage,
+        &settings.grid,
+    )?;
+    let nodes = model.system().inner().discretisation().nodes();
+    let end_state = last.map(|(s, settlement)| EndState {
+        values: nodes
+            .iter()
+            .map(|&x| layers.volume_ratio(layers.index(x), s))
+            .collect(),
+        settlement,
+    });
+    finish(&model, &protocol, settings, end_state, phi0, start)
+}
+
+/// Checks the settings every protocol run needs.
+fn check_settings(settings: &ProtocolSettings) -> Result<(), PoroError> {
     check_probes(&settings.probes)?;
     if settings.samples < 2 {
         return Err(PoroError::InvalidSetting {
@@ -117,8 +185,19 @@ where
             });
         }
     }
-    let phi0 = constitutive.relaxed_porosity();
-    let end_state = end_state(&constitutive, &protocol, settings.formulation);
+    Ok(())
+}
+
+/// Integrates `model` through `protocol` and samples it; `phi0` is the (mean) relaxed
+/// porosity, the reference of Δφ.
+fn finish<E: Elasticity, K: Permeability>(
+    model: &Model<E, K, Protocol>,
+    protocol: &Protocol,
+    settings: &ProtocolSettings,
+    end_state: Option<EndState>,
+    phi0: f64,
+    start: Instant,
+) -> Result<ProtocolResult, PoroError> {
     if settings.t_end.is_none() && end_state.is_none() {
         return Err(PoroError::InvalidSetting {
             name: "t_end",
@@ -126,19 +205,13 @@ where
             allowed: "given for a sine waveform, which has no equilibrium to run to",
         });
     }
-    let model = Model::drained(
-        constitutive,
-        protocol.clone(),
-        settings.formulation,
-        settings.drainage,
-        &settings.grid,
-    )?;
     let budget = settings
         .max_seconds
         .map(|seconds| WallClock { start, seconds });
+    let final_settlement = end_state.as_ref().map_or(f64::NAN, |e| e.settlement);
     let march = March {
-        model: &model,
-        protocol: &protocol,
+        model,
+        protocol,
         settings,
         budget,
         end_state,
@@ -163,25 +236,27 @@ where
         t_end,
         at_equilibrium: at_equilibrium || outcome.departure <= 1.0,
         departure: outcome.departure,
-        final_settlement: end_state.map_or(f64::NAN, |e| e.settlement),
+        final_settlement,
         stats: outcome.stats,
         wall_seconds: start.elapsed().as_secs_f64(),
         mass_error,
     })
 }
 
-/// The exact static end state of a protocol: the uniform unknown and the settlement.
-#[derive(Debug, Clone, Copy)]
+/// The exact static end state of a protocol: the unknown at each node (uniform, or uniform
+/// in each layer) and the settlement.
+#[derive(Debug, Clone)]
 struct EndState {
-    value: f64,
+    values: Vec<f64>,
     settlement: f64,
 }
 
+/// The uniform end value of the unknown and the settlement of a homogeneous material.
 fn end_state<E: Elasticity, K: Permeability>(
     constitutive: &Constitutive<E, K>,
     protocol: &Protocol,
     formulation: Formulation,
-) -> Option<EndState> {
+) -> Option<(f64, f64)> {
     let last = protocol.final_value()?;
     let phi0 = constitutive.relaxed_porosity();
     let a = match protocol.control() {
@@ -196,10 +271,7 @@ fn end_state<E: Elasticity, K: Permeability>(
         Formulation::Eulerian => (phi0 - a) / (1.0 - a),
         Formulation::Linearised => phi0 - (1.0 - phi0) * a,
     };
-    Some(EndState {
-        value,
-        settlement: a,
-    })
+    Some((value, a))
 }
 
 /// `samples` evenly spaced times on `[0, t_end]` (the last exactly `t_end`, which the
@@ -320,17 +392,16 @@ impl<E: Elasticity, K: Permeability> March<'_, E, K> {
     /// max_k |u_k − u_∞| / (rtol |u_∞| + atol) of the integrated state `z` at `t` (NaN
     /// without an end state).
     fn departure(&self, t: f64, z: &[f64]) -> f64 {
-        let Some(end) = self.end_state else {
+        let Some(end) = &self.end_state else {
             return f64::NAN;
         };
         let sys = self.model.system();
         let u = sys.inner().field(t, &sys.unshift(t, z));
         let options = &self.settings.options;
         u.iter()
+            .zip(&end.values)
             .enumerate()
-            .map(|(k, v)| {
-                (v - end.value).abs() / (options.rtol * end.value.abs() + options.atol.get(k))
-            })
+            .map(|(k, (v, end))| (v - end).abs() / (options.rtol * end.abs() + options.atol.get(k)))
             .fold(0.0, f64::max)
     }
 }

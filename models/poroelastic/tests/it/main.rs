@@ -10,6 +10,7 @@ mod dimensional;
 mod drainage;
 mod fresnel;
 mod holmes_mow;
+mod layers;
 mod linear_solutions;
 mod loading_parameters;
 mod prop_constitutive;
