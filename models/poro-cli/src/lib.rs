@@ -46,6 +46,7 @@ pub mod commands;
 pub mod error;
 pub mod error_estimate;
 pub mod history_output;
+pub mod layered;
 pub mod limits;
 pub mod outcome;
 pub mod output;

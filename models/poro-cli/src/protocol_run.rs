@@ -7,12 +7,15 @@
 //! [`grid`].
 
 use crate::error::CliError;
+use crate::layered;
 use crate::plan::run_seconds;
 use crate::run::RunResult;
 use crate::scenario::{Discretisation, ProtocolChoice, Scenario, ScenarioError};
 use mol_time::{Cancel, Options};
 use poroelastic::protocol::parse_table;
-use poroelastic::simulation::{run_protocol, Grid, ProtocolResult, ProtocolSettings};
+use poroelastic::simulation::{
+    run_layered_protocol, run_protocol, Grid, ProtocolResult, ProtocolSettings,
+};
 use poroelastic::{Control, Protocol, StandardConstitutive, Waveform, WaveformKind};
 
 /// A completed protocol run.
@@ -87,6 +90,9 @@ pub fn run(
     max_seconds: Option<f64>,
     cancel: Option<Cancel>,
 ) -> Result<ProtocolRun, CliError> {
+    if !scenario.layers.is_empty() {
+        return layered_run(scenario, max_seconds, cancel);
+    }
     let constitutive = StandardConstitutive::from_specs(
         &scenario.laws.elasticity,
         &scenario.laws.permeability,
@@ -94,19 +100,7 @@ pub fn run(
     )
     .map_err(CliError::Model)?;
     let protocol = protocol(scenario, &constitutive)?;
-    let mut options = Options::with_tolerances(scenario.rtol, scenario.atol);
-    options.cancel = cancel;
-    let settings = ProtocolSettings {
-        formulation: scenario.formulation,
-        drainage: scenario.drainage,
-        grid: grid(scenario),
-        method: scenario.integrator.method(),
-        options,
-        t_end: scenario.protocol.t_end,
-        samples: scenario.samples,
-        probes: scenario.probes.clone(),
-        max_seconds: Some(run_seconds(max_seconds)?),
-    };
+    let settings = settings(scenario, max_seconds, cancel)?;
     let result =
         run_protocol(constitutive, protocol, &settings).map_err(|error| CliError::Run {
             explanation: error.to_string(),
@@ -116,6 +110,48 @@ pub fn run(
         scenario: scenario.clone(),
         grid: settings.grid,
         result,
+    })
+}
+
+/// [`run`] of a layered scenario (`crate::layered`).
+fn layered_run(
+    scenario: &Scenario,
+    max_seconds: Option<f64>,
+    cancel: Option<Cancel>,
+) -> Result<ProtocolRun, CliError> {
+    let layers = layered::material(scenario)?;
+    let protocol = layered::protocol(scenario, &layers)?;
+    let settings = settings(scenario, max_seconds, cancel)?;
+    let result =
+        run_layered_protocol(layers, protocol, &settings).map_err(|error| CliError::Run {
+            explanation: error.to_string(),
+            error,
+        })?;
+    Ok(ProtocolRun {
+        scenario: scenario.clone(),
+        grid: settings.grid,
+        result,
+    })
+}
+
+/// The settings of a history run of `scenario`.
+fn settings(
+    scenario: &Scenario,
+    max_seconds: Option<f64>,
+    cancel: Option<Cancel>,
+) -> Result<ProtocolSettings, CliError> {
+    let mut options = Options::with_tolerances(scenario.rtol, scenario.atol);
+    options.cancel = cancel;
+    Ok(ProtocolSettings {
+        formulation: scenario.formulation,
+        drainage: scenario.drainage,
+        grid: grid(scenario),
+        method: scenario.integrator.method(),
+        options,
+        t_end: scenario.protocol.t_end,
+        samples: scenario.samples,
+        probes: scenario.probes.clone(),
+        max_seconds: Some(run_seconds(max_seconds)?),
     })
 }
 

@@ -36,6 +36,10 @@ pub const PROTOCOL_KEYS: [&str; 8] = [
     "drainage",
 ];
 
+/// The `[[layer]]` tables of a layered material, which a sweep may not set: a sweep runs
+/// the periodic loading of a homogeneous layer.
+pub const LAYER_KEY: &str = "layer";
+
 /// A deserializer that only records the field names of the struct asked for.
 struct FieldNames(Option<&'static [&'static str]>);
 
@@ -78,7 +82,9 @@ pub fn grid_keys() -> Vec<&'static str> {
     scenario_keys()
         .iter()
         .copied()
-        .filter(|k| *k != NOT_SWEPT && *k != OUTPUTS_KEY && !PROTOCOL_KEYS.contains(k))
+        .filter(|k| {
+            *k != NOT_SWEPT && *k != OUTPUTS_KEY && *k != LAYER_KEY && !PROTOCOL_KEYS.contains(k)
+        })
         .collect()
 }
 
@@ -133,12 +139,13 @@ mod tests {
                 "t_end",
                 "history",
                 "outputs",
-                "drainage"
+                "drainage",
+                "layer"
             ]
         );
         assert_eq!(
             grid_keys().len(),
-            scenario_keys().len() - 2 - PROTOCOL_KEYS.len()
+            scenario_keys().len() - 3 - PROTOCOL_KEYS.len()
         );
         assert_eq!(parameter_columns()[11], "requested_cycles");
         assert_eq!(parameter_columns().last(), Some(&"frequency"));

@@ -52,12 +52,14 @@
 //! displacement = "0.3mm"
 //! frequency = "0.1Hz"
 //! ```
-//! The protocol keys are validated together ([`protocol`]).
+//! The protocol keys are validated together ([`protocol`]). A layered material is given by
+//! `[[layer]]` tables ([`layers`]).
 
 pub mod choice;
 pub mod error;
 pub mod keys;
 pub mod laws;
+pub mod layers;
 pub mod options;
 pub mod outputs;
 pub mod pi_number;
@@ -68,6 +70,7 @@ pub mod toml_text;
 pub use choice::{Choice, Discretisation, Integrator};
 pub use error::ScenarioError;
 pub use laws::Laws;
+pub use layers::{LayerChoice, LayerKeys};
 pub use options::ScenarioArgs;
 pub use outputs::{OutputName, OutputSet};
 pub use pi_number::{parse_pi_number, PiNumber};
@@ -171,6 +174,8 @@ pub struct ScenarioFile {
     /// Which ends of the layer drain.
     #[serde(default, deserialize_with = "deserialize_optional")]
     pub drainage: Option<Drainage>,
+    /// The `[[layer]]` tables of a layered material ([`layers`]).
+    pub layer: Option<Vec<LayerKeys>>,
 }
 
 /// Accepted periods: beyond this range the loading is static or faster than any material
@@ -254,6 +259,10 @@ pub struct Scenario {
     /// after the run (`crate::refine`).
     #[serde(skip)]
     pub n_default: bool,
+    /// The layers of a layered material, from the piston to the base (none: homogeneous;
+    /// then not serialised).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub layers: Vec<LayerChoice>,
 }
 
 impl Default for Scenario {
@@ -282,6 +291,7 @@ impl Default for Scenario {
             protocol: ProtocolChoice::default(),
             outputs: OutputSet::default(),
             n_default: true,
+            layers: Vec::new(),
         }
     }
 }
@@ -365,6 +375,7 @@ impl ScenarioFile {
             history: other.history.or(self.history),
             outputs: other.outputs.or(self.outputs),
             drainage: other.drainage.or(self.drainage),
+            layer: other.layer.or(self.layer),
         }
     }
 
@@ -389,6 +400,23 @@ impl ScenarioFile {
             return Err(out_of_range("phi0", phi0, "(0, 1)"));
         }
         let si = self.si_keys().resolve()?;
+        let laws = Laws {
+            elasticity: self.elasticity.unwrap_or(d.laws.elasticity),
+            permeability: self.permeability.unwrap_or(d.laws.permeability),
+        };
+        let layers = layers::resolve(self.layer.as_deref().unwrap_or(&[]), laws, si.scales)?;
+        let layered = !layers.is_empty();
+        let phi0 = match self.phi0 {
+            Some(given) if layered => {
+                return Err(out_of_range(
+                    "phi0",
+                    given,
+                    "not with [[layer]] tables (each layer gives its phi0)",
+                ))
+            }
+            _ if layered => layers::mean_porosity(&layers),
+            _ => phi0,
+        };
         if let (Some(a), Some(_)) = (self.amplitude, si.displacement) {
             return Err(out_of_range(
                 "amplitude",
@@ -461,6 +489,15 @@ impl ScenarioFile {
             protocol.history = outputs.history;
         }
         let formulation = protocol::formulation(control, self.formulation, d.formulation)?;
+        let formulation = layers::formulation(layered, self.formulation, formulation)?;
+        if layered && protocol.is_periodic() {
+            return Err(out_of_range(
+                "layer",
+                format!("{} tables", layers.len()),
+                "a non-periodic protocol (step, ramp-hold, table, or a sine with t_end): the \
+                 periodic regime of a layered material is not built",
+            ));
+        }
         let period = match self.period {
             None => si.period().unwrap_or(d.period),
             Some(PiNumber::Number(x)) => x,
@@ -492,7 +529,8 @@ impl ScenarioFile {
                 format!("[{MIN_PERIOD:e}, {MAX_PERIOD:e}] (dimensionless, T_pe units)"),
             ));
         }
-        let discretisation = self.discretisation.unwrap_or(d.discretisation);
+        let discretisation =
+            layers::discretisation(layered, self.discretisation)?.unwrap_or(d.discretisation);
         let n_min = discretisation.min_n();
         let n = self.n.unwrap_or_else(|| match discretisation {
             Discretisation::Chebyshev => default_chebyshev_degree(period),
@@ -586,10 +624,8 @@ impl ScenarioFile {
             phi0,
             amplitude,
             period,
-            laws: Laws {
-                elasticity: self.elasticity.unwrap_or(d.laws.elasticity),
-                permeability: self.permeability.unwrap_or(d.laws.permeability),
-            },
+            laws,
+            layers,
             formulation,
             drainage: self.drainage.unwrap_or(d.drainage),
             discretisation,

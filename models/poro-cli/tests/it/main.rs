@@ -5,6 +5,7 @@ mod defects;
 mod drainage_cli;
 mod error_messages;
 mod figure_cli;
+mod layers_cli;
 mod limits;
 mod outputs_cli;
 mod prop_scenario;
