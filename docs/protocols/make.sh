@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Makes the pictures of docs/protocols.md: three history runs of `poro run --outputs
+# Makes the pictures of docs/protocols.md: four history runs of `poro run --outputs
 # history,plots`, each picture (run.png) copied to docs/protocols/, and the checks beside each
 # picture measured on its history.csv and summary.json (the script fails if one is not met).
 #
@@ -67,3 +67,25 @@ awk -F, -v mass="$(mass_error preload-oscillation)" 'NR == 2 { first = $3; s0 = 
     printf "preload-oscillation: |phi(0) - 0.65/0.9| = %.1e, |sigma(0) - ln(0.9)/0.9| = %.1e, mass error %s\n", d0, d1, mass
     if (!(d0 < 1e-14 && d1 < 1e-14 && mass < 1e-13)) exit 1
 }' "$work/preload-oscillation/history.csv"
+
+# 4. A layered tissue: docs/protocols/cartilage.toml (docs/cli.md), a creep load S = 0.2 on
+# three zones (thickness h, phi0, modulus factor m) of linear elasticity, m (1 - 1/J) = -S:
+# a(inf) = 1 - sum h_i/(1 + S/m_i), within rtol (1 - a) + atol at equilibrium; at the end each
+# zone's probe has phi = 1 - (1 - phi0_i)(1 + S/m_i) and sigma' = -S.
+run layered-tissue docs/protocols/cartilage.toml
+awk -F, -v mass="$(mass_error layered-tissue)" 'NR > 1 { a = $2 } END {
+    s = 0.2; exact = 1 - (0.2 / (1 + s / 0.4) + 0.5 / (1 + s) + 0.3 / (1 + s / 2.5))
+    d = a - exact; if (d < 0) d = -d
+    printf "layered-tissue: a(end) = %s, |a - a(inf)| = %.1e (bound %.1e), mass error %s\n", a, d, 1e-9 * (1 - exact) + 1e-11, mass
+    if (!(d <= 1e-9 * (1 - exact) + 1e-11 && mass < 1e-14)) exit 1
+}' "$work/layered-tissue/history.csv"
+tail -n 3 "$work/layered-tissue/probes.csv" | awk -F, 'BEGIN {
+    s = 0.2; phi0[1] = 0.85; m[1] = 0.4; phi0[2] = 0.8; m[2] = 1; phi0[3] = 0.7; m[3] = 2.5
+} {
+    phi = 1 - (1 - phi0[NR]) * (1 + s / m[NR]); d = $4 - phi; if (d < 0) d = -d; if (d > worst) worst = d
+    e = $10 + s; if (e < 0) e = -e; if (e > worst_s) worst_s = e
+    printf "  X = %s: phi = %.10f (exact %.10f)\n", $2, $4, phi
+} END {
+    printf "  max |phi - exact| = %.1e, max |sigma + S| = %.1e over the three zones\n", worst, worst_s
+    if (!(worst < 1e-8 && worst_s < 1e-8)) exit 1
+}'

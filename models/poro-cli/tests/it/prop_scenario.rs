@@ -218,7 +218,8 @@ proptest! {
 
 #[test]
 fn every_scenario_option_is_a_scenario_key() {
-    // File-only keys (docs/cli.md): periodic_tol, max_cycles and the dimensional keys.
+    // File-only keys (docs/cli.md): periodic_tol, max_cycles, the dimensional keys and the
+    // [[layer]] tables.
     let file_only = [
         "periodic_tol",
         "max_cycles",
@@ -229,6 +230,7 @@ fn every_scenario_option_is_a_scenario_key() {
         "viscosity",
         "displacement",
         "frequency",
+        "layer",
     ];
     let keys = scenario_keys();
     assert!(file_only.iter().all(|k| keys.contains(k)));
