@@ -208,6 +208,23 @@ pub fn resolve(
     Ok(layers)
 }
 
+/// Checks that each layer holds at least one of the `n` uniform cells (thickness ≥ 1/n), so
+/// that the faces moved onto the layers' ends are distinct; else bad input naming `n`.
+pub fn check_cells(layers: &[LayerChoice], n: usize) -> Result<(), ScenarioError> {
+    match layers.iter().map(|l| l.thickness).reduce(f64::min) {
+        Some(thinnest) if thinnest * (n as f64) < 1.0 => Err(out_of_range(
+            "n",
+            n,
+            format!(
+                "at least {} cells with these layers: each needs one (the thinnest is {thinnest} \
+                 of the whole)",
+                (1.0 / thinnest).ceil()
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// The mean relaxed porosity `Σ h_i φ0_i`.
 pub fn mean_porosity(layers: &[LayerChoice]) -> f64 {
     layers.iter().map(|l| l.thickness * l.phi0).sum()

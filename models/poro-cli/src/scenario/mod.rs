@@ -549,6 +549,7 @@ impl ScenarioFile {
                 format!("[{n_min}, {MAX_N}] for {discretisation}"),
             ));
         }
+        layers::check_cells(&layers, n)?;
         let rtol = self.rtol.unwrap_or(d.rtol);
         if !(rtol > 0.0 && rtol < 1.0) {
             return Err(out_of_range("rtol", rtol, "(0, 1)"));

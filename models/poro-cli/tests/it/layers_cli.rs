@@ -132,7 +132,7 @@ fn dimensional_layers_are_lengths_and_moduli() {
 #[test]
 fn bad_layered_input_exits_2_naming_the_parameter_and_writes_nothing() {
     let base = std::fs::read_to_string(cartilage()).unwrap();
-    let cases: [(&str, String, &[&str], &[&str]); 5] = [
+    let cases: [(&str, String, &[&str], &[&str]); 6] = [
         (
             "thickness",
             base.replace("thickness = 0.3", "thickness = 0.25"),
@@ -169,6 +169,13 @@ fn bad_layered_input_exits_2_naming_the_parameter_and_writes_nothing() {
             base.clone(),
             &["--phi0", "0.5"],
             &["phi0", "each layer"],
+        ),
+        (
+            "cells",
+            base.replace("thickness = 0.2", "thickness = 0.05")
+                .replace("thickness = 0.5", "thickness = 0.65"),
+            &["--n", "10"],
+            &["`n` = 10", "at least 20 cells"],
         ),
     ];
     for (name, text, args, words) in cases {
