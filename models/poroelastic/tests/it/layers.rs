@@ -242,3 +242,29 @@ fn layered_settings_are_refused_by_name() {
         "{text}"
     );
 }
+
+/// The transient converges at second order through the interfaces: the settlement of the
+/// three-zone tissue (mixed laws) at t = 0.3 of a load step, on 40, 80, 160 and 320 cells
+/// (the zone ends are faces of every grid), differs between successive grids by a ratio near
+/// 4 (measured 4.08, 4.11), so the two-point interface faces keep the scheme's order. (At
+/// t = 0.05 the start of the step, where the piston's J jumps, still dominates: the
+/// differences then change sign.)
+#[test]
+fn the_layered_transient_converges_at_second_order() {
+    let elasticity = ["hencky", "neo-hookean", "linear"];
+    let settlement = |cells: usize| {
+        let layers = zones(elasticity, "kozeny-carman");
+        let protocol = Protocol::stress(Waveform::Step, 0.2, 0.0, layers.elasticity(0)).unwrap();
+        let mut s = settings(Grid::FiniteVolume(cells));
+        s.options = Options::with_tolerances(1e-11, 1e-13);
+        s.t_end = Some(0.3);
+        s.samples = 2;
+        let r = run_layered_protocol(layers, protocol, &s).unwrap();
+        r.samples.last().unwrap().a
+    };
+    let a: Vec<f64> = [40, 80, 160, 320].into_iter().map(settlement).collect();
+    let d: Vec<f64> = a.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
+    let ratios: Vec<f64> = d.windows(2).map(|w| w[0] / w[1]).collect();
+    eprintln!("a(0.3) = {a:?}, differences {d:?}, ratios {ratios:?}");
+    assert!(ratios.iter().all(|r| (3.0..5.0).contains(r)), "{ratios:?}");
+}
