@@ -92,10 +92,12 @@ fn the_two_layer_steady_state_is_exact_on_the_interface_grid() {
     let mut f = vec![0.0; sys.dim()];
     sys.rhs(0.0, &y, &mut f).unwrap();
     let residual = f.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
-    assert!(residual < 1e-11, "steady residual {residual:e}");
+    eprintln!("two-layer steady residual {residual:e}");
+    assert!(residual < 1e-12, "steady residual {residual:e}");
     let probes = sys.probes(0.0, &y).unwrap();
     for side in Side::BOTH {
         let flux = probes.flux(side, 0);
+        eprintln!("{side:?} flux error {:e}", (flux - steady_flux()).abs());
         assert!(
             (flux - steady_flux()).abs() < 1e-12,
             "{side:?}: {flux} vs {}",
@@ -108,6 +110,7 @@ fn the_two_layer_steady_state_is_exact_on_the_interface_grid() {
     let y = sys.initial_state(0.0, steady).unwrap();
     sys.rhs(0.0, &y, &mut f).unwrap();
     let residual = f.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+    eprintln!("arithmetic-mean interface face: residual {residual:e}");
     assert!(residual > 1.0, "arithmetic face residual {residual:e}");
 }
 
@@ -115,12 +118,14 @@ fn the_two_layer_steady_state_is_exact_on_the_interface_grid() {
 fn the_transient_ends_on_the_exact_steady_profile() {
     let sys = MethodOfLines::new(TwoLayers { nonlinear: false }, layered(16));
     let y0 = sys.initial_state(0.0, |_| 0.0).unwrap();
-    // The slowest mode decays faster than e^{−0.5 t}.
+    // The slowest mode decays faster than e^{−0.5 t}: by t = 80 the state is the discrete
+    // steady state, which is the exact profile to round-off.
     let sol = radau(&sys, &y0, &[80.0], 1e-10);
     let u = sys.field(80.0, &sol.y[sol.y.len() - 1]);
     let exact: Vec<f64> = sys.positions(80.0).iter().map(|&x| steady(x)).collect();
     let error = max_diff(&u, &exact);
-    assert!(error < 1e-8, "steady error {error:e}");
+    eprintln!("two-layer transient to steady: max error {error:e}");
+    assert!(error < 1e-12, "steady error {error:e}");
 }
 
 #[test]
