@@ -268,3 +268,28 @@ fn the_layered_transient_converges_at_second_order() {
     eprintln!("a(0.3) = {a:?}, differences {d:?}, ratios {ratios:?}");
     assert!(ratios.iter().all(|r| (3.0..5.0).contains(r)), "{ratios:?}");
 }
+
+/// The analytic Jacobian of the layered system, with its two-point interface faces, against
+/// finite differences (`mol_space::check_jacobian`) at a state that varies within every zone.
+#[test]
+fn the_layered_jacobian_is_exact() {
+    let layers = zones(["hencky", "neo-hookean", "linear"], "kozeny-carman");
+    let protocol = Protocol::stress(Waveform::Step, 0.2, 0.0, layers.elasticity(0)).unwrap();
+    let model = poroelastic::simulation::model::Model::layered(
+        layers,
+        protocol,
+        Drainage::Piston,
+        &Grid::FiniteVolume(30),
+    )
+    .unwrap();
+    let sys = model.system().inner();
+    let y0 = model.system().unshift(0.0, model.initial_state());
+    let y: Vec<f64> = y0
+        .iter()
+        .zip(sys.positions(0.0))
+        .map(|(j, x)| j * (1.0 - 0.05 * (9.0 * x).sin()))
+        .collect();
+    let report = mol_space::check_jacobian(sys, 0.1, &y).unwrap().unwrap();
+    eprintln!("layered Jacobian: {report:?}");
+    assert!(report.relative_error < 1e-6, "{report:?}");
+}
