@@ -2,7 +2,8 @@
 //! static settlement after a load step, `a(∞) = 1 − Σ h_i J_i` with `m_i σ'_i(J_i) = −S` in
 //! each layer (inverted here by bisection, independently of the model), for every built-in
 //! law and for layers of different laws; the mass identity `∫ φ dx = φ̄0 − a` and the statics
-//! of a displacement ramp-hold; identical layers equal the homogeneous material; and the
+//! of a displacement ramp-hold; every drainage; second-order convergence through the
+//! interfaces and the exact Jacobian; identical layers equal the homogeneous material; and the
 //! settings a layered material refuses.
 
 use crate::consolidation::{laws, static_volume_ratio};
@@ -292,4 +293,27 @@ fn the_layered_jacobian_is_exact() {
     let report = mol_space::check_jacobian(sys, 0.1, &y).unwrap().unwrap();
     eprintln!("layered Jacobian: {report:?}");
     assert!(report.relative_error < 1e-6, "{report:?}");
+}
+
+/// The static settlement does not depend on which ends drain: under `wall` and `both` the
+/// drained base has its own (deep) zone's J_S, and the tissue settles to the same
+/// 1 − Σ h_i J_i(−S).
+#[test]
+fn every_drainage_settles_a_layered_tissue_to_the_same_statics() {
+    let elasticity = ["hencky", "neo-hookean", "linear"];
+    let exact = exact_settlement(elasticity, "kozeny-carman", 0.2);
+    for drainage in [Drainage::Piston, Drainage::Wall, Drainage::Both] {
+        let layers = zones(elasticity, "kozeny-carman");
+        let protocol = Protocol::stress(Waveform::Step, 0.2, 0.0, layers.elasticity(0)).unwrap();
+        let mut s = settings(Grid::FiniteVolume(60));
+        s.drainage = drainage;
+        let r = run_layered_protocol(layers, protocol, &s).unwrap();
+        let a = r.samples.last().unwrap().a;
+        assert!(r.at_equilibrium, "{drainage:?}");
+        assert!(
+            (a - exact).abs() <= 1e-9 * (1.0 - exact) + 1e-11,
+            "{drainage:?}: {a} vs {exact}"
+        );
+        assert!(r.mass_error < 1e-14, "{drainage:?}: {:e}", r.mass_error);
+    }
 }
