@@ -3,7 +3,9 @@
 //!
 //! Every quantity at node `m` depends on `u_m` and `(u_ξ)_m = Σ_l D_ml u_l` only, so with the
 //! `M × M` partials `P^X_m = ∂X_m/∂u_m` and `Q^X_m = ∂X_m/∂(u_ξ)_m` of `X ∈ {G̃, F̃, S, G, F}`
-//! (forward-mode dual numbers, one seed per field and argument) the chain rule gives, block
+//! (forward-mode dual numbers, one seed per field and argument; `D` and `A` do not depend on
+//! `u_ξ`, so they are evaluated once per field seed of `u` and reused as constants for the seeds
+//! of `u_ξ`) the chain rule gives, block
 //! `(a, b)` of fields,
 //!
 //! ```text
@@ -15,7 +17,7 @@
 //! product `D · diag(Q) D` per block (faer's `matmul`, `2N³` flops). Algebraic boundary rows are
 //! the derivatives of their own formulas, from `P^G`, `P^F` and the rows of `D`.
 
-use super::operator::NodeValues;
+use super::operator::{NodeCoefficients, NodeValues};
 use super::Chebyshev;
 use crate::frame::Frame;
 use crate::scalar::seeded;
@@ -69,8 +71,19 @@ fn slot<const M: usize>(k: usize, arg: usize, output: usize, a: usize, b: usize)
     ((k * 2 + arg) * OUTPUTS + output) * M * M + b * M + a
 }
 
-fn outputs<const M: usize>(v: &NodeValues<Dual64, M>) -> [SVector<Dual64, M>; OUTPUTS] {
-    [v.g, v.f, v.g_sub, v.f_sub, v.s]
+/// The partials `∂X_a/∂(arg)_b`, `a = 0 … M − 1`, of node `k` from values seeded in `(arg)_b`.
+fn store<const M: usize>(
+    partials: &mut [f64],
+    k: usize,
+    arg: usize,
+    b: usize,
+    v: &NodeValues<Dual64, M>,
+) {
+    for (output, x) in [v.g, v.f, v.g_sub, v.f_sub, v.s].iter().enumerate() {
+        for a in 0..M {
+            partials[slot::<M>(k, arg, output, a, b)] = x[a].eps;
+        }
+    }
 }
 
 /// `∂r/∂u` into `jac`; see the module documentation.
@@ -107,21 +120,30 @@ fn assemble_in<Sys: PdeSystem<M>, const M: usize>(
     cheb.differentiate_fields::<f64, M>(u, grad);
     partials.resize(n * 2 * OUTPUTS * M * M, 0.0);
     for k in 0..n {
-        for arg in 0..2 {
-            for b in 0..M {
-                let uk = SVector::<Dual64, M>::from_fn(|a, _| {
-                    seeded(u[k * M + a], f64::from(arg == 0 && a == b))
-                });
-                let gk = SVector::<Dual64, M>::from_fn(|a, _| {
-                    seeded(grad[k * M + a], f64::from(arg == 1 && a == b))
-                });
-                let values = cheb.node_values(frame, k, &uk, &gk)?;
-                for (output, x) in outputs(&values).iter().enumerate() {
-                    for a in 0..M {
-                        partials[slot::<M>(k, arg, output, a, b)] = x[a].eps;
-                    }
-                }
-            }
+        let real = |a: usize, seed: Option<usize>, values: &[f64]| {
+            seeded(values[k * M + a], f64::from(seed == Some(a)))
+        };
+        let grad_k = SVector::<Dual64, M>::from_fn(|a, _| real(a, None, grad));
+        let mut at_u = None;
+        for b in 0..M {
+            // Seeded in u_b: the coefficients carry their u-derivatives.
+            let uk = SVector::<Dual64, M>::from_fn(|a, _| real(a, Some(b), u));
+            let coefficients = cheb.node_coefficients(frame, k, &uk)?;
+            let values = cheb.node_values_with(frame, k, &uk, &grad_k, &coefficients)?;
+            store(partials, k, 0, b, &values);
+            at_u.get_or_insert(coefficients);
+        }
+        // Seeded in (u_ξ)_b: D and A do not depend on u_ξ, so their values are reused.
+        let Some(coefficients) = at_u else { continue };
+        let constant = NodeCoefficients {
+            d: coefficients.d.map(|v| Dual64::from(v.re)),
+            a: coefficients.a.map(|v| Dual64::from(v.re)),
+        };
+        let uk = SVector::<Dual64, M>::from_fn(|a, _| real(a, None, u));
+        for b in 0..M {
+            let gk = SVector::<Dual64, M>::from_fn(|a, _| real(a, Some(b), grad));
+            let values = cheb.node_values_with(frame, k, &uk, &gk, &constant)?;
+            store(partials, k, 1, b, &values);
         }
     }
     let p = |k: usize, arg: usize, output: usize, a: usize, b: usize| {

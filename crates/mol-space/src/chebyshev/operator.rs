@@ -24,8 +24,17 @@ use crate::{
     Condition, Discretisation, Domain, Geometry, PdeSystem, ProbeKind, Probes, Scalar, Side,
 };
 use mol_core::{JacobianStructure, Matrix, StateRefused};
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 use std::ops::Range;
+
+/// The coefficients of the flux `F = −D u_ξ / h + A` at one point.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeCoefficients<T, const M: usize> {
+    /// `D`.
+    pub(crate) d: SMatrix<T, M, M>,
+    /// `A`.
+    pub(crate) a: SVector<T, M>,
+}
 
 /// The fluxes and source at one point.
 #[derive(Debug, Clone, Copy)]
@@ -84,6 +93,7 @@ impl Chebyshev {
     }
 
     /// The fluxes and source at node `k` from `u_k` and `(u_ξ)_k`.
+    #[inline]
     pub(crate) fn node_values<T: Scalar, S: PdeSystem<M>, const M: usize>(
         &self,
         frame: &Frame<'_, T, S, M>,
@@ -91,12 +101,39 @@ impl Chebyshev {
         u: &SVector<T, M>,
         grad: &SVector<T, M>,
     ) -> Result<NodeValues<T, M>, StateRefused> {
+        let coefficients = self.node_coefficients(frame, k, u)?;
+        self.node_values_with(frame, k, u, grad, &coefficients)
+    }
+
+    /// The coefficients `D` and `A` at node `k`, which depend on `u_k` but not on `(u_ξ)_k`.
+    #[inline]
+    pub(crate) fn node_coefficients<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        k: usize,
+        u: &SVector<T, M>,
+    ) -> Result<NodeCoefficients<T, M>, StateRefused> {
+        let p = frame.point(frame.domain.x(self.nodes[k]), *u);
+        Ok(NodeCoefficients {
+            d: frame.sys.diffusion(&p).map_err(|e| at(e, k * M))?,
+            a: frame.sys.advection(&p).map_err(|e| at(e, k * M))?,
+        })
+    }
+
+    /// [`Self::node_values`] with the coefficients at `u_k` given.
+    #[inline]
+    pub(crate) fn node_values_with<T: Scalar, S: PdeSystem<M>, const M: usize>(
+        &self,
+        frame: &Frame<'_, T, S, M>,
+        k: usize,
+        u: &SVector<T, M>,
+        grad: &SVector<T, M>,
+        coefficients: &NodeCoefficients<T, M>,
+    ) -> Result<NodeValues<T, M>, StateRefused> {
         let xi = self.nodes[k];
         let p = frame.point(frame.domain.x(xi), *u);
-        let d = frame.sys.diffusion(&p).map_err(|e| at(e, k * M))?;
-        let a = frame.sys.advection(&p).map_err(|e| at(e, k * M))?;
         let v = frame.domain.map_velocity(xi);
-        let (f, g) = frame.fluxes(&d, grad, &a, v, u);
+        let (f, g) = frame.fluxes(&coefficients.d, grad, &coefficients.a, v, u);
         let ux = SVector::<T, M>::from_fn(|i, _| grad[i].quotient(frame.h));
         let s = frame.sys.source(&p, &ux).map_err(|e| at(e, k * M))?;
         let (mut g_sub, mut f_sub) = (g, f);
