@@ -210,11 +210,11 @@ pub enum PoroError {
         /// The size of the jump.
         jump: f64,
     },
-    /// Stress control asked of a formulation that has no Dirichlet end for it.
+    /// Stress control asked of the linearised formulation, whose domain is fixed.
     #[error(
-        "parameter control = stress is not available in the {formulation} formulation: the \
-         piston position is then a global unknown; use formulation = lagrangian, where the \
-         load fixes J at the piston"
+        "parameter control = stress is not available in the {formulation} formulation (its \
+         domain is fixed, the piston position is not an unknown); use formulation = \
+         lagrangian or eulerian"
     )]
     StressControlFormulation {
         /// The formulation asked for.

@@ -13,8 +13,9 @@
 //!   `∂φ/∂x(0) = (1 − φ0) ȧ` (flux `F(0) = −(1 − φ0)ȧ`), `∂φ/∂x(1) = 0`; linear elasticity and
 //!   constant permeability (paper §2.7), `∫ φ dx = φ0 − (1 − φ0) a(t)`.
 //!
-//! Under stress control ([`Loading::load`] is `Some`; Lagrangian only, checked by
-//! `super::model::Model::new`) the piston end is a Dirichlet condition instead,
+//! Under stress control ([`Loading::load`] is `Some`) the Lagrangian piston end is a Dirichlet
+//! condition instead (the Eulerian form is then `super::creep`, the linearised one refused by
+//! `super::model::Model::drained`),
 //! `J(0, t) = J_S(t)` with `σ'(J_S) = −S(t)` (the drained piston has p = 0, so the effective
 //! stress there carries the whole load; `crate::protocol::statics` inverts the law).
 //!

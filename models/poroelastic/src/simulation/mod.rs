@@ -7,6 +7,7 @@
 //! constitutive pair (any `Elasticity` × `Permeability`, including a user's own) and the loading.
 
 pub mod continuation;
+pub mod creep;
 mod cumulative;
 pub mod drainage;
 pub mod fields;
@@ -19,6 +20,7 @@ pub mod protocol_run;
 pub mod run;
 pub mod settings;
 pub mod shifted;
+pub mod system;
 
 pub use continuation::{
     continue_in_amplitude, is_breakdown, Continuation, ContinuationSettings, ContinuationStep,

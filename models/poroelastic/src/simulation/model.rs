@@ -7,25 +7,24 @@
 //! under displacement control `J = 1 − a(0)` (Eulerian `φ = (φ0 − a(0))/(1 − a(0))`, linearised
 //! `φ = φ0 − (1 − φ0) a(0)`), the relaxed state for a(0) = 0; under stress control
 //! `σ'(J) = −S(0⁻)`. Under stress control the total `∫ J dX = 1 − a(t)` is not prescribed (the
-//! piston position is an outcome), so the state is integrated unshifted, and the piston
-//! position and velocity are measured from it: `a = 1 − Σ_k w_k J_k` (the discretisation's
-//! quadrature) and `ȧ = −d/dt ∫ J dX = F(1, t) − F(0, t)`, the discrete diffusive fluxes
-//! `F = −D_L J_X` through the two ends (one of them prescribed, zero, at a sealed end); the
-//! total flux is `q = F(1, t)` (`v_s(1) = q − F(1) = 0`; zero for the paper's drainage).
+//! piston position is an outcome), so the Lagrangian state is integrated unshifted, and the
+//! Eulerian one is the creep system with the piston as a global unknown; either way the piston
+//! position and velocity are measured from the state ([`super::system`]).
 //!
 //! The drainage ([`Drainage`]) changes only the boundary conditions (`super::formulation`):
 //! the exact totals below hold for every drainage, since the fluid volume in the layer is the
 //! layer's volume less the solid's, `∫ φ dx = (1 − a) − (1 − φ0)`.
 
 use super::drainage::Drainage;
-use super::fields::{Piston, PointFields, Profile};
+use super::fields::{PointFields, Profile};
 use super::formulation::{Formulation, PoroLaw};
 use super::grid::Grid;
 use super::shifted::{KnownTotal, ShiftedTotal};
+pub use super::system::System;
 use crate::constitutive::{Constitutive, Elasticity, Permeability};
 use crate::loading::Loading;
 use crate::PoroError;
-use mol_space::{AnyDiscretisation, MethodOfLines, Side, StateForm};
+use mol_space::{AnyDiscretisation, MethodOfLines, StateForm};
 use mol_time::Options;
 
 /// The exact `Σ w_k y_k` of a formulation: `φ0 − a` (Eulerian, conserved), `1 − a`
@@ -52,10 +51,6 @@ impl<L: Loading> KnownTotal for ExactTotal<L> {
         }
     }
 }
-
-/// The semi-discrete model the integrators see.
-pub type System<E, K, L> =
-    ShiftedTotal<MethodOfLines<PoroLaw<E, K, L>, AnyDiscretisation>, ExactTotal<L>>;
 
 /// Measurements at one time.
 #[derive(Debug, Clone, PartialEq)]
@@ -111,7 +106,7 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         grid: &Grid,
     ) -> Result<Self, PoroError> {
         let phi0 = constitutive.relaxed_porosity();
-        if loading.preload().is_some() && formulation != Formulation::Lagrangian {
+        if loading.preload().is_some() && formulation == Formulation::Linearised {
             return Err(PoroError::StressControlFormulation {
                 formulation: formulation.name(),
             });
@@ -122,6 +117,10 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
             loading: loading.clone(),
         };
         let law = PoroLaw::new(formulation, drainage, constitutive, loading);
+        if law.stress_controlled() && formulation == Formulation::Eulerian {
+            let (sys, z0) = System::creep(law, grid)?;
+            return Ok(Self { sys, z0 });
+        }
         let form = match formulation {
             Formulation::Eulerian => StateForm::Conserved,
             _ => StateForm::Primitive,
@@ -131,7 +130,10 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         let y0 = mol.initial_state(0.0, |_| start)?;
         let sys = ShiftedTotal::new(mol, total);
         let z0 = sys.shift(0.0, &y0);
-        Ok(Self { sys, z0 })
+        Ok(Self {
+            sys: System::Prescribed(sys),
+            z0,
+        })
     }
 
     /// The system to integrate.
@@ -147,7 +149,7 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
     /// `base` with the step cap of the loading's time scale.
     pub fn options(&self, base: &Options) -> Options {
         let mut options = base.clone();
-        let scale = self.sys.inner().law().loading().time_scale();
+        let scale = self.sys.law().loading().time_scale();
         options.max_step = options.max_step.min(scale / STEP_CAP_DIVISOR);
         options
     }
@@ -155,8 +157,8 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
     /// The porosity at the nodes of the integrated state `z` at time `t` (up to the factor
     /// `h(t)` in the Eulerian form, which is the same at equal phases of a periodic loading).
     pub fn porosity_values(&self, t: f64, z: &[f64]) -> Vec<f64> {
-        let law = self.sys.inner().law();
-        let y = self.sys.unshift(t, z);
+        let law = self.sys.law();
+        let y = self.sys.field(t, z);
         match law.formulation() {
             Formulation::Lagrangian => {
                 let solid0 = 1.0 - law.phi0();
@@ -175,26 +177,14 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         mean_porosity: f64,
         f: impl FnOnce(&Profile<'_, E, K, L, AnyDiscretisation>) -> Result<R, PoroError>,
     ) -> Result<R, PoroError> {
-        let mol = self.sys.inner();
-        let y = self.sys.unshift(t, z);
-        let u = mol.field(t, &y);
-        let profile = match mol.law().drained_volume_ratio(t) {
-            None => Profile::new(mol.law(), mol.discretisation(), &u, t, mean_porosity)?,
-            Some(j_drained) => {
-                let probes = mol.probes(t, &y).map_err(|refusal| {
-                    PoroError::Integration(mol_time::SolverError::TrajectoryRefused { t, refusal })
-                })?;
-                let (left, right) = (probes.flux(Side::Left, 0), probes.flux(Side::Right, 0));
-                let drainage = mol.law().drainage();
-                let piston = Piston {
-                    a: 1.0 - mol.total(t, &y),
-                    a_dot: right - left,
-                    q: right,
-                    left: drainage.piston_drained().then_some(j_drained),
-                    right: drainage.base_drained().then_some(j_drained),
-                };
-                Profile::with_piston(mol.law(), mol.discretisation(), &u, mean_porosity, piston)?
-            }
+        let (law, disc) = (self.sys.law(), self.sys.discretisation());
+        let u = self.sys.field(t, z);
+        let piston = self.sys.piston(t, z).map_err(|refusal| {
+            PoroError::Integration(mol_time::SolverError::TrajectoryRefused { t, refusal })
+        })?;
+        let profile = match piston {
+            None => Profile::new(law, disc, &u, t, mean_porosity)?,
+            Some(piston) => Profile::with_piston(law, disc, &u, mean_porosity, piston)?,
         };
         f(&profile)
     }

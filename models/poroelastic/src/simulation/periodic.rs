@@ -107,14 +107,19 @@ pub struct PeriodicReport {
     pub period_integrations: usize,
 }
 
-/// The linear invariants of the integrated state (see the module documentation).
+/// The linear invariants of the integrated state (see the module documentation); none are
+/// declared for the creep system, which no periodic loading reaches (a stress protocol has no
+/// period).
 pub fn invariants<E, K, L>(sys: &System<E, K, L>) -> Vec<Vec<f64>>
 where
     E: Elasticity,
     K: Permeability,
     L: Loading + Clone,
 {
-    let disc = sys.inner().discretisation();
+    if matches!(sys, System::Creep(_)) {
+        return Vec::new();
+    }
+    let disc = sys.discretisation();
     let mut out = vec![disc.weights().to_vec()];
     if let AnyDiscretisation::Chebyshev(c) = disc {
         if c.boundary() == ChebyshevBoundary::Substituted {

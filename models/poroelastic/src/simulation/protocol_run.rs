@@ -3,7 +3,7 @@
 //! equilibrium, sampled as a history.
 //!
 //! The system is the model of [`super::model`] (under stress control the Lagrangian form with
-//! a Dirichlet piston). The integration stops exactly at every corner of the waveform (the
+//! a Dirichlet piston, or the Eulerian creep system with the piston a global unknown). The integration stops exactly at every corner of the waveform (the
 //! ramp's end, each table knot), so no change of the loading is stepped over, and restarts
 //! the integrator where ȧ jumps (the ramp's end), which would otherwise spoil its history.
 //! While the waveform changes, steps are capped at a tenth of its time scale; after its last
@@ -26,8 +26,9 @@
 //! **Samples.** `samples` rows evenly spaced on `[0, t_end]` (first at 0, last at `t_end`),
 //! merged with every corner of the waveform in `(0, t_end)`, each by dense output. The mass
 //! identity `∫ φ dx = φ0 − a(t)` is measured on every sample (to round-off under displacement
-//! control; under stress control, where `a` is measured as `1 − ∫ J dX`, it holds by
-//! definition, and the check that matters is the equilibrium settlement).
+//! control; under Lagrangian stress control, where `a` is measured as `1 − ∫ J dX`, it holds
+//! by definition, and the check that matters is the equilibrium settlement; in the Eulerian
+//! creep system `a` is a global unknown, and the identity is a real check, `super::creep`).
 
 use super::drainage::Drainage;
 use super::formulation::Formulation;
@@ -47,7 +48,7 @@ pub const EQUILIBRIUM_HORIZON: f64 = 1e5;
 /// What defines a protocol run besides the laws and the protocol.
 #[derive(Debug, Clone)]
 pub struct ProtocolSettings {
-    /// The formulation (Lagrangian under stress control).
+    /// The formulation (Lagrangian or Eulerian under stress control).
     pub formulation: Formulation,
     /// Which ends drain.
     pub drainage: Drainage,
@@ -323,8 +324,7 @@ impl<E: Elasticity, K: Permeability> March<'_, E, K> {
         let Some(end) = self.end_state else {
             return f64::NAN;
         };
-        let sys = self.model.system();
-        let u = sys.inner().field(t, &sys.unshift(t, z));
+        let u = self.model.system().field(t, z);
         let options = &self.settings.options;
         u.iter()
             .enumerate()

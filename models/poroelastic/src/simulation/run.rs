@@ -323,7 +323,7 @@ where
         .iter()
         .map(|s| s.mass_defect.abs())
         .fold(0.0, f64::max);
-    let loading = sys.inner().law().loading();
+    let loading = sys.law().loading();
     let dt = period / (m - 1) as f64;
     // Periodic trapezoidal rule: the samples 0..m−1 cover the cycle once (the last repeats the first).
     // The piston works against the total stress σ = σ' − p (σ' itself where the piston drains).

@@ -47,49 +47,80 @@ fn stress_run(
 /// Linear creep under a small load step S = 1e-4 (linear elasticity, constant permeability,
 /// D_L = 1/J³ = 1 + O(3S)): U = a(t)/a(∞) is Terzaghi's U_T(t) for `piston` and for `wall`
 /// (the mirror image, drainage length 1), and U_T(4t) for `both` (drainage length 1/2), each
-/// within the 1.5 S of the nonlinearity (docs/theory.md §3.1) plus the grid's O(1/N²).
+/// within the 1.5 S of the nonlinearity (docs/theory.md §3.1) plus the grid's O(1/N²), in both
+/// formulations (Eulerian: the piston a global unknown, docs/theory.md §3.3).
 /// Measured on t ≥ 0.02 (`both`: t ≥ 0.005): max |U − U_T| = 6.1e-5 (`piston`, `wall`),
-/// 5.8e-5 (`both`); and a(t) of `wall` equals that of `piston` to 1.4e-15 (round-off).
+/// 5.8e-5 (`both`), Lagrangian and Eulerian alike; a(t) of `wall` equals that of `piston` to
+/// 1.4e-15 (Lagrangian, round-off; Eulerian 1.4e-13, the integration error); the two
+/// formulations agree to 1.2e-12 (`piston`, `wall`) and 2.3e-12 (`both`), 2e-8 of a(∞); the
+/// Eulerian mass identity holds to 3.1e-15.
 #[test]
 fn small_load_step_consolidates_like_terzaghi_for_every_drainage() {
     let load = 1e-4;
     let final_settlement = 1.0 - 1.0 / (1.0 + load);
-    let mut histories = Vec::new();
-    for (drainage, scale, t_end) in [
-        (Drainage::Piston, 1.0, 1.0),
-        (Drainage::Wall, 1.0, 1.0),
-        (Drainage::Both, 4.0, 0.25),
-    ] {
-        let mut s = settings(
-            Formulation::Lagrangian,
-            drainage,
-            Grid::FiniteVolume(200),
-            t_end,
-            51,
-        );
-        s.options = Options::with_tolerances(1e-11, 1e-13);
-        let r = stress_run(laws("linear", "constant", 0.5), Waveform::Step, load, &s);
-        assert!(
-            (r.final_settlement - final_settlement).abs() < 1e-15,
-            "{drainage}"
-        );
-        let mut worst: f64 = 0.0;
-        for sample in r.samples.iter().filter(|x| scale * x.t >= 0.02) {
-            let u = sample.a / final_settlement;
-            worst = worst.max((u - terzaghi(scale * sample.t)).abs());
+    let mut by_formulation = Vec::new();
+    for formulation in [Formulation::Lagrangian, Formulation::Eulerian] {
+        let mut histories = Vec::new();
+        for (drainage, scale, t_end) in [
+            (Drainage::Piston, 1.0, 1.0),
+            (Drainage::Wall, 1.0, 1.0),
+            (Drainage::Both, 4.0, 0.25),
+        ] {
+            let mut s = settings(formulation, drainage, Grid::FiniteVolume(200), t_end, 51);
+            s.options = Options::with_tolerances(1e-11, 1e-13);
+            let r = stress_run(laws("linear", "constant", 0.5), Waveform::Step, load, &s);
+            assert!(
+                (r.final_settlement - final_settlement).abs() < 1e-15,
+                "{drainage}"
+            );
+            let mut worst: f64 = 0.0;
+            for sample in r.samples.iter().filter(|x| scale * x.t >= 0.02) {
+                let u = sample.a / final_settlement;
+                worst = worst.max((u - terzaghi(scale * sample.t)).abs());
+            }
+            eprintln!(
+                "{formulation} {drainage}: max |U − U_Terzaghi| = {worst:e}, mass {:e}",
+                r.mass_error
+            );
+            assert!(
+                worst < 1.5 * load + 2e-5,
+                "{formulation} {drainage}: {worst:e}"
+            );
+            assert!(
+                r.mass_error < 1e-14,
+                "{formulation} {drainage}: {:e}",
+                r.mass_error
+            );
+            histories.push(r.samples.iter().map(|x| x.a).collect::<Vec<_>>());
         }
-        eprintln!("{drainage}: max |U − U_Terzaghi| = {worst:e}");
-        assert!(worst < 1.5 * load + 2e-5, "{drainage}: {worst:e}");
-        histories.push(r.samples.iter().map(|x| x.a).collect::<Vec<_>>());
+        let mirror = histories[0]
+            .iter()
+            .zip(&histories[1])
+            .map(|(p, w)| (p - w).abs())
+            .fold(0.0, f64::max);
+        eprintln!("{formulation}: max |a_piston − a_wall| = {mirror:e}");
+        // Lagrangian: a = 1 − Σ w_k J_k, the round-off of a sum of 200 terms near 1. Eulerian:
+        // the two drainages are different discrete problems (advection by q = ȧ in `wall`),
+        // equal to the integration error of a ≈ 1e-4 at rtol 1e-11.
+        let bound = match formulation {
+            Formulation::Lagrangian => 1e-14,
+            _ => 1e-12,
+        };
+        assert!(mirror <= bound, "{formulation}: {mirror:e}");
+        by_formulation.push(histories);
     }
-    let mirror = histories[0]
-        .iter()
-        .zip(&histories[1])
-        .map(|(p, w)| (p - w).abs())
-        .fold(0.0, f64::max);
-    eprintln!("max |a_piston − a_wall| = {mirror:e}");
-    // a = 1 − Σ w_k J_k: the round-off of a sum of 200 terms near 1.
-    assert!(mirror <= 1e-14, "{mirror:e}");
+    let (lagrangian, eulerian) = (&by_formulation[0], &by_formulation[1]);
+    for (drainage, (l, e)) in Drainage::ALL.iter().zip(lagrangian.iter().zip(eulerian)) {
+        let gap = l
+            .iter()
+            .zip(e)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        eprintln!("{drainage}: max |a_Eulerian − a_Lagrangian| = {gap:e}");
+        // The same O(1/N²) finite volumes in x and in X: they differ at O(a/N²) ≈ 2.5e-9,
+        // far less in practice.
+        assert!(gap < 1e-11, "{drainage}: {gap:e}");
+    }
 }
 
 /// The Lagrangian problem has no explicit X, so a layer drained through the base is the
@@ -141,38 +172,59 @@ fn wall_drainage_mirrors_piston_drainage_under_both_controls() {
 }
 
 /// Whichever end drains, the layer under a load step S settles to the uniform σ'(J) = −S,
-/// a(∞) = 1 − J (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2), and the pore pressure vanishes.
-/// At t = 40 the slowest mode has decayed by e^{−40 π² D/4}, D ≥ 0.3 on the path, far below
-/// round-off, so a(40) is the static state: measured |a(40) − a(∞)| = 2.2e-16 for every
-/// drainage.
+/// a(∞) = 1 − J (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2), and the pore pressure vanishes,
+/// in both formulations. At t = 40 the slowest mode has decayed by e^{−40 π² D/4}, D ≥ 0.3
+/// on the path, far below round-off, so a(40) is the static state: measured
+/// |a(40) − a(∞)| = 2.2e-16 for every drainage (Lagrangian, a = 1 − ∫ J dX) and 7.5e-15,
+/// 2.2e-15, 4.3e-14 (Eulerian `piston`, `wall`, `both`: a the integrated global, exact up to
+/// the mass defect, 2.7e-15, 7.8e-16, 1.3e-14).
 #[test]
 fn every_drainage_settles_to_the_exact_static_settlement() {
     let (phi0, load) = (0.75, 0.2);
     let constitutive = laws("hencky", "kozeny-carman", phi0);
     let exact = 1.0 - static_volume_ratio(constitutive.elasticity(), phi0, load);
-    for drainage in Drainage::ALL {
-        let s = settings(
-            Formulation::Lagrangian,
-            drainage,
-            Grid::FiniteVolume(48),
-            40.0,
-            11,
-        );
-        let r = stress_run(constitutive, Waveform::Step, load, &s);
-        let last = r.samples.last().unwrap();
-        eprintln!("{drainage}: a(40) − a(∞) = {:e}", last.a - exact);
-        assert!((r.final_settlement - exact).abs() < 1e-12, "{drainage}");
-        assert!((last.a - exact).abs() < 1e-14, "{drainage}: {}", last.a);
-        for fields in [last.piston, last.middle, last.wall] {
-            assert!(fields.p.abs() < 1e-9, "{drainage}: p = {}", fields.p);
-        }
-        // The drained ends carry the load in the effective stress on every sample.
-        for sample in &r.samples[1..] {
-            let drained = match drainage {
-                Drainage::Wall => sample.wall,
-                _ => sample.piston,
+    for formulation in [Formulation::Lagrangian, Formulation::Eulerian] {
+        for drainage in Drainage::ALL {
+            let s = settings(formulation, drainage, Grid::FiniteVolume(48), 40.0, 11);
+            let r = stress_run(constitutive, Waveform::Step, load, &s);
+            let last = r.samples.last().unwrap();
+            eprintln!(
+                "{formulation} {drainage}: a(40) − a(∞) = {:e}, mass {:e}",
+                last.a - exact,
+                r.mass_error
+            );
+            assert!((r.final_settlement - exact).abs() < 1e-12, "{drainage}");
+            // Lagrangian: a = 1 − Σ w_k J_k of the uniform J. Eulerian: with the uniform φ_S,
+            // (1 − a) φ_S = ∫ φ dx = φ0 − a + δ (δ the mass defect) gives
+            // a = (φ0 − φ_S + δ)/(1 − φ_S), so the settlement error is δ/(1 − φ_S), 1 − φ_S ≈ 0.31.
+            let bound = match formulation {
+                Formulation::Lagrangian => 1e-14,
+                _ => r.mass_error / 0.3 + 1e-15,
             };
-            assert!((drained.sigma + load).abs() < 1e-12, "{drainage}");
+            assert!(
+                (last.a - exact).abs() < bound,
+                "{formulation} {drainage}: {}",
+                last.a
+            );
+            assert!(
+                r.mass_error < 1e-13,
+                "{formulation} {drainage}: {:e}",
+                r.mass_error
+            );
+            for fields in [last.piston, last.middle, last.wall] {
+                assert!(fields.p.abs() < 1e-9, "{drainage}: p = {}", fields.p);
+            }
+            // The drained ends carry the load in the effective stress on every sample.
+            for sample in &r.samples[1..] {
+                let drained = match drainage {
+                    Drainage::Wall => sample.wall,
+                    _ => sample.piston,
+                };
+                assert!(
+                    (drained.sigma + load).abs() < 1e-12,
+                    "{formulation} {drainage}"
+                );
+            }
         }
     }
 }
@@ -189,21 +241,22 @@ fn every_drainage_settles_to_the_exact_static_settlement() {
 #[test]
 fn fluid_through_the_base_accounts_for_the_settlement() {
     let phi0 = 0.5;
-    for drainage in Drainage::ALL {
-        let s = settings(
-            Formulation::Lagrangian,
-            drainage,
-            Grid::FiniteVolume(100),
-            2.0,
-            801,
-        );
+    for (formulation, drainage) in [Formulation::Lagrangian, Formulation::Eulerian]
+        .into_iter()
+        .flat_map(|f| Drainage::ALL.map(|d| (f, d)))
+    {
+        let s = settings(formulation, drainage, Grid::FiniteVolume(100), 2.0, 801);
         let r = stress_run(
             laws("hencky", "kozeny-carman", phi0),
             Waveform::Sine { period: 2.0 },
             0.1,
             &s,
         );
-        assert!(r.mass_error < 1e-13, "{drainage}: {:e}", r.mass_error);
+        assert!(
+            r.mass_error < 1e-13,
+            "{formulation} {drainage}: {:e}",
+            r.mass_error
+        );
         let share = match drainage {
             Drainage::Piston => 0.0,
             Drainage::Wall => 1.0,
@@ -217,8 +270,10 @@ fn fluid_through_the_base_accounts_for_the_settlement() {
             worst = worst.max((q_base - share * y.a).abs());
             a_max = a_max.max(y.a);
         }
-        eprintln!("{drainage}: max |Q_base − expected| = {worst:e} (max a = {a_max})");
-        assert!(worst < 2e-7, "{drainage}: {worst:e}");
+        eprintln!(
+            "{formulation} {drainage}: max |Q_base − expected| = {worst:e} (max a = {a_max})"
+        );
+        assert!(worst < 2e-7, "{formulation} {drainage}: {worst:e}");
     }
 }
 

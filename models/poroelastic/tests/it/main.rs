@@ -5,6 +5,7 @@ mod common;
 mod consolidation;
 mod constitutive;
 mod continuation;
+mod creep;
 mod diagnosis;
 mod dimensional;
 mod drainage;

@@ -28,68 +28,96 @@ fn settings(formulation: Formulation, grid: Grid, rtol: f64, atol: f64) -> Proto
 /// up to 3S for a load S, so a(t)/a(∞) is Terzaghi's U(t) up to O(S): the time scale changes
 /// by at most 3S, which moves U by at most 3S·max(t U') < 1.5 S = 1.5e-4 at S = 1e-4. The
 /// integration error in U is about rtol/S = 1e-7, the finite-volume error O(1/N²) with
-/// N = 200. Measured: max |U − U_T| = 6.1e-5 over t = 0.02 … 1.
+/// N = 200; the Eulerian form (the piston a global unknown) also on Chebyshev points of
+/// degree 24. Measured: max |U − U_T| = 6.09e-5 (finite volumes, both forms), 6.18e-5
+/// (Chebyshev) over t = 0.02 … 1.
 #[test]
 fn small_load_step_consolidates_like_terzaghi() {
     let load = 1e-4;
-    let constitutive = laws("linear", "constant", 0.5);
-    let protocol = Protocol::stress(Waveform::Step, load, 0.0, constitutive.elasticity()).unwrap();
-    let mut s = settings(
-        Formulation::Lagrangian,
-        Grid::FiniteVolume(200),
-        1e-11,
-        1e-13,
-    );
-    s.t_end = Some(1.0);
-    s.samples = 51;
-    let r = run_protocol(constitutive, protocol, &s).unwrap();
-    // a(∞) = 1 − J with 1 − 1/J = −S.
-    let final_settlement = 1.0 - 1.0 / (1.0 + load);
-    // 1 − J with J ≈ 1 is exact to one unit of round-off of 1 (measured 1.1e-16).
-    assert!((r.final_settlement - final_settlement).abs() <= f64::EPSILON);
-    let mut worst: f64 = 0.0;
-    for sample in r.samples.iter().filter(|s| s.t >= 0.02) {
-        let u = sample.a / final_settlement;
-        worst = worst.max((u - terzaghi(sample.t)).abs());
+    for (formulation, grid) in [
+        (Formulation::Lagrangian, Grid::FiniteVolume(200)),
+        (Formulation::Eulerian, Grid::FiniteVolume(200)),
+        (Formulation::Eulerian, Grid::Chebyshev(24)),
+    ] {
+        let constitutive = laws("linear", "constant", 0.5);
+        let protocol =
+            Protocol::stress(Waveform::Step, load, 0.0, constitutive.elasticity()).unwrap();
+        let mut s = settings(formulation, grid, 1e-11, 1e-13);
+        s.t_end = Some(1.0);
+        s.samples = 51;
+        let r = run_protocol(constitutive, protocol, &s).unwrap();
+        // a(∞) = 1 − J with 1 − 1/J = −S.
+        let final_settlement = 1.0 - 1.0 / (1.0 + load);
+        // 1 − J with J ≈ 1 is exact to one unit of round-off of 1 (measured 1.1e-16).
+        assert!((r.final_settlement - final_settlement).abs() <= f64::EPSILON);
+        let mut worst: f64 = 0.0;
+        for sample in r.samples.iter().filter(|s| s.t >= 0.02) {
+            let u = sample.a / final_settlement;
+            worst = worst.max((u - terzaghi(sample.t)).abs());
+        }
+        eprintln!(
+            "{formulation} {grid:?}: max |U − U_Terzaghi| = {worst:e}, mass {:e}",
+            r.mass_error
+        );
+        assert!(
+            worst < 1.5 * load + 2e-5,
+            "{formulation} {grid:?}: {worst:e}"
+        );
     }
-    eprintln!("max |U − U_Terzaghi| = {worst:e}");
-    assert!(worst < 1.5 * load + 2e-5, "{worst:e}");
     // The series itself: U(0.2) ≈ 0.504 (Terzaghi's classical table: T_v = 0.197 at U = 50%).
     assert!((terzaghi(0.197) - 0.5).abs() < 2e-3);
 }
 
 /// After a load step S the layer settles to the uniform state σ'(J) = −S, a(∞) = 1 − J, for
-/// every built-in law. The run ends at the equilibrium criterion (|J_k − J_∞| ≤ rtol J_∞ +
-/// atol at every node), so the settlement is within that of the exact one.
+/// every built-in law, in both formulations (the Eulerian on both discretisations). The run
+/// ends at the equilibrium criterion (|u_k − u_∞| ≤ rtol u_∞ + atol at every node, u = J or
+/// φ), so the settlement is within that of the exact one: in the Eulerian form, where
+/// a = (φ0 − φ + δ)/(1 − φ) for a uniform φ with mass defect δ, within
+/// (rtol φ_∞ + atol + δ)/(1 − φ_∞)².
 #[test]
 fn load_step_settles_to_the_exact_static_settlement_for_every_law() {
     let (phi0, load) = (0.75, 0.2);
     for elasticity in ["linear", "hencky", "neo-hookean", "log-neo-hookean"] {
-        let constitutive = laws(elasticity, "kozeny-carman", phi0);
-        let law = *constitutive.elasticity();
-        let protocol = Protocol::stress(Waveform::Step, load, 0.0, &law).unwrap();
-        let s = settings(Formulation::Lagrangian, Grid::FiniteVolume(48), 1e-9, 1e-11);
-        let r = run_protocol(constitutive, protocol, &s).unwrap();
-        let exact = 1.0 - static_volume_ratio(&law, phi0, load);
-        let last = r.samples.last().unwrap();
-        assert!(r.at_equilibrium && r.departure <= 1.0);
-        assert!((r.final_settlement - exact).abs() < 1e-12, "{elasticity}");
-        let bound = 1e-9 * (1.0 - exact) + 1e-11;
-        assert!(
-            (last.a - exact).abs() <= bound,
-            "{elasticity}: a = {} vs {exact} (t = {})",
-            last.a,
-            r.t_end
-        );
-        // The piston carries the load: σ'(a, t) = −S on every sample after t = 0.
-        for sample in &r.samples {
-            assert!((sample.piston.sigma + load).abs() < 1e-12, "{elasticity}");
+        for (formulation, grid) in [
+            (Formulation::Lagrangian, Grid::FiniteVolume(48)),
+            (Formulation::Eulerian, Grid::FiniteVolume(48)),
+            (Formulation::Eulerian, Grid::Chebyshev(24)),
+        ] {
+            let constitutive = laws(elasticity, "kozeny-carman", phi0);
+            let law = *constitutive.elasticity();
+            let protocol = Protocol::stress(Waveform::Step, load, 0.0, &law).unwrap();
+            let s = settings(formulation, grid, 1e-9, 1e-11);
+            let r = run_protocol(constitutive, protocol, &s).unwrap();
+            let exact = 1.0 - static_volume_ratio(&law, phi0, load);
+            let last = r.samples.last().unwrap();
+            assert!(r.at_equilibrium && r.departure <= 1.0);
+            assert!((r.final_settlement - exact).abs() < 1e-12, "{elasticity}");
+            let bound = match formulation {
+                Formulation::Lagrangian => 1e-9 * (1.0 - exact) + 1e-11,
+                _ => {
+                    let phi = 1.0 - (1.0 - phi0) / (1.0 - exact);
+                    (1e-9 * phi + 1e-11 + r.mass_error) / (1.0 - phi).powi(2)
+                }
+            };
+            assert!(
+                (last.a - exact).abs() <= bound,
+                "{elasticity} {formulation} {grid:?}: a = {} vs {exact} (t = {})",
+                last.a,
+                r.t_end
+            );
+            // The piston carries the load: σ'(a, t) = −S on every sample after t = 0.
+            for sample in &r.samples {
+                assert!((sample.piston.sigma + load).abs() < 1e-12, "{elasticity}");
+            }
+            assert!(r.samples.len() >= 11);
+            eprintln!(
+                "{elasticity} {formulation} {grid:?}: a(∞) = {exact}, |a − a(∞)| = {:e} \
+                 (bound {bound:e}), equilibrium at t = {}, mass {:e}",
+                (last.a - exact).abs(),
+                r.t_end,
+                r.mass_error
+            );
         }
-        assert!(r.samples.len() >= 11);
-        eprintln!(
-            "{elasticity}: a(∞) = {exact}, equilibrium at t = {}",
-            r.t_end
-        );
     }
 }
 
@@ -230,11 +258,11 @@ fn refusals_name_the_parameter() {
         }
     }
     let stress = Protocol::stress(Waveform::Step, 0.1, 0.0, constitutive.elasticity()).unwrap();
-    let s = settings(Formulation::Eulerian, Grid::Chebyshev(8), 1e-6, 1e-8);
+    let s = settings(Formulation::Linearised, Grid::Chebyshev(8), 1e-6, 1e-8);
     assert!(matches!(
         run_protocol(constitutive, stress, &s),
         Err(PoroError::StressControlFormulation {
-            formulation: "eulerian"
+            formulation: "linearised"
         })
     ));
     assert_eq!(Control::parse("Stress"), Some(Control::Stress));
