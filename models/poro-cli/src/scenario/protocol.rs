@@ -102,21 +102,22 @@ fn out_of_range(name: &'static str, value: impl ToString, allowed: impl ToString
     ScenarioError::out_of_range(name, value, allowed)
 }
 
-/// The formulation of a protocol: the one given, or Lagrangian under stress control (the
-/// Eulerian form needs the piston position as a global unknown, which it does not have).
+/// The formulation of a protocol: the one given, or Lagrangian under stress control by
+/// default (the Eulerian form, with the piston position a global unknown, on request); the
+/// linearised form, on a fixed domain, has no piston position to solve for.
 pub fn formulation(
     control: Control,
     given: Option<Formulation>,
     default: Formulation,
 ) -> Result<Formulation, ScenarioError> {
     match (control, given) {
-        (Control::Stress, Some(f)) if f != Formulation::Lagrangian => Err(out_of_range(
+        (Control::Stress, Some(Formulation::Linearised)) => Err(out_of_range(
             "formulation",
-            f.name(),
-            "lagrangian under control = stress (the load fixes J at the piston; the Eulerian \
-             form would need the piston position as a global unknown)",
+            Formulation::Linearised.name(),
+            "lagrangian or eulerian under control = stress (the linearised domain is fixed, \
+             so the piston position cannot follow the load)",
         )),
-        (Control::Stress, _) => Ok(Formulation::Lagrangian),
+        (Control::Stress, None) => Ok(Formulation::Lagrangian),
         (_, given) => Ok(given.unwrap_or(default)),
     }
 }

@@ -23,65 +23,100 @@ fn rows(path: &Path) -> (String, Vec<Vec<f64>>) {
     (header, rows)
 }
 
+/// The creep run of `formulation` (`None`: the default), with `extra` arguments, in `dir/out`.
+fn creep(dir: &Path, formulation: Option<&str>, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "run",
+        "--phi0",
+        "0.5",
+        "--control",
+        "stress",
+        "--waveform",
+        "step",
+        "--amplitude",
+        "0.1",
+        "--elasticity",
+        "linear",
+        "--discretisation",
+        "finite-volume",
+        "--n",
+        "40",
+        "--rtol",
+        "1e-7",
+        "--atol",
+        "1e-9",
+        "--samples",
+        "21",
+        "--out",
+        "out",
+    ];
+    if let Some(f) = formulation {
+        args.extend(["--formulation", f]);
+    }
+    args.extend(extra);
+    poro(&args, dir)
+}
+
 #[test]
 fn a_creep_run_writes_history_to_equilibrium_and_records_the_protocol() {
-    let dir = tempfile::tempdir().unwrap();
-    let result = poro(
-        &[
-            "run",
-            "--phi0",
-            "0.5",
-            "--control",
-            "stress",
-            "--waveform",
-            "step",
-            "--amplitude",
-            "0.1",
-            "--elasticity",
-            "linear",
-            "--discretisation",
-            "finite-volume",
-            "--n",
-            "40",
-            "--rtol",
-            "1e-7",
-            "--atol",
-            "1e-9",
-            "--samples",
-            "21",
-            "--out",
-            "out",
-        ],
-        dir.path(),
-    );
-    let stderr = String::from_utf8_lossy(&result.stderr);
-    assert!(result.status.success(), "{stderr}");
-    let out = dir.path().join("out");
-    let (header, history) = rows(&out.join("history.csv"));
-    assert_eq!(header, "t,a,phi_piston,sigma_piston,qf_piston,qf_mid");
-    assert_eq!(history.len(), 21);
-    assert_eq!(history[0][0], 0.0);
-    // Linear law: 1 − 1/J = −0.1 at equilibrium, a(∞) = 1 − 1/1.1; the run ends within the
-    // tolerance of it.
-    let exact = 1.0 - 1.0 / 1.1;
-    let last = history.last().unwrap();
-    assert!(
-        (last[1] - exact).abs() < 1e-7 * 1.0 + 1e-9,
-        "{} vs {exact}",
-        last[1]
-    );
-    for row in &history {
-        // σ'(a, t) = −S on every row.
-        assert!((row[3] + 0.1).abs() < 1e-12, "{row:?}");
+    for (given, used) in [(None, "lagrangian"), (Some("eulerian"), "eulerian")] {
+        let dir = tempfile::tempdir().unwrap();
+        let result = creep(dir.path(), given, &[]);
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert!(result.status.success(), "{used}: {stderr}");
+        let out = dir.path().join("out");
+        let (header, history) = rows(&out.join("history.csv"));
+        assert_eq!(header, "t,a,phi_piston,sigma_piston,qf_piston,qf_mid");
+        assert_eq!(history.len(), 21);
+        assert_eq!(history[0][0], 0.0);
+        // Linear law: 1 − 1/J = −0.1 at equilibrium, a(∞) = 1 − 1/1.1; the run ends within the
+        // tolerance of it.
+        let exact = 1.0 - 1.0 / 1.1;
+        let last = history.last().unwrap();
+        assert!(
+            (last[1] - exact).abs() < 1e-7 * 1.0 + 1e-9,
+            "{used}: {} vs {exact}",
+            last[1]
+        );
+        for row in &history {
+            // σ'(a, t) = −S on every row.
+            assert!((row[3] + 0.1).abs() < 1e-12, "{used}: {row:?}");
+        }
+        let summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        assert_eq!(summary["protocol"]["control"], "stress");
+        assert_eq!(summary["protocol"]["waveform"], "step");
+        assert_eq!(summary["protocol"]["at_equilibrium"], true);
+        assert_eq!(summary["parameters"]["formulation"], used);
+        assert!((summary["protocol"]["final_settlement"].as_f64().unwrap() - exact).abs() < 1e-15);
+        assert!(!out.join("cycle.csv").exists());
     }
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["protocol"]["control"], "stress");
-    assert_eq!(summary["protocol"]["waveform"], "step");
-    assert_eq!(summary["protocol"]["at_equilibrium"], true);
-    assert_eq!(summary["parameters"]["formulation"], "lagrangian");
-    assert!((summary["protocol"]["final_settlement"].as_f64().unwrap() - exact).abs() < 1e-15);
-    assert!(!out.join("cycle.csv").exists());
+}
+
+/// An explicit Eulerian creep run (the piston a global unknown) agrees with the default
+/// Lagrangian one on the same samples: the two 40-cell finite-volume discretisations (in x
+/// and in X) differ at O(a(∞)/N²) = 5.7e-5; measured max |a_E − a_L| = 1.1e-5, and
+/// |φ_E − φ_L| at the piston is zero (both Dirichlet: φ_S).
+#[test]
+fn an_eulerian_creep_run_agrees_with_the_lagrangian_one() {
+    let history = |formulation| {
+        let dir = tempfile::tempdir().unwrap();
+        let result = creep(dir.path(), formulation, &["--t-end", "1"]);
+        let stderr = String::from_utf8_lossy(&result.stderr);
+        assert_eq!(result.status.code(), Some(0), "{formulation:?}: {stderr}");
+        rows(&dir.path().join("out").join("history.csv")).1
+    };
+    let (e, l) = (history(Some("eulerian")), history(None));
+    assert_eq!(e.len(), l.len());
+    let mut worst: f64 = 0.0;
+    for (x, y) in e.iter().zip(&l) {
+        assert_eq!(x[0], y[0]);
+        worst = worst.max((x[1] - y[1]).abs());
+        assert!((x[2] - y[2]).abs() < 1e-15, "{x:?} vs {y:?}");
+    }
+    eprintln!("max |a_Eulerian − a_Lagrangian| = {worst:e}");
+    assert!(worst < (1.0 - 1.0 / 1.1) / 1600.0, "{worst:e}");
 }
 
 #[test]
@@ -186,7 +221,7 @@ fn bad_protocol_input_exits_2_names_the_parameter_and_writes_nothing() {
                 "--control",
                 "stress",
                 "--formulation",
-                "eulerian",
+                "linearised",
                 "--waveform",
                 "step",
             ],
