@@ -42,11 +42,12 @@ fn run(formulation: Formulation, drainage: Drainage, grid: Grid, w: Waveform) ->
 /// The mass identity of the creep system (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2, to
 /// t = 1.5). On finite volumes in conserved variables `Σ V_i φ̄_i + a` is a linear invariant
 /// (the probes are the discrete boundary fluxes), so it holds to round-off for every
-/// waveform and drainage: measured ≤ 1.6e-14. Chebyshev collocation conserves it too, except
-/// at a jump of the load: the Dirichlet node jumps from the pre-load porosity to φ_S(0⁺)
-/// without a flux, which changes `∫ φ dx` by `w_b (1 − a₀) Δφ` (w_b = 1/(2(n² − 1)) the
-/// Clenshaw–Curtis end weight on [0, 1]), once per drained end; that is the whole defect:
-/// measured |defect − jump| ≤ 3e-16 for the step, defect ≤ 9e-14 for the continuous waveforms.
+/// waveform and drainage: measured ≤ 1.6e-14. Chebyshev collocation keeps it to round-off
+/// from the first step on (measured ≤ 9e-14); only the sample at t = 0⁺ of a load step
+/// departs: its profile is discontinuous (the Dirichlet node already at φ_S, the rest at the
+/// pre-load porosity), and the nodal quadrature gives it the end node's share
+/// `w_b (1 − a₀)(φ_S − φ_pre)` (w_b = 1/(2(n² − 1)) the Clenshaw–Curtis end weight on [0, 1],
+/// n even), once per drained end: measured to 3e-16 of that.
 #[test]
 fn eulerian_creep_conserves_mass_for_every_protocol_and_drainage() {
     let n = 24;
@@ -64,19 +65,29 @@ fn eulerian_creep_conserves_mass_for_every_protocol_and_drainage() {
                 Grid::Chebyshev(n),
                 w.clone(),
             );
+            let later = |r: &ProtocolResult| {
+                r.samples
+                    .iter()
+                    .filter(|s| s.t > 0.0)
+                    .map(|s| s.mass_defect.abs())
+                    .fold(0.0, f64::max)
+            };
             let ends = if drainage == Drainage::Both { 2.0 } else { 1.0 };
             let jump = if name == "step" {
                 let constitutive = laws("hencky", "kozeny-carman", PHI0);
                 let j = poroelastic::protocol::StaticBranch::of(constitutive.elasticity())
                     .volume_ratio(constitutive.elasticity(), LOAD);
                 let phi_s = 1.0 - (1.0 - PHI0) / j;
-                ends * (PHI0 - phi_s) / (2.0 * (n * n - 1) as f64)
+                ends * (phi_s - PHI0) / (2.0 * (n * n - 1) as f64)
             } else {
                 0.0
             };
+            let start = cheb.samples[0].mass_defect;
             eprintln!(
-                "{name} {drainage}: mass defect FV {:e}, Chebyshev {:e} (jump {jump:e})",
-                fv.mass_error, cheb.mass_error
+                "{name} {drainage}: mass defect FV {:e}, Chebyshev {:e} after t = 0, \
+                 {start:e} at t = 0 (jump {jump:e})",
+                fv.mass_error,
+                later(&cheb)
             );
             assert!(
                 fv.mass_error < 1e-13,
@@ -84,9 +95,13 @@ fn eulerian_creep_conserves_mass_for_every_protocol_and_drainage() {
                 fv.mass_error
             );
             assert!(
-                (cheb.mass_error - jump).abs() < 2e-13,
-                "{name} {drainage}: {:e} vs {jump:e}",
-                cheb.mass_error
+                later(&cheb) < 1e-13,
+                "{name} {drainage}: {:e}",
+                later(&cheb)
+            );
+            assert!(
+                (start - jump).abs() < 1e-15,
+                "{name} {drainage}: {start:e} vs {jump:e}"
             );
         }
     }
