@@ -119,6 +119,10 @@ pub struct Outcome {
     pub wall_seconds: f64,
     /// The typed error and advice (errors), or why the defaults were not verified (corrected).
     pub message: String,
+    /// The protocol's exact check (`settlement`, `terzaghi`; empty for none).
+    pub exact_check: &'static str,
+    /// Its error (NaN for none).
+    pub exact_error: f64,
 }
 
 /// A verified run's numbers.
@@ -154,13 +158,14 @@ fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
         permeability: Some(LawSpec::new(case.permeability)),
         discretisation: Some(case.discretisation),
         integrator: Some(case.integrator),
+        drainage: Some(case.drainage),
         ..ScenarioFile::default()
     }
     .resolve()
 }
 
 /// The coarse grid of the agreement check.
-fn coarse(grid: &Grid) -> Grid {
+pub(super) fn coarse(grid: &Grid) -> Grid {
     match *grid {
         Grid::Chebyshev(n) => Grid::Chebyshev((2 * n).div_ceil(3)),
         Grid::FiniteVolume(n) => Grid::FiniteVolume(n / 2),
@@ -170,7 +175,7 @@ fn coarse(grid: &Grid) -> Grid {
 
 /// The fine grid of the agreement check, when the coarse one disagrees: 1.5 × the Chebyshev
 /// degree, twice the cells (none beyond `MAX_N`).
-fn fine(grid: &Grid) -> Option<Grid> {
+pub(super) fn fine(grid: &Grid) -> Option<Grid> {
     let max = poroelastic::defaults::MAX_N;
     let finer = match *grid {
         Grid::Chebyshev(n) => Grid::Chebyshev(3 * n / 2),
@@ -373,8 +378,12 @@ fn attempt(
     })
 }
 
-/// Runs one case: the defaults, then (if they fail other than by a defect) the correction.
+/// Runs one case: the defaults, then (if they fail other than by a defect) the correction; a
+/// history case by `super::history`.
 pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
+    if !case.is_periodic() {
+        return super::history::run_case(case, budget);
+    }
     let start = Instant::now();
     let outcome = |class, v: Option<Verified>, n, correction: String, message: String| {
         let v = v.unwrap_or(Verified {
@@ -403,6 +412,8 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
             check_n: v.check_n,
             wall_seconds: start.elapsed().as_secs_f64(),
             message,
+            exact_check: "",
+            exact_error: f64::NAN,
         }
     };
     let scenario = match scenario(case) {

@@ -6,19 +6,25 @@
 //! permeability pairs; the discretisations (Chebyshev, finite volumes) × integrators (BDF,
 //! Radau IIA, SDIRK), 6 methods.
 //!
-//! **Full map**: every admissible (φ0, A) pair (31) crossed with every T (7), 217 physical
+//! These are the **periodic cases** (the displacement sine from rest, to its periodic regime),
+//! with the drainage (piston, wall, both) as a further axis; the **history cases** (the other
+//! protocols, offsets, formulations) follow them in each map ([`super::protocols`]).
+//!
+//! **Full map**: every admissible (φ0, A) pair (31) crossed with every T (7), 217 periodic
 //! cases; case `i` of that list gets law pair `i mod 12` and method `(i + ⌊i/12⌋) mod 6`, a
 //! rotation (as in a Latin square) under which consecutive blocks of 72 cases meet every law
 //! × method combination once, so each of the 12 × 6 combinations occurs 3 times and every law
-//! pair meets every T and every φ0.
+//! pair meets every T and every φ0; drainage `⌊i/7⌋ mod 3` (one per (φ0, A) pair, so every
+//! drainage meets every T, and every φ0 through its 5 to 7 amplitudes).
 //!
-//! **Quick map** (CI, `--quick`): 42 cases. Case `i` takes T number `i mod 7`, the (φ0, A) pair
-//! number `(5 i) mod 31` (5 is prime to 31, so the first 31 cases visit every pair once), law
-//! pair `i mod 12`, discretisation `⌊i/2⌋ mod 2` and integrator `i mod 3`. Every value of every
-//! axis occurs (checked by a unit test).
+//! **Quick map** (CI, `--quick`): 42 periodic cases. Case `i` takes T number `i mod 7`, the
+//! (φ0, A) pair number `(5 i) mod 31` (5 is prime to 31, so the first 31 cases visit every pair
+//! once), law pair `i mod 12`, discretisation `⌊i/2⌋ mod 2`, integrator `i mod 3` and drainage
+//! `⌊i/7⌋ mod 3`. Every value of every axis occurs (checked by a unit test).
 
 use crate::scenario::{Discretisation, Integrator};
-use poroelastic::{ElasticityKind, PermeabilityKind};
+use poroelastic::simulation::{Drainage, Formulation};
+use poroelastic::{Control, ElasticityKind, PermeabilityKind, WaveformKind};
 use std::f64::consts::PI;
 
 /// The paper's elasticity laws (the map of `docs/stability.md`; the Holmes–Mow laws, added
@@ -44,7 +50,7 @@ pub const PHI0: [f64; 5] = [0.1, 0.25, 0.5, 0.75, 0.9];
 pub const AMPLITUDES: [f64; 6] = [1e-4, 1e-3, 0.01, 0.05, 0.1, 0.2];
 /// Periods in units of π.
 pub const PERIODS_OVER_PI: [f64; 7] = [1e-4, 1e-3, 0.01, 0.1, 1.0, 10.0, 100.0];
-/// Cases of the quick map.
+/// Periodic cases of the quick map.
 pub const QUICK_CASES: usize = 42;
 
 /// One case of the map.
@@ -66,12 +72,40 @@ pub struct Case {
     pub discretisation: Discretisation,
     /// Integrator.
     pub integrator: Integrator,
+    /// What the piston prescribes (A and the offset are loads under stress control).
+    pub control: Control,
+    /// The waveform.
+    pub waveform: WaveformKind,
+    /// Which ends drain.
+    pub drainage: Drainage,
+    /// The static pre-load (0: none).
+    pub offset: f64,
+    /// The formulation (`None`: `poro run`'s default).
+    pub formulation: Option<Formulation>,
 }
 
 impl Case {
     /// T.
     pub fn period(&self) -> f64 {
         self.period_over_pi * PI
+    }
+
+    /// Whether the case is run to its periodic regime (the displacement sine from rest).
+    pub fn is_periodic(&self) -> bool {
+        self.control == Control::Displacement
+            && self.waveform == WaveformKind::Sine
+            && self.offset == 0.0
+    }
+
+    /// Whether Terzaghi's curve is the case's exact check: a small load step on a layer of
+    /// linear elasticity and constant permeability, from rest.
+    pub fn linear_limit(&self) -> bool {
+        self.control == Control::Stress
+            && self.waveform == WaveformKind::Step
+            && self.offset == 0.0
+            && self.elasticity == ElasticityKind::Linear
+            && self.permeability == PermeabilityKind::Constant
+            && self.amplitude <= super::protocols::LINEAR_LOAD
     }
 }
 
@@ -92,7 +126,7 @@ pub fn amplitude_pairs() -> Vec<(f64, f64)> {
 }
 
 /// Law pair `k` of the 12 (elasticity-major).
-fn law_pair(k: usize) -> (ElasticityKind, PermeabilityKind) {
+pub(crate) fn law_pair(k: usize) -> (ElasticityKind, PermeabilityKind) {
     let k = k % (ELASTICITY.len() * PERMEABILITY.len());
     (
         ELASTICITY[k / PERMEABILITY.len()],
@@ -101,7 +135,7 @@ fn law_pair(k: usize) -> (ElasticityKind, PermeabilityKind) {
 }
 
 /// Method `k` of the 6 (discretisation-major).
-fn method(k: usize) -> (Discretisation, Integrator) {
+pub(crate) fn method(k: usize) -> (Discretisation, Integrator) {
     let k = k % (DISCRETISATIONS.len() * INTEGRATORS.len());
     (
         DISCRETISATIONS[k / INTEGRATORS.len()],
@@ -109,6 +143,7 @@ fn method(k: usize) -> (Discretisation, Integrator) {
     )
 }
 
+/// Periodic case `id`.
 fn case(
     id: usize,
     (phi0, amplitude): (f64, f64),
@@ -125,11 +160,25 @@ fn case(
         permeability: laws.1,
         discretisation: numerics.0,
         integrator: numerics.1,
+        control: Control::Displacement,
+        waveform: WaveformKind::Sine,
+        drainage: Drainage::ALL[(id / PERIODS_OVER_PI.len()) % Drainage::ALL.len()],
+        offset: 0.0,
+        formulation: None,
     }
 }
 
-/// The full map (217 cases).
-pub fn full() -> Vec<Case> {
+/// The periodic cases, then the history cases numbered after them.
+fn with_history(mut cases: Vec<Case>, history: Vec<Case>) -> Vec<Case> {
+    for mut c in history {
+        c.id = cases.len();
+        cases.push(c);
+    }
+    cases
+}
+
+/// The periodic cases of the full map (217).
+fn full_periodic() -> Vec<Case> {
     let pairs = amplitude_pairs();
     let mut cases = Vec::new();
     for &pair in &pairs {
@@ -141,8 +190,8 @@ pub fn full() -> Vec<Case> {
     cases
 }
 
-/// The quick map (42 cases).
-pub fn quick() -> Vec<Case> {
+/// The periodic cases of the quick map (42).
+fn quick_periodic() -> Vec<Case> {
     let pairs = amplitude_pairs();
     (0..QUICK_CASES)
         .map(|i| {
@@ -156,6 +205,16 @@ pub fn quick() -> Vec<Case> {
             )
         })
         .collect()
+}
+
+/// The full map: 217 periodic cases, then 114 history cases.
+pub fn full() -> Vec<Case> {
+    with_history(full_periodic(), super::protocols::full())
+}
+
+/// The quick map: 42 periodic cases, then 18 history cases.
+pub fn quick() -> Vec<Case> {
+    with_history(quick_periodic(), super::protocols::quick())
 }
 
 #[cfg(test)]
@@ -190,7 +249,19 @@ mod tests {
         for m in INTEGRATORS {
             assert!(cases.iter().any(|c| c.integrator == m), "{m}");
         }
-        assert!(cases.iter().all(|c| c.amplitude < c.phi0));
+        for d in Drainage::ALL {
+            for t in PERIODS_OVER_PI {
+                assert!(
+                    cases
+                        .iter()
+                        .any(|c| c.drainage == d && c.period_over_pi == t),
+                    "{d} T = {t}π"
+                );
+            }
+        }
+        assert!(cases
+            .iter()
+            .all(|c| c.amplitude < c.phi0 && c.is_periodic()));
     }
 
     #[test]
@@ -198,9 +269,14 @@ mod tests {
         // 31 pairs: φ0 = 0.1 has 4 common amplitudes + 0.09; 0.25 and 0.5 have 6 + 0.9φ0;
         // 0.75 and 0.9 have 6 (0.9φ0 ≥ 0.5).
         assert_eq!(amplitude_pairs().len(), 5 + 7 + 7 + 6 + 6);
-        let full = full();
+        let full = full_periodic();
         assert_eq!(full.len(), 31 * 7);
         covers(&full);
+        for d in Drainage::ALL {
+            for phi0 in PHI0 {
+                assert!(full.iter().any(|c| c.drainage == d && c.phi0 == phi0));
+            }
+        }
         // Every law × method combination occurs 3 times in the full map.
         for k in 0..12 {
             for m in 0..6 {
@@ -218,8 +294,14 @@ mod tests {
                 assert!(n >= 3, "{e} {p} {d} {i}: {n}");
             }
         }
-        let quick = quick();
+        let quick = quick_periodic();
         assert!(quick.len() >= 40);
         covers(&quick);
+        // The maps number their cases in order, history cases after the periodic ones.
+        for map in [super::full(), super::quick()] {
+            assert!(map.iter().enumerate().all(|(i, c)| c.id == i));
+            let periodic = map.iter().filter(|c| c.is_periodic()).count();
+            assert!(map[..periodic].iter().all(Case::is_periodic));
+        }
     }
 }

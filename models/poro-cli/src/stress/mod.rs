@@ -8,7 +8,9 @@
 pub mod case;
 pub mod design;
 pub mod figure;
+pub mod history;
 pub mod long;
+pub mod protocols;
 pub mod report;
 
 use crate::console::Console;
@@ -22,7 +24,7 @@ use std::path::PathBuf;
 /// `poro stress` options.
 #[derive(Debug, Args)]
 pub struct StressArgs {
-    /// The representative subset (42 cases, every axis value) that CI runs.
+    /// The representative subset (60 cases, every axis value) that CI runs.
     #[arg(long)]
     pub quick: bool,
     /// The long run instead: 10,000 cycles at T = π, A = 0.2 (mass, drift, memory).

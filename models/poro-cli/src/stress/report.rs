@@ -9,7 +9,8 @@ use std::io;
 /// Header of `stress.csv`.
 pub const HEADER: &str = "id,phi0,amplitude,period_over_pi,elasticity,permeability,\
 discretisation,integrator,outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,\
-phi_max,agreement,wall_seconds,message,check_n";
+phi_max,agreement,wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,\
+exact_check,exact_error";
 
 /// The CSV text, one row per case in design order (written by the `csv` crate: text fields
 /// are quoted where they hold a comma or a quote).
@@ -40,6 +41,13 @@ pub fn csv(outcomes: &[Outcome]) -> io::Result<String> {
                 format!("{:.3}", o.wall_seconds),
                 o.message.clone(),
                 o.check_n.to_string(),
+                c.control.to_string(),
+                c.waveform.to_string(),
+                c.drainage.to_string(),
+                c.offset.to_string(),
+                c.formulation.map_or(String::new(), |f| f.to_string()),
+                o.exact_check.to_string(),
+                format!("{:e}", o.exact_error),
             ]
         }),
     )
@@ -55,8 +63,9 @@ fn letter(class: Class) -> char {
     }
 }
 
-/// The counts per outcome, and a text heat map: rows (φ0, A), columns T/π, each cell the
-/// outcomes of the cases there (P pass, C corrected, E error, U unverified, D defect, · none).
+/// The counts per outcome, a text heat map (rows (φ0, A), columns T/π, each cell the outcomes
+/// of the cases there: P pass, C corrected, E error, U unverified, D defect, · none) and the
+/// same by protocol (rows control, waveform and whether pre-loaded; columns the drainage).
 pub fn summary(outcomes: &[Outcome]) -> String {
     let mut out = String::new();
     let classes = [
@@ -94,6 +103,43 @@ pub fn summary(outcomes: &[Outcome]) -> String {
             let cell: String = here
                 .iter()
                 .filter(|o| o.case.period_over_pi == t)
+                .map(|o| letter(o.class))
+                .collect();
+            let _ = write!(
+                out,
+                " {} |",
+                if cell.is_empty() { "·".into() } else { cell }
+            );
+        }
+        let _ = writeln!(out);
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "| control | waveform | offset | piston | wall | both |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    let mut protocols: Vec<_> = outcomes
+        .iter()
+        .map(|o| (o.case.control, o.case.waveform, o.case.offset > 0.0))
+        .collect();
+    protocols.dedup();
+    protocols.sort_by_key(|&(c, w, l)| (c as u8, w as u8, l));
+    protocols.dedup();
+    for (control, waveform, loaded) in protocols {
+        let _ = write!(
+            out,
+            "| {control} | {waveform} | {} |",
+            if loaded { "o" } else { "0" }
+        );
+        for drainage in poroelastic::simulation::Drainage::ALL {
+            let cell: String = outcomes
+                .iter()
+                .filter(|o| {
+                    let c = &o.case;
+                    (c.control, c.waveform, c.offset > 0.0, c.drainage)
+                        == (control, waveform, loaded, drainage)
+                })
                 .map(|o| letter(o.class))
                 .collect();
             let _ = write!(

@@ -1,5 +1,6 @@
-//! The CI subset of the stability map: `poro stress --quick` (42 cases covering every value of
-//! every axis, `src/stress/design.rs`). Every case must end as a verified result (`pass`, or
+//! The CI subset of the stability map: `poro stress --quick` (42 periodic and 18 history cases
+//! covering every value of every axis, `src/stress/design.rs`, `src/stress/protocols.rs`).
+//! Every case must end as a verified result (`pass`, or
 //! `corrected` with the correction named) or a typed error carrying one of the documented
 //! messages of `docs/stability.md`; never unverified, a defect (panic, NaN, porosity outside
 //! (0, 1) in a returned result) or without an end (each run has a cycle and a step budget).
@@ -9,7 +10,7 @@ use std::collections::HashMap;
 use std::process::Command;
 
 /// The advice sentences of `poroelastic::defaults` that `docs/stability.md` documents.
-const DOCUMENTED: [&str; 7] = [
+const DOCUMENTED: [&str; 8] = [
     "the pores close at the piston",
     "the solid fraction vanishes at the piston",
     "the layer at the piston is stretched to φ",
@@ -17,6 +18,7 @@ const DOCUMENTED: [&str; 7] = [
     "the step budget",
     "not periodic after",
     "the wall-clock budget",
+    "the steps collapsed at t =",
 ];
 
 #[test]
@@ -37,12 +39,13 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         header.join(","),
         "id,phi0,amplitude,period_over_pi,elasticity,permeability,discretisation,integrator,\
          outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,phi_max,agreement,\
-         wall_seconds,message,check_n"
+         wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,exact_check,\
+         exact_error"
     );
     let rows: Vec<HashMap<String, String>> = lines
         .map(|l| header.iter().cloned().zip(fields(l)).collect())
         .collect();
-    assert_eq!(rows.len(), 42);
+    assert_eq!(rows.len(), 60);
     let num = |r: &HashMap<String, String>, k: &str| -> f64 { r[k].parse().unwrap() };
     // Every axis value occurs (the design's own unit test checks the (φ0, A) pairs).
     for (axis, values) in [
@@ -67,6 +70,11 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         ),
         ("discretisation", vec!["chebyshev", "finite-volume"]),
         ("integrator", vec!["bdf", "radau5", "sdirk"]),
+        ("control", vec!["displacement", "stress"]),
+        ("waveform", vec!["sine", "step", "ramp-hold"]),
+        ("drainage", vec!["piston", "wall", "both"]),
+        ("formulation", vec!["", "eulerian", "lagrangian"]),
+        ("exact_check", vec!["", "settlement", "terzaghi"]),
     ] {
         for v in values {
             assert!(rows.iter().any(|r| r[axis] == v), "{axis} = {v} missing");
@@ -76,6 +84,42 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         let id = &r["id"];
         assert!(num(r, "wall_seconds").is_finite());
         match r["outcome"].as_str() {
+            "pass" | "corrected" if r["regime"] == "history" => {
+                // The verification of src/stress/history.rs, re-checked from the file: the mass
+                // identity to round-off, or to the accuracy target for the Eulerian creep system
+                // on Chebyshev points (its Dirichlet node's truncation error).
+                let creep_chebyshev = r["control"] == "stress"
+                    && r["formulation"] == "eulerian"
+                    && r["discretisation"] == "chebyshev";
+                let mass = if creep_chebyshev { 1e-5 } else { 1e-10 };
+                assert!(num(r, "mass_rel") <= mass, "{id}: {r:?}");
+                assert!(num(r, "agreement") <= 1e-5, "{id}: {r:?}");
+                assert!(
+                    num(r, "check_n") >= 4.0 && r["check_n"] != r["n"],
+                    "{id}: {r:?}"
+                );
+                assert!(
+                    num(r, "phi_min") > 0.0 && num(r, "phi_max") < 1.0,
+                    "{id}: {r:?}"
+                );
+                // Every protocol with an end state is checked against it: Terzaghi's curve in
+                // the linear limit (within 1.5 S + 2e-5), the exact static settlement otherwise.
+                let expected = match (r["waveform"].as_str(), r["elasticity"].as_str()) {
+                    ("sine", _) => "",
+                    ("step", "linear") if r["permeability"] == "constant" => "terzaghi",
+                    _ => "settlement",
+                };
+                assert_eq!(r["exact_check"], expected, "{id}: {r:?}");
+                match expected {
+                    "terzaghi" => assert!(
+                        num(r, "exact_error") <= 1.5 * num(r, "amplitude") + 2e-5,
+                        "{id}: {r:?}"
+                    ),
+                    "settlement" => assert!(num(r, "exact_error") <= 1e-6, "{id}: {r:?}"),
+                    _ => assert!(num(r, "exact_error").is_nan(), "{id}: {r:?}"),
+                }
+                assert_eq!(r["correction"].is_empty(), r["outcome"] == "pass", "{id}");
+            }
             "pass" | "corrected" => {
                 // The verification of src/stress/case.rs, re-checked from the file.
                 assert!(num(r, "mass_rel") <= 1e-10, "{id}: {r:?}");

@@ -42,9 +42,10 @@ fn run(formulation: Formulation, drainage: Drainage, grid: Grid, w: Waveform) ->
 /// The mass identity of the creep system (Hencky, Kozeny–Carman, φ0 = 0.75, S = 0.2, to
 /// t = 1.5). On finite volumes in conserved variables `Σ V_i φ̄_i + a` is a linear invariant
 /// (the probes are the discrete boundary fluxes), so it holds to round-off for every
-/// waveform and drainage: measured ≤ 1.6e-14. Chebyshev collocation keeps it to round-off
-/// from the first step on (measured ≤ 9e-14); only the sample at t = 0⁺ of a load step
-/// departs: its profile is discontinuous (the Dirichlet node already at φ_S, the rest at the
+/// waveform and drainage: measured ≤ 1.6e-14. On Chebyshev points the Dirichlet node's
+/// balance row is replaced by φ = φ_S, so the defect is that row's residual times the node's
+/// weight, a truncation error, here below round-off from the first step on (measured
+/// ≤ 9e-14); only the sample at t = 0⁺ of a load step departs: its profile is discontinuous (the Dirichlet node already at φ_S, the rest at the
 /// pre-load porosity), and the nodal quadrature gives it the end node's share
 /// `w_b (1 − a₀)(φ_S − φ_pre)` (w_b = 1/(2(n² − 1)) the Clenshaw–Curtis end weight on [0, 1],
 /// n even), once per drained end: measured to 3e-16 of that.
