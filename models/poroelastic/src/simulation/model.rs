@@ -154,8 +154,7 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         options
     }
 
-    /// The porosity at the nodes of the integrated state `z` at time `t` (up to the factor
-    /// `h(t)` in the Eulerian form, which is the same at equal phases of a periodic loading).
+    /// The porosity at the nodes of the integrated state `z` at time `t`.
     pub fn porosity_values(&self, t: f64, z: &[f64]) -> Vec<f64> {
         let law = self.sys.law();
         let y = self.sys.field(t, z);
