@@ -73,7 +73,7 @@ pub struct ScenarioArgs {
     pub ramp_cycles: Option<usize>,
     /// What the piston prescribes: displacement (default; --amplitude and --offset are
     /// positions) or stress (they are loads S, compression positive, scaled by M; the
-    /// formulation is then lagrangian).
+    /// formulation is then lagrangian unless --formulation eulerian is given).
     #[arg(long, value_parser = parse::<Control>)]
     pub control: Option<Control>,
     /// Waveform: sine (default, the paper's), step (stress control only), ramp-hold (linear
