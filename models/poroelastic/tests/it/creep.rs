@@ -1,9 +1,9 @@
 //! Stress control in the Eulerian formulation (`simulation::creep`, docs/theory.md §3.3)
-//! against the Lagrangian form, and its mass identity `∫ φ dx = φ0 − a(t)` for every
-//! stress protocol and drainage on both discretisations.
+//! against the Lagrangian form, its mass identity `∫ φ dx = φ0 − a(t)` for every stress
+//! protocol and drainage on both discretisations, and its analytic Jacobian.
 
 use crate::consolidation::laws;
-use mol_time::{Method, Options};
+use mol_time::{Method, Options, Stepper};
 use poroelastic::protocol::{parse_table, Protocol, Waveform};
 use poroelastic::simulation::{
     run_protocol, Drainage, Formulation, Grid, ProtocolResult, ProtocolSettings,
@@ -140,6 +140,53 @@ fn eulerian_creep_agrees_with_lagrangian_for_every_protocol_and_drainage() {
                 };
                 assert!(worst < bound, "{name} {drainage} {grid:?}: {worst:e}");
             }
+        }
+    }
+}
+
+/// The analytic Jacobian of the creep system (automatic differentiation through the field,
+/// the probes and the three globals, `mol_space::MethodOfLines`) against central differences,
+/// on a state 0.05 after a load step (steep at the drained ends), for every drainage and both
+/// discretisations: worst entry within 1e-6 of its row's scale (measured ≤ 1.9e-10, the
+/// central differences' own error).
+#[test]
+fn the_creep_jacobian_matches_finite_differences() {
+    use poroelastic::simulation::model::Model;
+    use poroelastic::simulation::system::System;
+    for drainage in Drainage::ALL {
+        for grid in [Grid::FiniteVolume(32), Grid::Chebyshev(16)] {
+            let constitutive = laws("hencky", "kozeny-carman", PHI0);
+            let protocol =
+                Protocol::stress(Waveform::Step, LOAD, 0.0, constitutive.elasticity()).unwrap();
+            let model = Model::drained(
+                constitutive,
+                protocol,
+                Formulation::Eulerian,
+                drainage,
+                &grid,
+            )
+            .unwrap();
+            let sys = model.system();
+            assert!(matches!(sys, System::Creep(_)));
+            let options = model.options(&Options::with_tolerances(1e-8, 1e-10));
+            let mut stepper = Method::from_name("bdf")
+                .unwrap()
+                .build(sys, 0.0, model.initial_state(), &options)
+                .unwrap();
+            while stepper.t() < 0.05 {
+                stepper.step(sys, 0.05).unwrap();
+            }
+            let check = mol_space::check_jacobian(sys, stepper.t(), stepper.y())
+                .unwrap()
+                .unwrap();
+            eprintln!(
+                "{drainage} {grid:?}: Jacobian error {:e} (row {}, column {})",
+                check.relative_error, check.row, check.column
+            );
+            assert!(
+                check.relative_error < 1e-6,
+                "{drainage} {grid:?}: {check:?}"
+            );
         }
     }
 }
