@@ -61,7 +61,7 @@ fn export(grid: &Grid) -> Result<(String, String), Box<dyn std::error::Error>> {
         p.amplitude(),
         p.period()
     )?;
-    let name = match sys.inner().discretisation() {
+    let name = match sys.discretisation() {
         AnyDiscretisation::FiniteVolume(fv) => {
             let g = fv.grid();
             write!(

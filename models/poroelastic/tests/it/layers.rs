@@ -9,6 +9,7 @@
 use crate::consolidation::{laws, static_volume_ratio};
 use mol_time::{Method, Options};
 use poroelastic::protocol::{Control, Protocol, Waveform};
+use poroelastic::simulation::model::System;
 use poroelastic::simulation::{
     run_layered_protocol, run_protocol, Drainage, Formulation, Grid, Layer, Layered,
     ProtocolSettings,
@@ -283,8 +284,11 @@ fn the_layered_jacobian_is_exact() {
         &Grid::FiniteVolume(30),
     )
     .unwrap();
-    let sys = model.system().inner();
-    let y0 = model.system().unshift(0.0, model.initial_state());
+    let System::Prescribed(shifted) = model.system() else {
+        panic!("a layered model is a conservation law with its exact total");
+    };
+    let sys = shifted.inner();
+    let y0 = shifted.unshift(0.0, model.initial_state());
     let y: Vec<f64> = y0
         .iter()
         .zip(sys.positions(0.0))
