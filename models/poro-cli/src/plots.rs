@@ -148,17 +148,19 @@ pub fn periodic_figure(run: &RunResult) -> Figure {
 pub fn history_figure(run: &ProtocolRun) -> Figure {
     let s = &run.scenario;
     let p = &s.protocol;
+    let material = if s.layers.is_empty() {
+        format!(
+            "φ0 = {} ({}, {})",
+            s.phi0, s.laws.elasticity, s.laws.permeability
+        )
+    } else {
+        format!("{} layers, mean φ0 = {}", s.layers.len(), s.phi0)
+    };
     Figure {
         name: "run",
         title: format!(
-            "poro run: {} control, {}, amplitude {}, offset {}, φ0 = {} ({}, {})",
-            p.control,
-            p.waveform,
-            s.amplitude,
-            p.offset,
-            s.phi0,
-            s.laws.elasticity,
-            s.laws.permeability
+            "poro run: {} control, {}, amplitude {}, offset {}, {material}",
+            p.control, p.waveform, s.amplitude, p.offset
         ),
         columns: COLUMNS,
         panels: piston_panels(&run.result.samples, "from t = 0"),
