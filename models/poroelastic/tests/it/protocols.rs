@@ -232,6 +232,59 @@ fn round_trip_error(rows: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The reverse: a stress ramp-hold's piston position, fed back as a displacement table,
+/// reproduces its piston stress; again the table's interpolation error, first order in the
+/// spacing of its rows (a(t) − a(t_c) behaves like √(t − t_c) after the ramp's corners).
+/// Measured: max |σ'_back − σ'_forward| = 1.18e-4, 5.79e-5, 2.84e-5 with 201, 401 and 801 rows
+/// (S = 0.05), halving with h.
+#[test]
+fn piston_position_fed_back_as_a_displacement_table_reproduces_the_load() {
+    let errors: Vec<f64> = [201, 401, 801].map(reverse_round_trip_error).to_vec();
+    for pair in errors.windows(2) {
+        let rate = (pair[0] / pair[1]).log2();
+        assert!((0.9..1.1).contains(&rate), "{errors:?}: rate {rate}");
+    }
+    assert!(errors[2] < 1e-3 * 0.05, "{errors:?}");
+}
+
+/// max |σ'_back − σ'_forward| at the piston over the samples of the reverse round trip with
+/// `rows` rows.
+fn reverse_round_trip_error(rows: usize) -> f64 {
+    let (phi0, load, tau) = (0.5, 0.05, 0.5);
+    let constitutive = laws("hencky", "kozeny-carman", phi0);
+    let stress = Protocol::stress(
+        Waveform::RampHold { ramp_time: tau },
+        load,
+        0.0,
+        constitutive.elasticity(),
+    )
+    .unwrap();
+    let mut s = settings(
+        Formulation::Lagrangian,
+        Grid::FiniteVolume(100),
+        1e-10,
+        1e-12,
+    );
+    s.t_end = Some(2.0);
+    s.samples = rows;
+    let forward = run_protocol(constitutive, stress, &s).unwrap();
+    let text: String = std::iter::once("t,value\n".to_string())
+        .chain(forward.samples.iter().map(|x| format!("{},{}\n", x.t, x.a)))
+        .collect();
+    let table = parse_table("position.csv", &text).unwrap();
+    let displacement = Protocol::displacement(Waveform::Table(table), 1.0, 0.0, phi0).unwrap();
+    let back = run_protocol(constitutive, displacement, &s).unwrap();
+    forward
+        .samples
+        .iter()
+        .zip(&back.samples)
+        .map(|(f, b)| {
+            assert_eq!(f.t, b.t);
+            (f.piston.sigma - b.piston.sigma).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
 /// What cannot be run is refused with the parameter named.
 #[test]
 fn refusals_name_the_parameter() {
