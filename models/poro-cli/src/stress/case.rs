@@ -380,9 +380,9 @@ fn attempt(
 
 /// Runs one case: the defaults, then (if they fail other than by a defect) the correction; a
 /// history case by `super::history`.
-pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
+pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outcome {
     if !case.is_periodic() {
-        return super::history::run_case(case, budget);
+        return super::history::run_case(case, tables, budget);
     }
     let start = Instant::now();
     let outcome = |class, v: Option<Verified>, n, correction: String, message: String| {

@@ -207,12 +207,12 @@ fn quick_periodic() -> Vec<Case> {
         .collect()
 }
 
-/// The full map: 217 periodic cases, then 114 history cases.
+/// The full map: 217 periodic cases, then 138 history cases (24 of them tables).
 pub fn full() -> Vec<Case> {
     with_history(full_periodic(), super::protocols::full())
 }
 
-/// The quick map: 42 periodic cases, then 18 history cases.
+/// The quick map: 42 periodic cases, then 20 history cases (2 of them tables).
 pub fn quick() -> Vec<Case> {
     with_history(quick_periodic(), super::protocols::quick())
 }

@@ -19,7 +19,20 @@
 //!   `(rtol max(1, J∞) + atol + δ)/(1 − φ∞)²` (δ the mass defect; the Eulerian piston
 //!   position is the integrated global, `docs/theory.md` §3.3); in the linear limit
 //!   (`Case::linear_limit`) the degree of consolidation a(t)/a(∞) is Terzaghi's U(t) (U(4t)
-//!   for `both`) within 1.5 S + 2e-5 over t ≥ 0.02 (the bound of the model's tests);
+//!   for `both`) within 1.5 S + 2e-5 over t ≥ 0.02 (the bound of the model's tests); a
+//!   table case (its table samples the ramp-hold of the same case, `super::protocols`) passes
+//!   the settlement check as the ramp-hold does, and its a(t), φ(a, t) and φ(1, t) agree with
+//!   those of the ramp-hold run of the same case on the same grid, at the ramp-hold run's
+//!   sample times after t = 0 (the table run's samples include them: the same uniform times,
+//!   plus the table's knots, among them the corner τ), to [`AGREEMENT_TOL`]: the two loads
+//!   differ by at most 4A/(27 · 2²⁰) < 1.5e-7 A, on one interval of length h = τ/2²⁰ before
+//!   the corner. Under displacement control the rates differ there by up to A/τ, a flux
+//!   impulse that the layer at a drained end answers more strongly than the position
+//!   difference, which is why the interval is so short (measured: at h = τ/2¹⁶ two
+//!   pre-loaded displacement tables near pore closure differed from their ramp-holds by
+//!   2.7e-5 and 4.4e-5, at τ/2²⁰ by 2.1e-7 and 5.6e-7). The difference then measures the two
+//!   integrations at the same tolerance, which the accuracy target bounds (as it bounds two
+//!   resolutions);
 //! - a run at a coarser resolution agrees to [`AGREEMENT_TOL`] in a(t), φ(a, t) and φ(1, t)
 //!   after t = 0 (largest absolute difference: a is a position in units of L, φ a fraction,
 //!   both O(1); a relative measure of a small settlement would measure the integration
@@ -41,6 +54,7 @@ use poroelastic::constitutive::LawSpec;
 use poroelastic::simulation::{Drainage, Formulation, Grid};
 use poroelastic::{PoroError, WaveformKind};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Terzaghi's degree of consolidation of a layer drained at one end (drainage length 1, unit
@@ -52,10 +66,17 @@ pub fn terzaghi(t: f64) -> f64 {
     })
 }
 
+/// The table file of `case` under the directory `tables` (`DIR/tables` of the map).
+pub fn table_path(tables: &Path, case: &Case) -> PathBuf {
+    tables.join(format!("case-{}.csv", case.id))
+}
+
 /// The scenario of `case` on `grid` (`None`: the default resolution), ending at `t_end`
-/// (`None`: the protocol's own end: two periods of a sine, equilibrium otherwise).
+/// (`None`: the protocol's own end: two periods of a sine, equilibrium otherwise); a table
+/// is read from [`table_path`] under `tables`.
 fn scenario(
     case: &Case,
+    tables: &Path,
     grid: Option<Grid>,
     t_end: Option<f64>,
 ) -> Result<Scenario, ScenarioError> {
@@ -73,6 +94,8 @@ fn scenario(
         control: Some(case.control),
         waveform: Some(case.waveform),
         ramp_time: (case.waveform == WaveformKind::RampHold).then(|| case.period()),
+        table: (case.waveform == WaveformKind::Table)
+            .then(|| table_path(tables, case).to_string_lossy().into_owned()),
         offset: (case.offset > 0.0).then_some(case.offset),
         t_end: t_end.or_else(|| sine.then(|| 2.0 * case.period())),
         drainage: Some(case.drainage),
@@ -103,11 +126,12 @@ struct Verified {
 /// Runs `case` on `grid` to `t_end`, catching panics.
 fn guarded(
     case: &Case,
+    tables: &Path,
     grid: Option<Grid>,
     t_end: Option<f64>,
     budget: &Budget,
 ) -> Result<ProtocolRun, Failure> {
-    let scenario = scenario(case, grid, t_end)
+    let scenario = scenario(case, tables, grid, t_end)
         .map_err(|e| Failure::Defect(format!("the design produced invalid input: {e}")))?;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         protocol_run::run(&scenario, budget.max_seconds, None)
@@ -157,7 +181,7 @@ pub fn advice(case: &Case, scenario: &Scenario, error: &PoroError) -> String {
         };
         let slower = match case.waveform {
             WaveformKind::Sine => "lengthen T",
-            WaveformKind::RampHold => "lengthen the ramp",
+            WaveformKind::RampHold | WaveformKind::Table => "lengthen the ramp",
             _ => "ramp the load (ramp-hold)",
         };
         return if phi < case.phi0 {
@@ -235,6 +259,35 @@ fn difference(run: &ProtocolRun, check: &ProtocolRun) -> Result<f64, String> {
         .fold(0.0, f64::max))
 }
 
+/// The largest absolute difference of a(t), φ(a, t) and φ(1, t) between the table run and
+/// the ramp-hold run at the ramp-hold run's sample times after t = 0 (each a sample time of
+/// the table run, module documentation).
+fn ramp_difference(table: &ProtocolRun, ramp: &ProtocolRun) -> Result<f64, String> {
+    let close = 1e-12 * ramp.result.t_end;
+    let mut largest = 0.0_f64;
+    for q in ramp.result.samples.iter().filter(|q| q.t > 0.0) {
+        let p = table
+            .result
+            .samples
+            .iter()
+            .find(|p| (p.t - q.t).abs() <= close)
+            .ok_or_else(|| {
+                format!(
+                    "the table run has no sample at the ramp-hold run's t = {}",
+                    q.t
+                )
+            })?;
+        for d in [
+            p.a - q.a,
+            p.piston.phi - q.piston.phi,
+            p.wall.phi - q.wall.phi,
+        ] {
+            largest = largest.max(d.abs());
+        }
+    }
+    Ok(largest)
+}
+
 /// The protocol's exact check (module documentation): its name and error, `Ok` within bound.
 fn exact_check(case: &Case, run: &ProtocolRun, mass: f64) -> Result<(&'static str, f64), String> {
     let r = &run.result;
@@ -281,8 +334,13 @@ fn exact_check(case: &Case, run: &ProtocolRun, mass: f64) -> Result<(&'static st
 }
 
 /// Runs `case` on `grid` and its check; verifies.
-fn attempt(case: &Case, grid: Option<Grid>, budget: &Budget) -> Result<Verified, (usize, Failure)> {
-    let primary = guarded(case, grid, None, budget).map_err(|f| (0, f))?;
+fn attempt(
+    case: &Case,
+    tables: &Path,
+    grid: Option<Grid>,
+    budget: &Budget,
+) -> Result<Verified, (usize, Failure)> {
+    let primary = guarded(case, tables, grid, None, budget).map_err(|f| (0, f))?;
     let n = primary.grid.resolution();
     let fail = |f| (n, f);
     if !all_finite(&primary) {
@@ -319,11 +377,34 @@ fn attempt(case: &Case, grid: Option<Grid>, budget: &Budget) -> Result<Verified,
             "mass identity off by {mass_rel:.2e} relative (tolerance {tolerance:e})"
         ))));
     }
-    let (exact_check, exact_error) =
+    let (mut exact_check, mut exact_error) =
         exact_check(case, &primary, mass).map_err(|m| fail(Failure::Unverified(m)))?;
     let t_end = Some(primary.result.t_end);
+    if case.waveform == WaveformKind::Table {
+        let ramp_case = Case {
+            waveform: WaveformKind::RampHold,
+            ..case.clone()
+        };
+        let ramp =
+            guarded(&ramp_case, tables, Some(primary.grid), t_end, budget).map_err(
+                |f| match f {
+                    Failure::Typed(m) => fail(Failure::Unverified(format!(
+                        "the ramp-hold run of the table failed: {m}"
+                    ))),
+                    other => fail(other),
+                },
+            )?;
+        let error = ramp_difference(&primary, &ramp).map_err(|m| fail(Failure::Unverified(m)))?;
+        if !(error <= AGREEMENT_TOL) {
+            return Err(fail(Failure::Unverified(format!(
+                "the table run differs from its ramp-hold run by {error:.2e} (tolerance \
+                 {AGREEMENT_TOL:e})"
+            ))));
+        }
+        (exact_check, exact_error) = ("ramp-hold", error);
+    }
     let agree = |grid: Grid| -> Result<f64, (usize, Failure)> {
-        let check = guarded(case, Some(grid), t_end, budget).map_err(|f| match f {
+        let check = guarded(case, tables, Some(grid), t_end, budget).map_err(|f| match f {
             Failure::Typed(m) => fail(Failure::Unverified(format!(
                 "the check run ({}) failed: {m}",
                 grid.resolution()
@@ -380,7 +461,7 @@ fn finer(grid: &Grid) -> Vec<(Grid, String)> {
 
 /// Runs one history case: the defaults, then (if they fail other than by a defect) the
 /// corrections.
-pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
+pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
     let start = Instant::now();
     let outcome = |class, v: Option<Verified>, n, correction: String, message: String| {
         let v = v.unwrap_or(Verified {
@@ -412,7 +493,22 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
             exact_error: v.exact_error,
         }
     };
-    let default_grid = match scenario(case, None, None) {
+    if case.waveform == WaveformKind::Table {
+        let written = std::fs::create_dir_all(tables).and_then(|()| {
+            mol_io::write_atomic(
+                &table_path(tables, case),
+                super::protocols::table_text(case).as_bytes(),
+            )
+        });
+        if let Err(e) = written {
+            let message = format!(
+                "the table {} could not be written: {e}",
+                table_path(tables, case).display()
+            );
+            return outcome(Class::Error, None, 0, String::new(), message);
+        }
+    }
+    let default_grid = match scenario(case, tables, None, None) {
         Ok(s) => crate::protocol_run::grid(&s),
         Err(e) => {
             let message = format!("the design produced invalid input: {e}");
@@ -420,7 +516,7 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
         }
     };
     let n0 = default_grid.resolution();
-    let first = match attempt(case, None, budget) {
+    let first = match attempt(case, tables, None, budget) {
         Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
         Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
         Err((_, f)) => f,
@@ -430,7 +526,7 @@ pub fn run_case(case: &Case, budget: &Budget) -> Outcome {
     };
     let mut last = first;
     for (grid, name) in finer(&default_grid) {
-        match attempt(case, Some(grid), budget) {
+        match attempt(case, tables, Some(grid), budget) {
             Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
             Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
             // A typed error of the finer grid is the answer when the defaults returned an

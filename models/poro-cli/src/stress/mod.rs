@@ -24,7 +24,7 @@ use std::path::PathBuf;
 /// `poro stress` options.
 #[derive(Debug, Args)]
 pub struct StressArgs {
-    /// The representative subset (60 cases, every axis value) that CI runs.
+    /// The representative subset (62 cases, every axis value) that CI runs.
     #[arg(long)]
     pub quick: bool,
     /// The long run instead: 10,000 cycles at T = π, A = 0.2 (mass, drift, memory).
@@ -93,7 +93,12 @@ pub fn execute(args: &StressArgs, console: &dyn Console) -> Result<(), CliError>
             cases.into_iter().filter(|c| ids.contains(&c.id)).collect()
         }
     };
-    let outcomes: Vec<_> = cases.par_iter().map(|c| run_case(c, &budget)).collect();
+    // The table cases read the tables the map writes under its output directory.
+    let tables = args.out.join("tables");
+    let outcomes: Vec<_> = cases
+        .par_iter()
+        .map(|c| run_case(c, &tables, &budget))
+        .collect();
     std::fs::create_dir_all(&args.out)?;
     let path = args.out.join("stress.csv");
     mol_io::write_atomic(&path, report::csv(&outcomes)?.as_bytes())?;

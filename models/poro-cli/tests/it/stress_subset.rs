@@ -1,5 +1,5 @@
-//! The CI subset of the stability map: `poro stress --quick` (42 periodic and 18 history cases
-//! covering every value of every axis, `src/stress/design.rs`, `src/stress/protocols.rs`).
+//! The CI subset of the stability map: `poro stress --quick` (42 periodic and 20 history cases,
+//! 2 of them tables, covering every value of every axis, `src/stress/design.rs`, `src/stress/protocols.rs`).
 //! Every case must end as a verified result (`pass`, or
 //! `corrected` with the correction named) or a typed error carrying one of the documented
 //! messages of `docs/stability.md`; never unverified, a defect (panic, NaN, porosity outside
@@ -33,6 +33,11 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stdout}\n{stderr}");
     let text = std::fs::read_to_string(dir.path().join("stress.csv")).unwrap();
+    // The map wrote the tables of its table cases (ids 60, 61) under its output directory.
+    for id in [60, 61] {
+        let table = std::fs::read_to_string(dir.path().join(format!("tables/case-{id}.csv")));
+        assert_eq!(table.unwrap().lines().count(), 9, "case {id}");
+    }
     let mut lines = text.lines();
     let header: Vec<String> = fields(lines.next().unwrap());
     assert_eq!(
@@ -45,7 +50,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
     let rows: Vec<HashMap<String, String>> = lines
         .map(|l| header.iter().cloned().zip(fields(l)).collect())
         .collect();
-    assert_eq!(rows.len(), 60);
+    assert_eq!(rows.len(), 62);
     let num = |r: &HashMap<String, String>, k: &str| -> f64 { r[k].parse().unwrap() };
     // Every axis value occurs (the design's own unit test checks the (φ0, A) pairs).
     for (axis, values) in [
@@ -71,10 +76,13 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         ("discretisation", vec!["chebyshev", "finite-volume"]),
         ("integrator", vec!["bdf", "radau5", "sdirk"]),
         ("control", vec!["displacement", "stress"]),
-        ("waveform", vec!["sine", "step", "ramp-hold"]),
+        ("waveform", vec!["sine", "step", "ramp-hold", "table"]),
         ("drainage", vec!["piston", "wall", "both"]),
         ("formulation", vec!["", "eulerian", "lagrangian"]),
-        ("exact_check", vec!["", "settlement", "terzaghi"]),
+        (
+            "exact_check",
+            vec!["", "settlement", "terzaghi", "ramp-hold"],
+        ),
     ] {
         for v in values {
             assert!(rows.iter().any(|r| r[axis] == v), "{axis} = {v} missing");
@@ -103,9 +111,12 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
                     "{id}: {r:?}"
                 );
                 // Every protocol with an end state is checked against it: Terzaghi's curve in
-                // the linear limit (within 1.5 S + 2e-5), the exact static settlement otherwise.
+                // the linear limit (within 1.5 S + 2e-5), the ramp-hold run of the same case
+                // for a table (which samples that ramp-hold; its settlement is checked too),
+                // the exact static settlement otherwise.
                 let expected = match (r["waveform"].as_str(), r["elasticity"].as_str()) {
                     ("sine", _) => "",
+                    ("table", _) => "ramp-hold",
                     ("step", "linear") if r["permeability"] == "constant" => "terzaghi",
                     _ => "settlement",
                 };
@@ -116,6 +127,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
                         "{id}: {r:?}"
                     ),
                     "settlement" => assert!(num(r, "exact_error") <= 1e-6, "{id}: {r:?}"),
+                    "ramp-hold" => assert!(num(r, "exact_error") <= 1e-5, "{id}: {r:?}"),
                     _ => assert!(num(r, "exact_error").is_nan(), "{id}: {r:?}"),
                 }
                 assert_eq!(r["correction"].is_empty(), r["outcome"] == "pass", "{id}");
