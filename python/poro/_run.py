@@ -55,6 +55,7 @@ def run(
     history: Optional[bool] = None,
     outputs: Optional[Sequence[str]] = None,
     drainage: Optional[str] = None,
+    layer: Optional[Sequence[Mapping[str, Any]]] = None,
     target_error: Optional[float] = None,
     max_seconds: Optional[float] = None,
     out: Optional[PathLike] = None,
@@ -132,6 +133,11 @@ def run(
         cycle, profiles, plots); the arrays of the result are returned whatever it is.
     drainage : str
         Which ends of the layer are permeable: "piston" (default), "wall", "both".
+    layer : list of dict
+        A layered material, from the piston to the base: one dict per ``[[layer]]`` table of a
+        scenario file (keys ``thickness``, ``phi0``, ``elasticity``, ``permeability``,
+        ``modulus_factor``, ``permeability_factor``; docs/cli.md, "Layered materials"). A
+        layered material runs history protocols, in the Lagrangian form on finite volumes.
     target_error : float
         Pick the cheapest measured configuration with RMS relative error of phi(a, t) at most
         this (``--target-error``); explicit keywords override the pick. The run is then

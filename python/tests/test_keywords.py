@@ -4,6 +4,7 @@ scenario as run (``summary["parameters"]``) and, where it is cheap to see, the e
 import inspect
 import json
 import math
+import pathlib
 
 import numpy as np
 import pytest
@@ -143,6 +144,38 @@ def test_drainage_through_both_ends_halves_the_drainage_path():
     # The base drains too: the fluid leaves through X = 1, so the flux there is not zero.
     assert np.max(np.abs(both.profiles.q_f[:, -1])) > 1e-3
     np.testing.assert_allclose(piston.profiles.q_f[:, -1], 0.0, atol=1e-9)
+
+
+CARTILAGE = pathlib.Path(__file__).resolve().parents[2] / "docs" / "protocols" / "cartilage.toml"
+
+
+def test_a_layered_creep_test_settles_to_the_exact_static_settlement():
+    # The three zones of docs/protocols/cartilage.toml as keywords: linear elasticity, so each
+    # zone settles to J_i = 1/(1 + S/m_i) and a(inf) = 1 - sum h_i/(1 + S/m_i).
+    zones = [
+        dict(thickness=0.2, phi0=0.85, modulus_factor=0.4, permeability_factor=3.0),
+        dict(thickness=0.5, phi0=0.8),
+        dict(thickness=0.3, phi0=0.7, modulus_factor=2.5, permeability_factor=0.3),
+    ]
+    load = 0.2
+    r = poro.run(
+        layer=zones, control="stress", waveform="step", amplitude=load, elasticity="linear",
+        permeability="kozeny-carman", n=100, rtol=1e-9, atol=1e-11, samples=51,
+        probes=[0.1, 0.45, 0.85],
+    )
+    exact = 1 - sum(z["thickness"] / (1 + load / z.get("modulus_factor", 1.0)) for z in zones)
+    assert r.summary["protocol"]["final_settlement"] == pytest.approx(exact, rel=1e-14)
+    assert abs(r.a[-1] - exact) <= 1e-9 * (1 - exact) + 1e-11
+    assert len(r.summary["parameters"]["layers"]) == 3
+    # The porosity jumps from zone to zone: phi_i = 1 - (1 - phi0_i)(1 + S/m_i) at the end.
+    ends = [1 - (1 - z["phi0"]) * (1 + load / z.get("modulus_factor", 1.0)) for z in zones]
+    np.testing.assert_allclose(r.probes.phi[-1], ends, atol=1e-8)
+    # The same material from the scenario file of the worked example.
+    from_file = poro.run(CARTILAGE)
+    np.testing.assert_array_equal(from_file.a, r.a)
+    with pytest.raises(poro.InputError, match="chebyshev"):
+        poro.run(layer=zones, control="stress", waveform="step", amplitude=load,
+                 discretisation="chebyshev")
 
 
 def test_a_creep_test_is_the_history_run_of_poro_run(tmp_path):
