@@ -139,7 +139,7 @@ struct Verified {
 }
 
 /// Why a run was not verified.
-enum Failure {
+pub(super) enum Failure {
     /// The model returned a typed error (message with advice).
     Typed(String),
     /// The run returned but a check failed (the message gives the numbers).
@@ -429,7 +429,29 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
         Err(e) => return outcome(Class::Error, None, scenario.n, String::new(), e.to_string()),
     };
     let n0 = default_grid.resolution();
-    let first = match attempt(case, &scenario, default_grid, budget, scenario.n_default) {
+    let first = attempt(case, &scenario, default_grid, budget, scenario.n_default);
+    escalate(
+        first,
+        n0,
+        corrections(&default_grid),
+        |grid| attempt(case, &scenario, grid, budget, false),
+        outcome,
+    )
+}
+
+/// How a case ends from its first attempt `first` on the default grid of `n0` (cells or
+/// degree): passed; else the first of the `finer` grids (with their names) whose attempt
+/// passes, `Corrected`; else the failure that answers: a defect at once, a typed error of a
+/// finer grid when the defaults were unverified, a typed error of the defaults when the finer
+/// grids fail too. `outcome` makes the record (class, numbers, n, correction, message).
+pub(super) fn escalate<V, G, R>(
+    first: Result<V, (usize, Failure)>,
+    n0: usize,
+    finer: impl IntoIterator<Item = (G, String)>,
+    mut attempt: impl FnMut(G) -> Result<V, (usize, Failure)>,
+    mut outcome: impl FnMut(Class, Option<V>, usize, String, String) -> R,
+) -> R {
+    let first = match first {
         Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
         Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
         Err((_, f)) => f,
@@ -438,13 +460,10 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
         Failure::Typed(m) | Failure::Unverified(m) | Failure::Defect(m) => m.clone(),
     };
     let mut last = first;
-    for (grid, name) in corrections(&default_grid) {
-        match attempt(case, &scenario, grid, budget, false) {
+    for (grid, name) in finer {
+        match attempt(grid) {
             Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
             Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
-            // A typed error of a finer grid is the answer (the coarser result was not
-            // verified); a typed error of the defaults stays the answer when finer grids fail
-            // too.
             Err((_, Failure::Typed(m))) => {
                 if !matches!(last, Failure::Typed(_)) {
                     last = Failure::Typed(format!("with {name}: {m}"));

@@ -44,7 +44,7 @@
 //! layer), at most `MAX_N`.
 //! A typed error carries what to change ([`advice`]).
 
-use super::case::{Budget, Class, Outcome, AGREEMENT_TOL, MASS_TOL};
+use super::case::{escalate, Budget, Class, Failure, Outcome, AGREEMENT_TOL, MASS_TOL};
 use super::design::Case;
 use crate::error::CliError;
 use crate::protocol_run::{self, ProtocolRun};
@@ -102,13 +102,6 @@ fn scenario(
         ..ScenarioFile::default()
     }
     .resolve()
-}
-
-/// Why a run was not verified.
-enum Failure {
-    Typed(String),
-    Unverified(String),
-    Defect(String),
 }
 
 /// A verified run's numbers.
@@ -516,36 +509,11 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
         }
     };
     let n0 = default_grid.resolution();
-    let first = match attempt(case, tables, None, budget) {
-        Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
-        Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
-        Err((_, f)) => f,
-    };
-    let first_message = match &first {
-        Failure::Typed(m) | Failure::Unverified(m) | Failure::Defect(m) => m.clone(),
-    };
-    let mut last = first;
-    for (grid, name) in finer(&default_grid) {
-        match attempt(case, tables, Some(grid), budget) {
-            Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
-            Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
-            // A typed error of the finer grid is the answer when the defaults returned an
-            // unverified result; a typed error of the defaults stays the answer.
-            Err((_, Failure::Typed(m))) => {
-                if !matches!(last, Failure::Typed(_)) {
-                    last = Failure::Typed(format!("with {name}: {m}"));
-                }
-            }
-            Err((_, Failure::Unverified(m))) => {
-                if let Failure::Unverified(_) = last {
-                    last = Failure::Unverified(format!("{first_message}; with {name}: {m}"));
-                }
-            }
-        }
-    }
-    match last {
-        Failure::Typed(m) => outcome(Class::Error, None, n0, String::new(), m),
-        Failure::Unverified(m) => outcome(Class::Unverified, None, n0, String::new(), m),
-        Failure::Defect(m) => outcome(Class::Defect, None, n0, String::new(), m),
-    }
+    escalate(
+        attempt(case, tables, None, budget),
+        n0,
+        finer(&default_grid),
+        |grid| attempt(case, tables, Some(grid), budget),
+        outcome,
+    )
 }
