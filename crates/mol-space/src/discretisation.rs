@@ -50,6 +50,14 @@ pub trait Discretisation {
     /// `∂u/∂ξ` of a field given at the nodes, at the end `side`.
     fn boundary_gradient(&self, values: &[f64], side: Side) -> f64;
 
+    /// The value at the end `side` of a solution whose flux is prescribed there, from the
+    /// scheme's nodal values: [`boundary_value`](Self::boundary_value) unless the
+    /// discretisation knows better (finite volumes read their cell values as point values at
+    /// the centres there, `finite_volume::reconstruct::flux_end_value`).
+    fn flux_end_value(&self, values: &[f64], side: Side) -> f64 {
+        self.boundary_value(values, side)
+    }
+
     /// Structure of `∂r/∂u` for `fields` fields (numbered node by node), `periodic` ends or not:
     /// dense for Chebyshev, block-tridiagonal for finite volumes (with corner blocks when
     /// periodic).
@@ -191,6 +199,9 @@ impl Discretisation for AnyDiscretisation {
     }
     fn boundary_gradient(&self, values: &[f64], side: Side) -> f64 {
         dispatch!(self, d => d.boundary_gradient(values, side))
+    }
+    fn flux_end_value(&self, values: &[f64], side: Side) -> f64 {
+        dispatch!(self, d => d.flux_end_value(values, side))
     }
     fn field_structure(&self, fields: usize, periodic: bool) -> JacobianStructure {
         dispatch!(self, d => d.field_structure(fields, periodic))

@@ -174,6 +174,10 @@ impl Discretisation for FiniteVolume {
         reconstruct::boundary_value_and_gradient(&self.grid, values, side).1
     }
 
+    fn flux_end_value(&self, values: &[f64], side: Side) -> f64 {
+        reconstruct::flux_end_value(&self.grid, values, side)
+    }
+
     fn field_structure(&self, fields: usize, periodic: bool) -> JacobianStructure {
         let m = fields;
         let n = self.grid.cells();

@@ -5,6 +5,14 @@
 //!   second-order accurate on smooth grids.
 //! * Interior values: linear interpolation between cell centres (second order), extended
 //!   linearly over the two end half-cells.
+//! * The value at a flux end ([`flux_end_value`]): the cubic through the cell values at the
+//!   four centres nearest the end, evaluated at the end. Near an end with a prescribed flux the
+//!   scheme's cell values are point values at the centres whose leading error vanishes at the
+//!   end (modified-equation analysis of the two-point flux for `u_t = (D u_x)_x` with the flux
+//!   given at `ξ = 0`: the values are `v(c_i)` with `v = u + h² w`, `w_t = w_ξξ + u_ξξξξ/12`,
+//!   `w_ξ(0) = −u_ξξξ(0)/24`, solved by `w = −ξ u_ξξξ/24` up to what the far end drives, so
+//!   `w(0) ≈ 0`), whereas read as cell averages they are off by `h² u_ξξ/24` there. The
+//!   extrapolation weights are Fornberg's (*Math. Comp.* 51 (1988) 699).
 
 use super::Grid;
 use crate::Side;
@@ -53,6 +61,52 @@ pub fn boundary_weights(grid: &Grid, side: Side) -> ([usize; 3], [f64; 3], [f64;
         unit[cells[k]] = 0.0;
     }
     (cells, value, gradient)
+}
+
+/// The value at the end `side` of the cubic through the values at the four centres nearest it
+/// (fewer on a grid of fewer cells): exact for cubics given at the centres, fourth order; see
+/// the module documentation for why the scheme's values are read as point values there.
+pub fn flux_end_value(grid: &Grid, values: &[f64], side: Side) -> f64 {
+    let n = grid.cells();
+    let c = grid.centres();
+    let k = FLUX_END_POINTS.min(n);
+    let (nodes, cells): (Vec<f64>, Vec<usize>) = match side {
+        Side::Left => (0..k).map(|j| (c[j] - grid.faces()[0], j)).unzip(),
+        Side::Right => (0..k)
+            .map(|j| (grid.faces()[n] - c[n - 1 - j], n - 1 - j))
+            .unzip(),
+    };
+    let weights = value_weights(&nodes);
+    weights.iter().zip(cells).map(|(w, i)| w * values[i]).sum()
+}
+
+/// Centres through which [`flux_end_value`] extrapolates.
+pub const FLUX_END_POINTS: usize = 4;
+
+/// Weights `w_j` with `p(0) = Σ_j w_j p(s_j)` for the polynomial `p` interpolating data at the
+/// distinct nodes `s_j`: Fornberg's recursion (*Math. Comp.* 51 (1988) 699, §3) for the
+/// derivative of order zero at `x_0 = 0`.
+fn value_weights(nodes: &[f64]) -> Vec<f64> {
+    let n = nodes.len();
+    let mut w = vec![0.0; n];
+    let Some(first) = w.first_mut() else {
+        return w;
+    };
+    *first = 1.0;
+    let mut c1 = 1.0;
+    for i in 1..n {
+        let mut c2 = 1.0;
+        for j in 0..i {
+            let c3 = nodes[i] - nodes[j];
+            c2 *= c3;
+            if j == i - 1 {
+                w[i] = -c1 * nodes[i - 1] * w[i - 1] / c2;
+            }
+            w[j] *= nodes[i] / c3;
+        }
+        c1 = c2;
+    }
+    w
 }
 
 /// Solves a 3×3 system by Cramer's rule (well conditioned here: the rows are averages over
@@ -114,6 +168,14 @@ mod tests {
                 (v1 - 4.0).abs() < 1e-11 && (g1 - 7.0).abs() < 1e-9,
                 "{v1} {g1}"
             );
+            // The end value from centre values of a cubic is exact (round-off of the weights,
+            // which grow like (s_4/s_1)³ = 7³ at most).
+            let cubic = |x: f64| 1.0 - 2.0 * x + 3.0 * x * x - 4.0 * x * x * x;
+            let points: Vec<f64> = grid.centres().iter().map(|&x| cubic(x)).collect();
+            let left = flux_end_value(&grid, &points, Side::Left);
+            let right = flux_end_value(&grid, &points, Side::Right);
+            assert!((left - 1.0).abs() < 1e-13, "{left}");
+            assert!((right + 2.0).abs() < 1e-13, "{right}");
             // Linear interpolation of centre values of a linear function is exact.
             let lin: Vec<f64> = grid.centres().iter().map(|&x| 1.0 + 2.0 * x).collect();
             for x in [0.0, 0.013, 0.5, 0.97, 1.0] {

@@ -23,7 +23,10 @@
 //! differences (`δ = 1e-6`) of the discretisation's interpolant: exact inside a linear piece of
 //! the finite-volume reconstruction up to round-off `ε|u|/δ ≈ 1e-10`, and within
 //! `δ²|u'''| + ε|u|/δ ≈ 1e-10` for the Chebyshev polynomial. Field values at the two ends
-//! are the discretisation's boundary reconstruction.
+//! are the prescribed value of a Dirichlet end, else the discretisation's flux-end value
+//! (`mol_space::Discretisation::flux_end_value`: for finite volumes the cubic through the
+//! values at the four nearest cell centres, which the scheme makes point values there,
+//! `docs/model.md`).
 //!
 //! The running integrals (X(ξ), x(X)) integrate the interpolant; for finite volumes its
 //! integral differs from the cell-average total at second order, so they are rescaled to the
@@ -188,8 +191,9 @@ where
         }
     }
 
-    /// The field at `xi`; at the two ends the discretisation's boundary reconstruction
-    /// (second order for finite volumes, where interpolation would extrapolate linearly).
+    /// The field at `xi`; at the two ends the prescribed value of a Dirichlet end, else the
+    /// discretisation's value at a flux end (for finite volumes the cubic through the four
+    /// nearest cell centres, where interpolation would extrapolate linearly).
     fn value(&self, xi: f64) -> f64 {
         let layered = self.law.layers().map(|layers| {
             layers
@@ -199,11 +203,11 @@ where
         if xi <= 0.0 {
             self.piston_value
                 .or(layered)
-                .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Left))
+                .unwrap_or_else(|| self.disc.flux_end_value(self.values, Side::Left))
         } else if xi >= 1.0 {
             self.base_value
                 .or(layered)
-                .unwrap_or_else(|| self.disc.boundary_value(self.values, Side::Right))
+                .unwrap_or_else(|| self.disc.flux_end_value(self.values, Side::Right))
         } else if let Some(v) = layered {
             v
         } else {

@@ -14,6 +14,7 @@ mod holmes_mow;
 mod layers;
 mod linear_solutions;
 mod loading_parameters;
+mod piston_value;
 mod prop_constitutive;
 mod protocols;
 mod quadrature;
