@@ -9,6 +9,7 @@
 pub mod continuation;
 pub mod creep;
 mod cumulative;
+pub mod discrete_energy;
 pub mod drainage;
 pub mod fields;
 pub mod formulation;

@@ -68,8 +68,13 @@ pub struct Sample {
     pub wall: PointFields,
     /// ∫ φ dx − its exact value.
     pub mass_defect: f64,
-    /// ∫ v_s²/k dx.
+    /// ∫ w²/k dx, w = q − v_s (the continuous dissipation rate, by the discretisation's
+    /// quadrature of the reconstructed fields).
     pub dissipation_rate: f64,
+    /// The scheme's own dissipation rate D_h, with dE_h/dt = −σ ȧ − D_h exactly for the
+    /// semi-discrete system (`super::discrete_energy`; finite volumes); for Chebyshev
+    /// collocation (and where the identity is not built) the continuous rate.
+    pub discrete_dissipation_rate: f64,
     /// Fields at each requested probe X.
     pub probes: Vec<PointFields>,
 }
@@ -238,6 +243,11 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         probes: &[f64],
     ) -> Result<Sample, PoroError> {
         self.with_profile(t, z, mean_porosity, |profile| {
+            let dissipation_rate = profile.dissipation_rate()?;
+            let discrete_dissipation_rate = self
+                .sys
+                .discrete_dissipation_rate(t, z, profile.piston_stress())?
+                .unwrap_or(dissipation_rate);
             Ok(Sample {
                 t,
                 a: profile.piston_position(),
@@ -245,7 +255,8 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
                 middle: profile.at_lagrangian(&[0.5])?[0],
                 wall: profile.wall()?,
                 mass_defect: profile.porosity_integral() - profile.porosity_integral_exact(),
-                dissipation_rate: profile.dissipation_rate()?,
+                dissipation_rate,
+                discrete_dissipation_rate,
                 probes: if probes.is_empty() {
                     Vec::new()
                 } else {

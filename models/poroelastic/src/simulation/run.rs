@@ -103,8 +103,13 @@ pub struct Energy {
     /// Piston work −∮ σ(t) da against the total stress σ = σ' − p (σ'(a, t) when the piston
     /// drains).
     pub work_per_cycle: f64,
-    /// Darcy dissipation ∮∫ w²/k dx dt, w = φ(v_f − v_s) (= −v_s for the paper's drainage).
+    /// Darcy dissipation ∮∫ w²/k dx dt, w = φ(v_f − v_s) (= −v_s for the paper's drainage),
+    /// of the reconstructed fields: equal to the work up to the discretisation's error in it.
     pub dissipation_per_cycle: f64,
+    /// The scheme's own dissipation ∮ D_h dt (`super::discrete_energy`), equal to the work up
+    /// to the periodicity of the state and the time integration on any finite-volume grid;
+    /// for Chebyshev collocation the continuous one.
+    pub discrete_dissipation_per_cycle: f64,
 }
 
 /// The outcome of a run.
@@ -337,6 +342,11 @@ where
         .map(|s| s.dissipation_rate)
         .sum::<f64>()
         * dt;
+    let discrete_dissipation_per_cycle = samples[..m - 1]
+        .iter()
+        .map(|s| s.discrete_dissipation_rate)
+        .sum::<f64>()
+        * dt;
     let start_state = report.states.first().cloned().unwrap_or_default();
     Ok(RunResult {
         cycles: report.cycles + ramp_cycles,
@@ -354,6 +364,7 @@ where
         energy: Energy {
             work_per_cycle,
             dissipation_per_cycle,
+            discrete_dissipation_per_cycle,
         },
         periodic: PeriodicReport {
             period_integrations: periodic.period_integrations + ramp_cycles,

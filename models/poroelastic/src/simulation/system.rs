@@ -17,6 +17,7 @@
 //! form they are the globals themselves.
 
 use super::creep::Creep;
+use super::discrete_energy::{discrete_dissipation_rate, CellBalance};
 use super::fields::Piston;
 use super::formulation::PoroLaw;
 use super::grid::Grid;
@@ -74,6 +75,35 @@ impl<E: Elasticity, K: Permeability, L: Loading> System<E, K, L> {
             System::Prescribed(s) => s.inner().field(t, &s.unshift(t, z)),
             System::Creep(s) => s.field(t, z),
         }
+    }
+
+    /// The scheme's dissipation rate `D_h` of the state `z` at `t`
+    /// ([`super::discrete_energy`]), the piston working against `total_stress`: on finite
+    /// volumes with flux ends, from the cell balances of the unshifted system; `None`
+    /// otherwise (Chebyshev collocation, stress control, layers).
+    pub fn discrete_dissipation_rate(
+        &self,
+        t: f64,
+        z: &[f64],
+        total_stress: f64,
+    ) -> Result<Option<f64>, PoroError> {
+        let (System::Prescribed(s), AnyDiscretisation::FiniteVolume(fv)) =
+            (self, self.discretisation())
+        else {
+            return Ok(None);
+        };
+        let (mol, y) = (s.inner(), s.unshift(t, z));
+        let mut rates = vec![0.0; y.len()];
+        mol.rhs(t, &y, &mut rates).map_err(|refusal| {
+            PoroError::Integration(mol_time::SolverError::TrajectoryRefused { t, refusal })
+        })?;
+        let values = mol.field(t, &y);
+        let cells = CellBalance {
+            faces: fv.grid().faces(),
+            values: &values,
+            rates: &rates,
+        };
+        discrete_dissipation_rate(self.law(), t, &cells, total_stress)
     }
 
     /// The piston and the total flux measured from the state `z` at `t` under stress control

@@ -7,6 +7,7 @@ mod constitutive;
 mod continuation;
 mod creep;
 mod diagnosis;
+mod discrete_energy;
 mod dimensional;
 mod drainage;
 mod fresnel;
