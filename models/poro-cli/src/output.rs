@@ -198,6 +198,7 @@ pub fn summary_json(run: &RunResult) -> serde_json::Value {
         "energy": {
             "work_per_cycle": result.energy.work_per_cycle,
             "dissipation_per_cycle": result.energy.dissipation_per_cycle,
+            "discrete_dissipation_per_cycle": result.energy.discrete_dissipation_per_cycle,
         },
     })
 }

@@ -373,3 +373,46 @@ fn a_default_finite_volume_grid_is_refined_when_the_run_shows_a_thinner_layer() 
     assert_eq!(s["grid"]["description"], "400 uniform cells");
     assert!(s["grid"]["refined_from"].is_null());
 }
+
+/// summary.json's `energy` carries the scheme's own dissipation beside the continuous one: on
+/// 30 finite volumes at rtol 1e-10 the piston work equals `discrete_dissipation_per_cycle`
+/// to the time integration (measured 9.5e-12 relative), while `dissipation_per_cycle`, the
+/// Darcy dissipation of the reconstructed fields, misses it by its discretisation error
+/// (1.1e-2 on this grid; `docs/theory.md` §3.5).
+#[test]
+fn summary_energy_has_the_discrete_dissipation_of_the_finite_volumes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let result = poro(
+        &[
+            "run",
+            "--discretisation",
+            "finite-volume",
+            "--n",
+            "30",
+            "--rtol",
+            "1e-10",
+            "--atol",
+            "1e-12",
+            "--outputs",
+            "cycle",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        dir.path(),
+    );
+    assert_eq!(result.status.code(), Some(0), "{result:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let energy = &summary["energy"];
+    let work = energy["work_per_cycle"].as_f64().unwrap();
+    let discrete = energy["discrete_dissipation_per_cycle"].as_f64().unwrap();
+    let continuous = energy["dissipation_per_cycle"].as_f64().unwrap();
+    eprintln!(
+        "W = {work:e}: (W − D_h)/W = {:e}, (W − Φ)/W = {:e}",
+        (work - discrete) / work,
+        (work - continuous) / work
+    );
+    assert!(((work - discrete) / work).abs() <= 1e-10);
+    assert!(((work - continuous) / work).abs() > 1e-4);
+}
