@@ -176,3 +176,33 @@ where
     }
     Ok(rate)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The face form of `dE_h/dt` is the cell form `Σ Δξ_i s_i r_i` summed by parts, and the
+    /// telescoped fluxes return the balances they came from, for any data: here a clustered
+    /// set of faces, arbitrary `s` and balances.
+    #[test]
+    fn face_sum_is_the_cell_sum_by_parts() {
+        let faces: Vec<f64> = (0..=7).map(|k| (k as f64 / 7.0).powf(1.7)).collect();
+        let s: Vec<f64> = (0..7).map(|i| (1.3 * i as f64).sin() + 0.2).collect();
+        let rates: Vec<f64> = (0..7).map(|i| (0.7 * i as f64).cos() - 0.4).collect();
+        let values = vec![1.0; 7];
+        let cells = CellBalance {
+            faces: &faces,
+            values: &values,
+            rates: &rates,
+        };
+        let fluxes = face_fluxes(-0.3, &cells);
+        let cell_sum: f64 = (0..7)
+            .map(|i| (faces[i + 1] - faces[i]) * s[i] * rates[i])
+            .sum();
+        assert!((fixed_energy_rate(&s, &fluxes) - cell_sum).abs() < 1e-15);
+        for i in 0..7 {
+            let balance = -(fluxes[i + 1] - fluxes[i]) / (faces[i + 1] - faces[i]);
+            assert!((balance - rates[i]).abs() < 1e-13, "{i}");
+        }
+    }
+}
