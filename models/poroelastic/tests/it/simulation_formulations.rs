@@ -43,9 +43,11 @@ fn eulerian_and_lagrangian_agree_at_matched_material_points() {
 /// e_400/e_800 → 4, and the Richardson estimate (φ_800 − φ_400)/3 of e_800 matches the
 /// actual difference with the (converged) Chebyshev solution up to the O(N⁻³) remainder: the
 /// estimate is e_800·(r − 1)/3 for the measured ratio r (asserted: ratio 4 ± 0.5, estimate
-/// within 10 %). Measured (piston value from the second-order boundary reconstruction):
-/// e_100 = 4.2e-6, e_200 = 9.3e-7, e_400 = 2.16e-7, e_800 = 5.2e-8: ratios 4.5, 4.3, 4.16, the
-/// pre-asymptotic O(N⁻³) share shrinking like 1/N, so the pair 400/800 is used.
+/// within 10 %). Measured (piston value from the centre cubic, `Discretisation::
+/// flux_end_value`): e_400 = 7.61e-8, e_800 = 1.91e-8, ratio 3.99, Richardson estimate of e_800
+/// 1.90e-8 (C = e N² = 0.0122). With the cell-average reconstruction it was e_100 = 4.2e-6,
+/// e_200 = 9.3e-7, e_400 = 2.16e-7, e_800 = 5.2e-8: ratios 4.5, 4.3, 4.16 (C = 0.035 … 0.033),
+/// the pre-asymptotic O(N⁻³) share shrinking like 1/N, so the pair 400/800 is used.
 #[test]
 fn chebyshev_and_finite_volumes_agree_to_the_finite_volume_error() {
     let cheb = piston_porosity(&figure2(Numerics::chebyshev(48, 1e-10, 1e-12, 2)));

@@ -98,7 +98,9 @@ fn piston_work_equals_dissipation_chebyshev() {
 /// Finite volumes: the piston stress and the dissipation come from the second-order
 /// reconstruction, so W − Φ = O(N⁻²); the observed order over N = 100, 200, 400 is 2 ± 0.3
 /// (the integrator error at rtol 1e-9 is far below the N = 400 mismatch). Measured
-/// 1.05e-3, 2.7e-4, 6.9e-5: order 1.97 (piston stress from the boundary reconstruction).
+/// 1.11e-3, 2.84e-4, 7.2e-5: order 1.97 (piston stress from the centre cubic; 1.05e-3,
+/// 2.7e-4, 6.9e-5 with the cell-average reconstruction). The scheme's own dissipation closes
+/// exactly instead (`discrete_energy`).
 #[test]
 fn piston_work_minus_dissipation_converges_at_second_order_for_finite_volumes() {
     let cells = [100.0, 200.0, 400.0];
