@@ -27,7 +27,10 @@
 //! ```
 //!
 //! both by the trapezoidal rule on the equally spaced samples of the cycle, which converges
-//! spectrally for a periodic integrand. In the periodic regime `W = Φ`.
+//! spectrally for a periodic integrand. In the periodic regime `W = Φ` up to the
+//! discretisation's error in Φ; on finite volumes the scheme's own dissipation `∮ D_h dt`
+//! ([`super::discrete_energy`], same rule) equals `W` up to the periodicity and the time
+//! integration on any grid.
 
 use super::fields::PointFields;
 use super::model::{check_probes, Model, Sample};
