@@ -124,6 +124,9 @@ pub struct MethodOfLines<S, D, const M: usize = 1> {
 }
 
 const MAX_CONSISTENCY_ITERATIONS: usize = 30;
+/// Largest Newton step of the consistency iteration, relative to the state, that is taken for
+/// the rounding floor once it stops shrinking ([`MethodOfLines::consistent_state`]).
+const ROUNDING_FLOOR: f64 = 1e-10;
 
 impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> {
     /// The system `sys` on `disc`, in primitive form.
@@ -471,6 +474,7 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
         let mut jac = Matrix::zeros(n, &structure);
         let scale = 1.0 + y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let mut residual = f64::INFINITY;
+        let mut previous = f64::INFINITY;
         for _ in 0..MAX_CONSISTENCY_ITERATIONS {
             self.rhs(t, y, &mut f)?;
             residual = rows.iter().fold(0.0f64, |m, &k| m.max(f[k].abs()));
@@ -479,14 +483,18 @@ impl<S: PdeSystem<M>, D: Discretisation, const M: usize> MethodOfLines<S, D, M> 
             rows.iter().zip(&step).for_each(|(&k, s)| y[k] -= s);
             // Newton converges quadratically: once the step is at round-off level of the
             // state, so is the error (the residual itself only reaches the rounding level
-            // of the differentiation, ~N² ε).
+            // of the differentiation, ~N² ε). Where the rows are flat in an unknown (a soft
+            // law), that level is a step of up to 1/slope times the residual's rounding: a
+            // small step that no longer shrinks (at most halving) is that floor.
             let size = step.iter().fold(0.0f64, |m, s| m.max(s.abs()));
             if !size.is_finite() {
                 break;
             }
-            if residual == 0.0 || size <= 1e-14 * scale {
+            let stalled = size <= ROUNDING_FLOOR * scale && size > 0.5 * previous;
+            if residual == 0.0 || size <= 1e-14 * scale || stalled {
                 return Ok(());
             }
+            previous = size;
         }
         Err(SpaceError::Inconsistent {
             residual,

@@ -146,6 +146,30 @@ pub enum SolverError {
     Structure(#[from] StructureError),
 }
 
+impl SolverError {
+    /// The time the integration had reached when it stopped (`None` for an error raised
+    /// before it started or about a request rather than a step).
+    pub fn time(&self) -> Option<f64> {
+        match self {
+            Self::StepSizeTooSmall { t, .. }
+            | Self::NewtonFailure { t, .. }
+            | Self::NonFinite { t, .. }
+            | Self::PersistentRefusal { t, .. }
+            | Self::TooManySteps { t, .. }
+            | Self::Linalg { t, .. }
+            | Self::TrajectoryRefused { t, .. }
+            | Self::WallClock { t, .. }
+            | Self::Cancelled { t } => Some(*t),
+            Self::InvalidOption { .. }
+            | Self::TableauNotStifflyAccurate { .. }
+            | Self::InvalidInitialState { .. }
+            | Self::DenseOutputLength { .. }
+            | Self::OutsideStep { .. }
+            | Self::Structure(_) => None,
+        }
+    }
+}
+
 /// `Err(InvalidOption { name, value, allowed })`, the answer of every options check.
 pub(crate) fn invalid<T>(
     name: &'static str,

@@ -154,6 +154,22 @@ pub enum PoroError {
         /// The accepted absolute deviation.
         tolerance: f64,
     },
+    /// The mass identity of a system that conserves mass only to its truncation error missed
+    /// its accuracy target (the run is under-resolved).
+    #[error(
+        "the mass identity holds only to {defect:.2e} relative to the fluid content (target \
+         {target:e}) with the Eulerian creep system on Chebyshev points of degree {n}, which \
+         conserves mass to its truncation error: use the Lagrangian formulation (exact mass) \
+         or a higher degree (n ≥ {})", 2 * n
+    )]
+    TruncatedMass {
+        /// The largest mass defect over the samples, relative to min (φ0 − a).
+        defect: f64,
+        /// The target.
+        target: f64,
+        /// The Chebyshev degree.
+        n: usize,
+    },
     /// A series or quadrature did not reach its tolerance within its work limit.
     #[error("{what} did not converge to {tolerance:e} within {limit} {unit}")]
     NotConverged {

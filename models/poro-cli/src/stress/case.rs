@@ -28,13 +28,14 @@
 //! `poroelastic::diagnosis::explain_failure`), and `defect` for what must never happen: a panic,
 //! a non-finite output or a porosity outside (0, 1) in a result the model returned.
 
+pub use super::confirm::Closure;
+use super::confirm::Rerun;
 use super::design::Case;
 use crate::plan::Plan;
 use crate::refine::run_checked;
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
-use poroelastic::constitutive::LawSpec;
 use poroelastic::diagnosis::not_periodic_advice;
 use poroelastic::simulation::{Grid, RunResult, RunSettings};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -123,6 +124,10 @@ pub struct Outcome {
     pub exact_check: &'static str,
     /// Its error (NaN for none).
     pub exact_error: f64,
+    /// Where the error says the pores close: when, and on which grid.
+    pub closure: Option<Closure>,
+    /// The second integrator's run of a closure ([`super::confirm`]; empty for none).
+    pub confirmation: String,
 }
 
 /// A verified run's numbers.
@@ -140,8 +145,9 @@ struct Verified {
 
 /// Why a run was not verified.
 pub(super) enum Failure {
-    /// The model returned a typed error (message with advice).
-    Typed(String),
+    /// The model returned a typed error (message with advice), and where it says that the
+    /// pores close, when and on which grid.
+    Typed(String, Option<Closure>),
     /// The run returned but a check failed (the message gives the numbers).
     Unverified(String),
     /// Panic, NaN or porosity outside (0, 1) in a returned result.
@@ -149,16 +155,17 @@ pub(super) enum Failure {
 }
 
 /// The scenario of a case; an invalid one is a defect of the design (it is reported, not run).
-fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
+pub(super) fn scenario(case: &Case) -> Result<Scenario, ScenarioError> {
     ScenarioFile {
         phi0: Some(case.phi0),
         amplitude: Some(case.amplitude),
         period: Some(PiNumber::Number(case.period())),
-        elasticity: Some(LawSpec::new(case.elasticity)),
-        permeability: Some(LawSpec::new(case.permeability)),
+        elasticity: Some(case.elasticity),
+        permeability: Some(case.permeability),
         discretisation: Some(case.discretisation),
         integrator: Some(case.integrator),
         drainage: Some(case.drainage),
+        formulation: case.formulation,
         ..ScenarioFile::default()
     }
     .resolve()
@@ -213,11 +220,15 @@ fn guarded(plan: &Plan) -> Result<(RunResult, Grid), Failure> {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         run_checked(plan)
             .map(|(r, refinement)| (r, refinement.map_or(plan.settings.grid, |x| x.to)))
-            .map_err(|failed| failed.explain(plan.constitutive))
+            .map_err(|failed| {
+                let message = failed.explain(plan.constitutive);
+                let closure = Closure::of(&failed.error, &message, failed.settings.grid);
+                (message, closure)
+            })
     }));
     match outcome {
         Ok(Ok(result)) => Ok(result),
-        Ok(Err(message)) => Err(Failure::Typed(message)),
+        Ok(Err((message, closure))) => Err(Failure::Typed(message, closure)),
         Err(payload) => {
             let what = payload
                 .downcast_ref::<String>()
@@ -280,7 +291,7 @@ fn attempt(
     refine: bool,
 ) -> Result<Verified, (usize, Failure)> {
     let fail = |f| (grid.resolution(), f);
-    let mut base = Plan::new(scenario).map_err(|e| fail(Failure::Typed(e.to_string())))?;
+    let mut base = Plan::new(scenario).map_err(|e| fail(Failure::Typed(e.to_string(), None)))?;
     base.settings.options.max_steps = budget.max_steps;
     base.settings.max_seconds = budget.max_seconds;
     base.settings.stop = CycleStop::Periodic {
@@ -317,16 +328,19 @@ fn attempt(
         ))));
     }
     if !primary.converged {
-        return Err(fail(Failure::Typed(not_periodic_advice(
-            primary.cycles,
-            primary.periodic_rms,
-            scenario.periodic_tol,
-            scenario.period,
-        ))));
+        return Err(fail(Failure::Typed(
+            not_periodic_advice(
+                primary.cycles,
+                primary.periodic_rms,
+                scenario.periodic_tol,
+                scenario.period,
+            ),
+            None,
+        )));
     }
     let agree = |grid: Grid| -> Result<f64, (usize, Failure)> {
         let (check, _) = guarded(&on(grid, false)).map_err(|f| match f {
-            Failure::Typed(m) => fail(Failure::Unverified(format!(
+            Failure::Typed(m, _) => fail(Failure::Unverified(format!(
                 "the check run ({}) failed: {m}",
                 grid.resolution()
             ))),
@@ -378,6 +392,36 @@ fn attempt(
     })
 }
 
+/// The run of the periodic `case` on `grid` alone (no checks), for [`super::confirm`].
+pub(super) fn rerun(case: &Case, grid: Grid, budget: &Budget) -> Rerun {
+    let plan = match scenario(case).map(|s| (Plan::new(&s), s)) {
+        Ok((Ok(plan), s)) => Plan {
+            settings: RunSettings {
+                grid,
+                max_seconds: budget.max_seconds,
+                stop: CycleStop::Periodic {
+                    tolerance: s.periodic_tol,
+                    max_cycles: budget.max_cycles,
+                },
+                ..plan.settings.clone()
+            },
+            refine: false,
+            ..plan
+        },
+        Ok((Err(e), _)) => return Rerun::Failed(e.to_string()),
+        Err(e) => return Rerun::Failed(e.to_string()),
+    };
+    let mut plan = plan;
+    plan.settings.options.max_steps = budget.max_steps;
+    match guarded(&plan) {
+        Ok(_) => Rerun::Completed,
+        Err(Failure::Typed(_, Some(closure))) => Rerun::Closed(closure),
+        Err(Failure::Typed(m, None) | Failure::Unverified(m) | Failure::Defect(m)) => {
+            Rerun::Failed(m)
+        }
+    }
+}
+
 /// Runs one case: the defaults, then (if they fail other than by a defect) the correction; a
 /// history case by `super::history`.
 pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outcome {
@@ -414,6 +458,8 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
             message,
             exact_check: "",
             exact_error: f64::NAN,
+            closure: None,
+            confirmation: String::new(),
         }
     };
     let scenario = match scenario(case) {
@@ -430,13 +476,16 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
     };
     let n0 = default_grid.resolution();
     let first = attempt(case, &scenario, default_grid, budget, scenario.n_default);
-    escalate(
+    let ended = escalate(
         first,
         n0,
         corrections(&default_grid),
         |grid| attempt(case, &scenario, grid, budget, false),
         outcome,
-    )
+    );
+    let mut confirmed = super::confirm::confirm(ended, tables, budget);
+    confirmed.wall_seconds = start.elapsed().as_secs_f64();
+    confirmed
 }
 
 /// How a case ends from its first attempt `first` on the default grid of `n0` (cells or
@@ -444,29 +493,29 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
 /// passes, `Corrected`; else the failure that answers: a defect at once, a typed error of a
 /// finer grid when the defaults were unverified, a typed error of the defaults when the finer
 /// grids fail too. `outcome` makes the record (class, numbers, n, correction, message).
-pub(super) fn escalate<V, G, R>(
+pub(super) fn escalate<V, G>(
     first: Result<V, (usize, Failure)>,
     n0: usize,
     finer: impl IntoIterator<Item = (G, String)>,
     mut attempt: impl FnMut(G) -> Result<V, (usize, Failure)>,
-    mut outcome: impl FnMut(Class, Option<V>, usize, String, String) -> R,
-) -> R {
+    mut outcome: impl FnMut(Class, Option<V>, usize, String, String) -> Outcome,
+) -> Outcome {
     let first = match first {
         Ok(v) => return outcome(Class::Pass, Some(v), 0, String::new(), String::new()),
         Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, String::new(), m),
         Err((_, f)) => f,
     };
     let first_message = match &first {
-        Failure::Typed(m) | Failure::Unverified(m) | Failure::Defect(m) => m.clone(),
+        Failure::Typed(m, _) | Failure::Unverified(m) | Failure::Defect(m) => m.clone(),
     };
     let mut last = first;
     for (grid, name) in finer {
         match attempt(grid) {
             Ok(v) => return outcome(Class::Corrected, Some(v), 0, name, first_message),
             Err((n, Failure::Defect(m))) => return outcome(Class::Defect, None, n, name, m),
-            Err((_, Failure::Typed(m))) => {
-                if !matches!(last, Failure::Typed(_)) {
-                    last = Failure::Typed(format!("with {name}: {m}"));
+            Err((_, Failure::Typed(m, closure))) => {
+                if !matches!(last, Failure::Typed(..)) {
+                    last = Failure::Typed(format!("with {name}: {m}"), closure);
                 }
             }
             Err((_, Failure::Unverified(m))) => {
@@ -477,7 +526,10 @@ pub(super) fn escalate<V, G, R>(
         }
     }
     match last {
-        Failure::Typed(m) => outcome(Class::Error, None, n0, String::new(), m),
+        Failure::Typed(m, closure) => Outcome {
+            closure,
+            ..outcome(Class::Error, None, n0, String::new(), m)
+        },
         Failure::Unverified(m) => outcome(Class::Unverified, None, n0, String::new(), m),
         Failure::Defect(m) => outcome(Class::Defect, None, n0, String::new(), m),
     }

@@ -24,7 +24,9 @@
 
 use crate::scenario::{Discretisation, Integrator};
 use poroelastic::simulation::{Drainage, Formulation};
-use poroelastic::{Control, ElasticityKind, PermeabilityKind, WaveformKind};
+use poroelastic::{
+    Control, ElasticityKind, ElasticitySpec, PermeabilityKind, PermeabilitySpec, WaveformKind,
+};
 use std::f64::consts::PI;
 
 /// The paper's elasticity laws (the map of `docs/stability.md`; the Holmes–Mow laws, added
@@ -64,10 +66,10 @@ pub struct Case {
     pub amplitude: f64,
     /// T/π.
     pub period_over_pi: f64,
-    /// Elasticity law.
-    pub elasticity: ElasticityKind,
-    /// Permeability law.
-    pub permeability: PermeabilityKind,
+    /// Elasticity law with its parameters.
+    pub elasticity: ElasticitySpec,
+    /// Permeability law with its parameters.
+    pub permeability: PermeabilitySpec,
     /// Discretisation.
     pub discretisation: Discretisation,
     /// Integrator.
@@ -82,6 +84,9 @@ pub struct Case {
     pub offset: f64,
     /// The formulation (`None`: `poro run`'s default).
     pub formulation: Option<Formulation>,
+    /// Whether the material is the two-layer stack of [`super::stack::layer_tables`] (`false`:
+    /// homogeneous).
+    pub layered: bool,
 }
 
 impl Case {
@@ -95,6 +100,7 @@ impl Case {
         self.control == Control::Displacement
             && self.waveform == WaveformKind::Sine
             && self.offset == 0.0
+            && !self.layered
     }
 
     /// Whether Terzaghi's curve is the case's exact check: a small load step on a layer of
@@ -103,8 +109,9 @@ impl Case {
         self.control == Control::Stress
             && self.waveform == WaveformKind::Step
             && self.offset == 0.0
-            && self.elasticity == ElasticityKind::Linear
-            && self.permeability == PermeabilityKind::Constant
+            && self.elasticity == ElasticitySpec::new(ElasticityKind::Linear)
+            && self.permeability == PermeabilitySpec::new(PermeabilityKind::Constant)
+            && !self.layered
             && self.amplitude <= super::protocols::LINEAR_LOAD
     }
 }
@@ -156,8 +163,8 @@ fn case(
         phi0,
         amplitude,
         period_over_pi,
-        elasticity: laws.0,
-        permeability: laws.1,
+        elasticity: ElasticitySpec::new(laws.0),
+        permeability: PermeabilitySpec::new(laws.1),
         discretisation: numerics.0,
         integrator: numerics.1,
         control: Control::Displacement,
@@ -165,6 +172,7 @@ fn case(
         drainage: Drainage::ALL[(id / PERIODS_OVER_PI.len()) % Drainage::ALL.len()],
         offset: 0.0,
         formulation: None,
+        layered: false,
     }
 }
 
@@ -207,14 +215,29 @@ fn quick_periodic() -> Vec<Case> {
         .collect()
 }
 
-/// The full map: 217 periodic cases, then 138 history cases (24 of them tables).
-pub fn full() -> Vec<Case> {
-    with_history(full_periodic(), super::protocols::full())
+/// `cases` followed by the covering cases that `covering` numbers from their count.
+fn with_covering(mut cases: Vec<Case>, covering: impl Fn(usize) -> Vec<Case>) -> Vec<Case> {
+    let more = covering(cases.len());
+    cases.extend(more);
+    cases
 }
 
-/// The quick map: 42 periodic cases, then 20 history cases (2 of them tables).
+/// The full map: 217 periodic cases, 138 history cases (24 of them tables), then the 660
+/// covering cases of [`super::covering`].
+pub fn full() -> Vec<Case> {
+    with_covering(
+        with_history(full_periodic(), super::protocols::full()),
+        super::covering::full,
+    )
+}
+
+/// The quick map: 42 periodic cases, 20 history cases (2 of them tables), then 8 covering
+/// cases.
 pub fn quick() -> Vec<Case> {
-    with_history(quick_periodic(), super::protocols::quick())
+    with_covering(
+        with_history(quick_periodic(), super::protocols::quick()),
+        super::covering::quick,
+    )
 }
 
 #[cfg(test)]
@@ -239,7 +262,7 @@ mod tests {
             assert!(
                 cases
                     .iter()
-                    .any(|c| c.elasticity == e && c.permeability == p),
+                    .any(|c| c.elasticity.kind() == e && c.permeability.kind() == p),
                 "{e} {p}"
             );
         }
@@ -285,8 +308,8 @@ mod tests {
                 let n = full
                     .iter()
                     .filter(|c| {
-                        c.elasticity == e
-                            && c.permeability == p
+                        c.elasticity.kind() == e
+                            && c.permeability.kind() == p
                             && c.discretisation == d
                             && c.integrator == i
                     })
@@ -297,11 +320,26 @@ mod tests {
         let quick = quick_periodic();
         assert!(quick.len() >= 40);
         covers(&quick);
-        // The maps number their cases in order, history cases after the periodic ones.
-        for map in [super::full(), super::quick()] {
+        // The maps number their cases in order: the periodic cases, the history cases (none
+        // periodic), then the covering cases.
+        let maps = [
+            (
+                super::full(),
+                full.len(),
+                super::super::protocols::full().len(),
+            ),
+            (
+                super::quick(),
+                quick.len(),
+                super::super::protocols::quick().len(),
+            ),
+        ];
+        for (map, periodic, history) in maps {
             assert!(map.iter().enumerate().all(|(i, c)| c.id == i));
-            let periodic = map.iter().filter(|c| c.is_periodic()).count();
             assert!(map[..periodic].iter().all(Case::is_periodic));
+            assert!(!map[periodic..periodic + history]
+                .iter()
+                .any(Case::is_periodic));
         }
     }
 }

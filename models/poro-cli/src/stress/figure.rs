@@ -1,10 +1,16 @@
 //! The stability map as a picture: `DIR/stability-map.png` (and `.svg`, `.csv`) through the
 //! figure renderer of `poro-figures`. One panel per relaxed porosity φ0; in each, every case
 //! is a marker at (T/π, A) on logarithmic axes, coloured by its outcome (blue pass, magenta
-//! corrected, red error, black unverified or defect).
+//! corrected, red error, black unverified or defect). Then one panel per pair of axes of
+//! [`PAIRS`]: the values of each axis are numbered 0, 1, … (the axis label names them in
+//! order) and every case is a marker in the unit cell of its two values, placed within the
+//! cell by its id (a low-discrepancy sequence, so that the markers of a cell do not overlap),
+//! so each cell shows how the cases with that pair of values ended.
 
 use super::case::{Class, Outcome};
+use super::covering;
 use super::design::PHI0;
+use super::report::value_names;
 use poro_figures::model::{Accent, Axis, Colour, Figure, LineStyle, Panel, Series};
 
 /// File stem of the picture.
@@ -28,7 +34,7 @@ pub fn figure(outcomes: &[Outcome]) -> Figure {
         Class::Unverified,
         Class::Defect,
     ];
-    let panels = PHI0
+    let mut panels: Vec<Panel> = PHI0
         .iter()
         .filter(|&&phi0| outcomes.iter().any(|o| o.case.phi0 == phi0))
         .map(|&phi0| Panel {
@@ -53,15 +59,81 @@ pub fn figure(outcomes: &[Outcome]) -> Figure {
                 .collect(),
         })
         .collect();
+    panels.extend(PAIRS.iter().map(|&(x, y)| pair_panel(outcomes, x, y)));
     Figure {
         name: NAME,
         title: format!(
-            "Stability map ({} cases): outcome over period and amplitude",
+            "Stability map ({} cases): outcome over period and amplitude, and by pairs of axes",
             outcomes.len()
         ),
         columns: 3,
         panels,
         table: None,
         measurements: Vec::new(),
+    }
+}
+
+/// The pairs of axes (x, y) drawn after the φ0 panels.
+pub const PAIRS: [(usize, usize); 4] = [
+    (covering::ELASTICITY, covering::PERMEABILITY),
+    (covering::PROTOCOL, covering::DRAINAGE),
+    (covering::PROTOCOL, covering::LAYERED),
+    (covering::INTEGRATOR, covering::DISCRETISATION),
+];
+
+/// The axis of the values of `axis`, numbered, its label naming them.
+fn category_axis(axis: usize) -> Axis {
+    let names = value_names(axis);
+    let label = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("{i} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    Axis::linear(format!("{}: {label}", covering::AXIS_NAMES[axis]))
+        .with_range(-0.5, names.len() as f64 - 0.5)
+}
+
+/// The place of case `id` within its cell: the additive recurrence of the plastic number
+/// (Roberts' R2 sequence), offsets in (−0.4, 0.4)².
+fn within_cell(id: usize) -> (f64, f64) {
+    const G: f64 = 1.324_717_957_244_746;
+    let n = id as f64 + 0.5;
+    let (u, v) = ((n / G).fract(), (n / (G * G)).fract());
+    (0.8 * u - 0.4, 0.8 * v - 0.4)
+}
+
+/// The panel of axes `x` and `y`: every case with a value on both.
+fn pair_panel(outcomes: &[Outcome], x: usize, y: usize) -> Panel {
+    let classes = [
+        Class::Pass,
+        Class::Corrected,
+        Class::Error,
+        Class::Unverified,
+        Class::Defect,
+    ];
+    Panel {
+        title: format!("{} × {}", covering::AXIS_NAMES[x], covering::AXIS_NAMES[y]),
+        x: category_axis(x),
+        y: category_axis(y),
+        series: classes
+            .iter()
+            .map(|&class| Series {
+                label: Some(class.name().to_string()),
+                points: outcomes
+                    .iter()
+                    .filter(|o| o.class == class)
+                    .filter_map(|o| {
+                        let (i, j) = (covering::value(&o.case, x)?, covering::value(&o.case, y)?);
+                        let (dx, dy) = within_cell(o.case.id);
+                        Some((i as f64 + dx, j as f64 + dy))
+                    })
+                    .collect(),
+                style: LineStyle::None,
+                colour: colour(class),
+                markers: true,
+            })
+            .filter(|s| !s.points.is_empty())
+            .collect(),
     }
 }

@@ -44,13 +44,13 @@
 //! layer), at most `MAX_N`.
 //! A typed error carries what to change ([`advice`]).
 
-use super::case::{escalate, Budget, Class, Failure, Outcome, AGREEMENT_TOL, MASS_TOL};
+use super::case::{escalate, Budget, Class, Closure, Failure, Outcome, AGREEMENT_TOL, MASS_TOL};
+use super::confirm::Rerun;
 use super::design::Case;
 use crate::error::CliError;
 use crate::protocol_run::{self, ProtocolRun};
 use crate::scenario::{PiNumber, Scenario, ScenarioError, ScenarioFile};
 use mol_time::SolverError;
-use poroelastic::constitutive::LawSpec;
 use poroelastic::simulation::{Drainage, Formulation, Grid};
 use poroelastic::{PoroError, WaveformKind};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -74,7 +74,7 @@ pub fn table_path(tables: &Path, case: &Case) -> PathBuf {
 /// The scenario of `case` on `grid` (`None`: the default resolution), ending at `t_end`
 /// (`None`: the protocol's own end: two periods of a sine, equilibrium otherwise); a table
 /// is read from [`table_path`] under `tables`.
-fn scenario(
+pub(super) fn scenario(
     case: &Case,
     tables: &Path,
     grid: Option<Grid>,
@@ -82,11 +82,12 @@ fn scenario(
 ) -> Result<Scenario, ScenarioError> {
     let sine = case.waveform == WaveformKind::Sine;
     ScenarioFile {
-        phi0: Some(case.phi0),
+        phi0: (!case.layered).then_some(case.phi0),
+        layer: case.layered.then(|| super::stack::layer_tables(case)),
         amplitude: Some(case.amplitude),
         period: Some(PiNumber::Number(case.period())),
-        elasticity: Some(LawSpec::new(case.elasticity)),
-        permeability: Some(LawSpec::new(case.permeability)),
+        elasticity: Some(case.elasticity),
+        permeability: Some(case.permeability),
         discretisation: Some(case.discretisation),
         integrator: Some(case.integrator),
         n: grid.map(|g| g.resolution()),
@@ -133,11 +134,13 @@ fn guarded(
         Ok(Ok(run)) => Ok(run),
         Ok(Err(CliError::Run { error, explanation })) => {
             let advice = advice(case, &scenario, &error);
-            Err(Failure::Typed(if advice.is_empty() {
+            let message = if advice.is_empty() {
                 explanation
             } else {
                 format!("{explanation}; {advice}")
-            }))
+            };
+            let closure = Closure::of(&error, &message, crate::protocol_run::grid(&scenario));
+            Err(Failure::Typed(message, closure))
         }
         Ok(Err(other)) => Err(Failure::Defect(format!(
             "the design produced invalid input: {other}"
@@ -381,7 +384,7 @@ fn attempt(
         let ramp =
             guarded(&ramp_case, tables, Some(primary.grid), t_end, budget).map_err(
                 |f| match f {
-                    Failure::Typed(m) => fail(Failure::Unverified(format!(
+                    Failure::Typed(m, _) => fail(Failure::Unverified(format!(
                         "the ramp-hold run of the table failed: {m}"
                     ))),
                     other => fail(other),
@@ -398,7 +401,7 @@ fn attempt(
     }
     let agree = |grid: Grid| -> Result<f64, (usize, Failure)> {
         let check = guarded(case, tables, Some(grid), t_end, budget).map_err(|f| match f {
-            Failure::Typed(m) => fail(Failure::Unverified(format!(
+            Failure::Typed(m, _) => fail(Failure::Unverified(format!(
                 "the check run ({}) failed: {m}",
                 grid.resolution()
             ))),
@@ -452,6 +455,17 @@ fn finer(grid: &Grid) -> Vec<(Grid, String)> {
         .collect()
 }
 
+/// The run of the history `case` on `grid` alone (no checks), for [`super::confirm`].
+pub(super) fn rerun(case: &Case, tables: &Path, grid: Grid, budget: &Budget) -> Rerun {
+    match guarded(case, tables, Some(grid), None, budget) {
+        Ok(_) => Rerun::Completed,
+        Err(Failure::Typed(_, Some(closure))) => Rerun::Closed(closure),
+        Err(Failure::Typed(m, None) | Failure::Unverified(m) | Failure::Defect(m)) => {
+            Rerun::Failed(m)
+        }
+    }
+}
+
 /// Runs one history case: the defaults, then (if they fail other than by a defect) the
 /// corrections.
 pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
@@ -484,6 +498,8 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
             message,
             exact_check: v.exact_check,
             exact_error: v.exact_error,
+            closure: None,
+            confirmation: String::new(),
         }
     };
     if case.waveform == WaveformKind::Table {
@@ -509,11 +525,14 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
         }
     };
     let n0 = default_grid.resolution();
-    escalate(
+    let ended = escalate(
         attempt(case, tables, None, budget),
         n0,
         finer(&default_grid),
         |grid| attempt(case, tables, Some(grid), budget),
         outcome,
-    )
+    );
+    let mut confirmed = super::confirm::confirm(ended, tables, budget);
+    confirmed.wall_seconds = start.elapsed().as_secs_f64();
+    confirmed
 }

@@ -6,12 +6,15 @@
 //! runs the long-run drift and memory check instead ([`long`]).
 
 pub mod case;
+pub mod confirm;
+pub mod covering;
 pub mod design;
 pub mod figure;
 pub mod history;
 pub mod long;
 pub mod protocols;
 pub mod report;
+pub mod stack;
 
 use crate::console::Console;
 use crate::error::CliError;

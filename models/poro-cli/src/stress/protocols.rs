@@ -45,7 +45,9 @@
 
 use super::design::{amplitude_pairs, law_pair, method, Case, PERIODS_OVER_PI};
 use poroelastic::simulation::{Drainage, Formulation};
-use poroelastic::{Control, ElasticityKind, PermeabilityKind, WaveformKind};
+use poroelastic::{
+    Control, ElasticityKind, ElasticitySpec, PermeabilityKind, PermeabilitySpec, WaveformKind,
+};
 
 /// The (control, waveform) pairs of the history cases.
 pub const PROTOCOLS: [(Control, WaveformKind); 5] = [
@@ -118,8 +120,8 @@ fn rotated(
         phi0,
         amplitude,
         period_over_pi: PERIODS_OVER_PI[first_period + j % (PERIODS_OVER_PI.len() - first_period)],
-        elasticity,
-        permeability,
+        elasticity: ElasticitySpec::new(elasticity),
+        permeability: PermeabilitySpec::new(permeability),
         discretisation,
         integrator,
         control,
@@ -131,6 +133,7 @@ fn rotated(
             0.0
         },
         formulation: Some(formulation),
+        layered: false,
     }
 }
 
@@ -142,8 +145,8 @@ fn linear_limit(k: usize, drainage: Drainage, formulation: Formulation) -> Case 
         phi0: LINEAR_PHI0,
         amplitude: LINEAR_LOAD,
         period_over_pi: 1.0,
-        elasticity: ElasticityKind::Linear,
-        permeability: PermeabilityKind::Constant,
+        elasticity: ElasticitySpec::new(ElasticityKind::Linear),
+        permeability: PermeabilitySpec::new(PermeabilityKind::Constant),
         discretisation,
         integrator,
         control: Control::Stress,
@@ -151,6 +154,7 @@ fn linear_limit(k: usize, drainage: Drainage, formulation: Formulation) -> Case 
         drainage,
         offset: 0.0,
         formulation: Some(formulation),
+        layered: false,
     }
 }
 

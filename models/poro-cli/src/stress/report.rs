@@ -1,8 +1,11 @@
 //! `stress.csv` and the printed summary of a map.
 
 use super::case::{Class, Outcome};
+use super::covering;
 use super::design::{amplitude_pairs, PERIODS_OVER_PI};
 use crate::output::csv_document;
+use crate::scenario::{Discretisation, Integrator};
+use poroelastic::simulation::Drainage;
 use std::fmt::Write;
 use std::io;
 
@@ -10,7 +13,7 @@ use std::io;
 pub const HEADER: &str = "id,phi0,amplitude,period_over_pi,elasticity,permeability,\
 discretisation,integrator,outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,\
 phi_max,agreement,wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,\
-exact_check,exact_error";
+exact_check,exact_error,material,confirmation";
 
 /// The CSV text, one row per case in design order (written by the `csv` crate: text fields
 /// are quoted where they hold a comma or a quote).
@@ -48,6 +51,8 @@ pub fn csv(outcomes: &[Outcome]) -> io::Result<String> {
                 c.formulation.map_or(String::new(), |f| f.to_string()),
                 o.exact_check.to_string(),
                 format!("{:e}", o.exact_error),
+                if c.layered { "layered" } else { "homogeneous" }.to_string(),
+                o.confirmation.clone(),
             ]
         }),
     )
@@ -62,6 +67,30 @@ fn letter(class: Class) -> char {
         Class::Defect => 'D',
     }
 }
+
+/// The outcomes of the cases of one cell of a table: their letters in case order (P pass,
+/// C corrected, E error, U unverified, D defect), or, for more than [`LETTERS`] cases, the count
+/// of each letter (`P12 E3`); `·` for none.
+fn cell<'a>(outcomes: impl Iterator<Item = &'a Outcome>) -> String {
+    let letters: Vec<char> = outcomes.map(|o| letter(o.class)).collect();
+    if letters.is_empty() {
+        return "·".into();
+    }
+    if letters.len() <= LETTERS {
+        return letters.into_iter().collect();
+    }
+    "PCEUD"
+        .chars()
+        .filter_map(|l| {
+            let n = letters.iter().filter(|&&x| x == l).count();
+            (n > 0).then(|| format!("{l}{n}"))
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Cases a cell lists by letter before it counts them.
+const LETTERS: usize = 8;
 
 /// The counts per outcome, a text heat map (rows (φ0, A), columns T/π, each cell the outcomes
 /// of the cases there: P pass, C corrected, E error, U unverified, D defect, · none) and the
@@ -100,16 +129,8 @@ pub fn summary(outcomes: &[Outcome]) -> String {
         }
         let _ = write!(out, "| {phi0} | {a} |");
         for t in PERIODS_OVER_PI {
-            let cell: String = here
-                .iter()
-                .filter(|o| o.case.period_over_pi == t)
-                .map(|o| letter(o.class))
-                .collect();
-            let _ = write!(
-                out,
-                " {} |",
-                if cell.is_empty() { "·".into() } else { cell }
-            );
+            let cell = cell(here.iter().copied().filter(|o| o.case.period_over_pi == t));
+            let _ = write!(out, " {cell} |");
         }
         let _ = writeln!(out);
     }
@@ -132,23 +153,61 @@ pub fn summary(outcomes: &[Outcome]) -> String {
             "| {control} | {waveform} | {} |",
             if loaded { "o" } else { "0" }
         );
-        for drainage in poroelastic::simulation::Drainage::ALL {
-            let cell: String = outcomes
-                .iter()
-                .filter(|o| {
-                    let c = &o.case;
-                    (c.control, c.waveform, c.offset > 0.0, c.drainage)
-                        == (control, waveform, loaded, drainage)
-                })
-                .map(|o| letter(o.class))
-                .collect();
-            let _ = write!(
-                out,
-                " {} |",
-                if cell.is_empty() { "·".into() } else { cell }
-            );
+        for drainage in Drainage::ALL {
+            let cell = cell(outcomes.iter().filter(|o| {
+                let c = &o.case;
+                (c.control, c.waveform, c.offset > 0.0, c.drainage)
+                    == (control, waveform, loaded, drainage)
+            }));
+            let _ = write!(out, " {cell} |");
         }
         let _ = writeln!(out);
     }
+    let _ = writeln!(out);
+    let _ = writeln!(out, "| axis | value | outcomes |");
+    let _ = writeln!(out, "|---|---|---|");
+    for axis in BY_VALUE {
+        for (v, name) in value_names(axis).iter().enumerate() {
+            let here = outcomes
+                .iter()
+                .filter(|o| covering::value(&o.case, axis) == Some(v));
+            let _ = writeln!(
+                out,
+                "| {} | {name} | {} |",
+                covering::AXIS_NAMES[axis],
+                cell(here)
+            );
+        }
+    }
     out
+}
+
+/// The axes that the summary breaks the outcomes down by, value by value (the others are the
+/// rows and columns of its first two tables).
+const BY_VALUE: [usize; 7] = [
+    covering::ELASTICITY,
+    covering::PERMEABILITY,
+    covering::LAYERED,
+    covering::DISCRETISATION,
+    covering::INTEGRATOR,
+    covering::FORMULATION,
+    covering::DRAINAGE,
+];
+
+/// The names of the values of `axis` (of [`BY_VALUE`]), in the order of
+/// [`covering::value`].
+pub fn value_names(axis: usize) -> Vec<String> {
+    match axis {
+        covering::ELASTICITY => covering::ELASTICITY_SPECS.map(String::from).to_vec(),
+        covering::PERMEABILITY => covering::PERMEABILITY_SPECS.map(String::from).to_vec(),
+        covering::LAYERED => vec!["homogeneous".into(), "layered".into()],
+        covering::DISCRETISATION => Discretisation::ALL.map(|d| d.to_string()).to_vec(),
+        covering::INTEGRATOR => Integrator::ALL.map(|i| i.to_string()).to_vec(),
+        covering::FORMULATION => vec!["eulerian".into(), "lagrangian".into()],
+        covering::DRAINAGE => Drainage::ALL.map(|d| d.to_string()).to_vec(),
+        covering::PROTOCOL => covering::PROTOCOLS
+            .map(|(c, w)| format!("{c} {w}"))
+            .to_vec(),
+        _ => Vec::new(),
+    }
 }

@@ -258,3 +258,73 @@ fn bad_protocol_input_exits_2_names_the_parameter_and_writes_nothing() {
     assert!(stderr.contains("stretches past"), "{stderr}");
     assert!(!dir.path().join("out").exists());
 }
+
+/// A load near pore closure (φ0 = 0.1, offset 0.005 and a ramp to S = 0.09, drained at the
+/// wall) on the Eulerian creep system at the default Chebyshev degree 48: its mass identity,
+/// which that system holds only to its truncation error, is off by 2.5e-2 of the smallest fluid
+/// content, and the run is refused (exit 3, naming the defect, the target and what to change)
+/// rather than returned; the Lagrangian formulation, which conserves mass exactly, runs it.
+#[test]
+fn an_under_resolved_eulerian_creep_run_is_refused_with_what_to_change() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |formulation: &str| {
+        poro(
+            &[
+                "run",
+                "--phi0",
+                "0.1",
+                "--amplitude",
+                "0.09",
+                "--period",
+                "0.01pi",
+                "--elasticity",
+                "neo-hookean",
+                "--discretisation",
+                "chebyshev",
+                "--integrator",
+                "sdirk",
+                "--control",
+                "stress",
+                "--waveform",
+                "ramp-hold",
+                "--ramp-time",
+                "0.031415926535897934",
+                "--offset",
+                "0.005",
+                "--drainage",
+                "wall",
+                "--formulation",
+                formulation,
+                "--out",
+                formulation,
+            ],
+            dir.path(),
+        )
+    };
+    let eulerian = run("eulerian");
+    let stderr = String::from_utf8_lossy(&eulerian.stderr);
+    assert_eq!(eulerian.status.code(), Some(3), "{stderr}");
+    let defect: f64 = stderr
+        .split("the mass identity holds only to ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(defect > 1e-2 && defect < 5e-2, "{stderr}");
+    assert!(
+        stderr.contains("(target 1e-5)")
+            && stderr.contains("degree 48")
+            && stderr.contains(
+                "use the Lagrangian formulation (exact mass) or a higher degree (n ≥ 96)"
+            ),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("eulerian/summary.json").exists());
+    let lagrangian = run("lagrangian");
+    assert_eq!(
+        lagrangian.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&lagrangian.stderr)
+    );
+}

@@ -1,5 +1,6 @@
 //! The CI subset of the stability map: `poro stress --quick` (42 periodic and 20 history cases,
-//! 2 of them tables, covering every value of every axis, `src/stress/design.rs`, `src/stress/protocols.rs`).
+//! 2 of them tables, then 8 covering cases: together every value of every axis,
+//! `src/stress/design.rs`, `src/stress/protocols.rs`, `src/stress/covering.rs`).
 //! Every case must end as a verified result (`pass`, or
 //! `corrected` with the correction named) or a typed error carrying one of the documented
 //! messages of `docs/stability.md`; never unverified, a defect (panic, NaN, porosity outside
@@ -10,8 +11,9 @@ use std::collections::HashMap;
 use std::process::Command;
 
 /// The advice sentences of `poroelastic::defaults` that `docs/stability.md` documents.
-const DOCUMENTED: [&str; 8] = [
+const DOCUMENTED: [&str; 9] = [
     "the pores close at the piston",
+    "the mass identity holds only to",
     "the solid fraction vanishes at the piston",
     "the layer at the piston is stretched to φ",
     "boundary layer of width ~√T",
@@ -45,12 +47,12 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         "id,phi0,amplitude,period_over_pi,elasticity,permeability,discretisation,integrator,\
          outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,phi_max,agreement,\
          wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,exact_check,\
-         exact_error"
+         exact_error,material,confirmation"
     );
     let rows: Vec<HashMap<String, String>> = lines
         .map(|l| header.iter().cloned().zip(fields(l)).collect())
         .collect();
-    assert_eq!(rows.len(), 62);
+    assert_eq!(rows.len(), 70);
     let num = |r: &HashMap<String, String>, k: &str| -> f64 { r[k].parse().unwrap() };
     // Every axis value occurs (the design's own unit test checks the (φ0, A) pairs).
     for (axis, values) in [
@@ -67,12 +69,28 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         ),
         (
             "elasticity",
-            vec!["linear", "hencky", "neo-hookean", "log-neo-hookean"],
+            vec![
+                "linear",
+                "hencky",
+                "neo-hookean",
+                "neo-hookean:lambda_over_g=2",
+                "log-neo-hookean",
+                "holmes-mow",
+                "holmes-mow:beta=2",
+            ],
         ),
         (
             "permeability",
-            vec!["kozeny-carman", "power-law", "constant"],
+            vec![
+                "kozeny-carman",
+                "power-law",
+                "power-law:n=5",
+                "constant",
+                "holmes-mow",
+                "holmes-mow:kappa=2,m=2",
+            ],
         ),
+        ("material", vec!["homogeneous", "layered"]),
         ("discretisation", vec!["chebyshev", "finite-volume"]),
         ("integrator", vec!["bdf", "radau5", "sdirk"]),
         ("control", vec!["displacement", "stress"]),
@@ -117,7 +135,14 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
                 let expected = match (r["waveform"].as_str(), r["elasticity"].as_str()) {
                     ("sine", _) => "",
                     ("table", _) => "ramp-hold",
-                    ("step", "linear") if r["permeability"] == "constant" => "terzaghi",
+                    ("step", "linear")
+                        if r["permeability"] == "constant"
+                            && num(r, "amplitude") <= 1e-3
+                            && num(r, "offset") == 0.0
+                            && r["material"] == "homogeneous" =>
+                    {
+                        "terzaghi"
+                    }
                     _ => "settlement",
                 };
                 assert_eq!(r["exact_check"], expected, "{id}: {r:?}");
@@ -171,6 +196,14 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
                 assert!(
                     DOCUMENTED.iter().any(|d| m.contains(d)),
                     "{id}: undocumented: {m}"
+                );
+                // A closure is confirmed by a second integrator at the same time
+                // (`src/stress/confirm.rs`), and only a closure is rerun.
+                let c = &r["confirmation"];
+                assert_eq!(
+                    m.contains("the pores close"),
+                    c.contains("the pores close at t ="),
+                    "{id}: {m} / {c}"
                 );
             }
             other => panic!("case {id} ended {other}: {}", r["message"]),

@@ -232,6 +232,7 @@ fn finish<E: Elasticity, K: Permeability>(
         .iter()
         .map(|s| s.mass_defect.abs())
         .fold(0.0, f64::max);
+    check_truncated_mass(protocol, settings, &samples, phi0, mass_error)?;
     Ok(ProtocolResult {
         samples,
         t_end,
@@ -241,6 +242,43 @@ fn finish<E: Elasticity, K: Permeability>(
         stats: outcome.stats,
         wall_seconds: start.elapsed().as_secs_f64(),
         mass_error,
+    })
+}
+
+/// The accuracy target of the mass identity where the discretisation conserves mass only to
+/// its truncation error: relative to the smallest fluid content min_t (φ0 − a), the accuracy
+/// target of the defaults (`docs/model-defaults.md`).
+pub const TRUNCATED_MASS_TARGET: f64 = 1e-5;
+
+/// The Eulerian creep system on Chebyshev points conserves mass only to its truncation error
+/// (its Dirichlet node replaces a balance row, `docs/theory.md` §3.3): a run whose mass defect
+/// exceeds [`TRUNCATED_MASS_TARGET`] is under-resolved, and is refused rather than returned.
+/// Every other system conserves mass to round-off.
+fn check_truncated_mass(
+    protocol: &Protocol,
+    settings: &ProtocolSettings,
+    samples: &[Sample],
+    phi0: f64,
+    mass_error: f64,
+) -> Result<(), PoroError> {
+    let Grid::Chebyshev(n) = settings.grid else {
+        return Ok(());
+    };
+    if protocol.control() != Control::Stress || settings.formulation != Formulation::Eulerian {
+        return Ok(());
+    }
+    let fluid = samples
+        .iter()
+        .map(|s| phi0 - s.a)
+        .fold(f64::INFINITY, f64::min);
+    let defect = mass_error / fluid;
+    if defect <= TRUNCATED_MASS_TARGET {
+        return Ok(());
+    }
+    Err(PoroError::TruncatedMass {
+        defect,
+        target: TRUNCATED_MASS_TARGET,
+        n,
     })
 }
 
