@@ -296,35 +296,49 @@ impl<E: Elasticity, K: Permeability> Layered<E, K> {
     }
 
     /// The uniform load in equilibrium with the settlement `a` (module documentation): 0 for
-    /// `a = 0`, else by bisection of `Σ h_i J_i(S) = 1 − a` on the loads every layer carries.
+    /// `a = 0`, else the root of `Σ h_i J_i(S) = 1 − a`, the solid length decreasing with the
+    /// load, on the loads every layer carries. The root is bracketed by doubling from a unit
+    /// load (a compression for `a > 0`, a tension for `a < 0`) up to the nearest limit of the
+    /// layers' loads, which is infinite for a law whose stress diverges as the pores close
+    /// (Holmes–Mow), then bisected.
     pub fn load_of_settlement(&self, a: f64) -> f64 {
         if a == 0.0 {
             return 0.0;
         }
-        let lo = self
+        let least = self
             .elasticities
             .iter()
             .map(|(_, b)| b.load_min)
             .fold(f64::MIN, f64::max);
-        let hi = self
+        let most = self
             .elasticities
             .iter()
             .map(|(_, b)| b.load_max)
             .fold(f64::MAX, f64::min);
-        let (mut lo, mut hi) = (lo, hi);
+        let target = 1.0 - a;
+        // `inside(s)`: the load s is still short of the root (on the side of zero).
+        let inside = |s: f64| (self.solid_length(s) > target) == (a > 0.0);
+        let limit = if a > 0.0 { most } else { least };
+        let (mut near, mut far) = (0.0, a.signum());
+        while far.abs() < limit.abs() && inside(far) {
+            near = far;
+            far *= 2.0;
+        }
+        if far.abs() >= limit.abs() {
+            far = limit;
+        }
         for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
+            let mid = 0.5 * (near + far);
+            if mid == near || mid == far {
                 break;
             }
-            // The solid length decreases with the load.
-            if self.solid_length(mid) > 1.0 - a {
-                lo = mid;
+            if inside(mid) {
+                near = mid;
             } else {
-                hi = mid;
+                far = mid;
             }
         }
-        0.5 * (lo + hi)
+        0.5 * (near + far)
     }
 
     fn layer(&self, x: f64) -> &Layer<E, K> {

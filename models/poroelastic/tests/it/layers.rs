@@ -117,10 +117,21 @@ fn a_layered_load_step_settles_to_the_exact_static_settlement_for_every_law() {
 
 /// A displacement ramp-hold to a = 0.1 on the layered tissue: the mass identity holds to
 /// round-off on every sample, and the end state is the static one, the uniform stress S with
-/// Σ h_i J_i(S) = 0.9, so φ jumps at the interfaces and σ' does not.
+/// Σ h_i J_i(S) = 0.9, so φ jumps at the interfaces and σ' does not. With Holmes–Mow layers,
+/// whose stress diverges as the pores close (no finite largest load), the end state's load is
+/// found as for the others.
 #[test]
 fn a_layered_displacement_ramp_conserves_mass_and_ends_in_the_statics() {
-    let elasticity = ["hencky", "neo-hookean", "linear"];
+    for elasticity in [
+        ["hencky", "neo-hookean", "linear"],
+        ["holmes-mow"; 3],
+        ["holmes-mow", "hencky", "linear"],
+    ] {
+        displacement_ramp_ends_in_the_statics(elasticity);
+    }
+}
+
+fn displacement_ramp_ends_in_the_statics(elasticity: [&str; 3]) {
     let layers = zones(elasticity, "kozeny-carman");
     let (a_end, tau) = (0.1, 0.05);
     let protocol = Protocol::displacement(
@@ -133,6 +144,11 @@ fn a_layered_displacement_ramp_conserves_mass_and_ends_in_the_statics() {
     let mut s = settings(Grid::FiniteVolume(60));
     s.probes = vec![0.1, 0.45, 0.85];
     let r = run_layered_protocol(layers.clone(), protocol, &s).unwrap();
+    assert!(
+        r.at_equilibrium,
+        "{elasticity:?}: departure {}",
+        r.departure
+    );
     assert!(r.mass_error < 1e-13, "mass error {:e}", r.mass_error);
     assert_eq!(r.final_settlement, a_end);
     // The load of the end state, from the test's own bisection on the settlement.
