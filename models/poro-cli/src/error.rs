@@ -1,14 +1,18 @@
 //! The failures of a `poro` command, each with its exit code (`docs/cli.md`, a contract):
 //! 2 bad input (nothing is written), 3 numerical failure (the typed error and what to change;
-//! files of earlier runs stay complete), 1 the outputs could not be written.
+//! files of earlier runs stay complete), 1 the outputs could not be written (the message names
+//! the path and the operating system's reason; files of earlier runs stay complete), 4 another
+//! `poro` process holds the lock of the outputs.
 
 use crate::scenario::ScenarioError;
 use crate::sweep::SweepError;
 use mol_core::metrics::MetricsError;
+use mol_io::WriteError;
 use poro_figures::render::font::FontNotFound;
 use poro_figures::FigureError;
 use poroelastic::PoroError;
 use std::io;
+use std::path::PathBuf;
 use thiserror::Error;
 
 /// A failure of a command.
@@ -114,6 +118,31 @@ pub enum CliError {
     /// Writing the outputs failed (exit 1).
     #[error("cannot write outputs: {0}")]
     Io(#[from] io::Error),
+    /// A file or directory of the outputs could not be written, created or removed (exit 1):
+    /// the path and the operating system's reason, e.g. `no space left on device`.
+    #[error("cannot write outputs: {0}")]
+    Write(#[from] WriteError),
+    /// The output directory that existed when the run started was removed before its files
+    /// were written (exit 1); nothing is written.
+    #[error(
+        "cannot write outputs: the output directory {} was removed during the run; nothing was \
+         written",
+        .0.display()
+    )]
+    Vanished(PathBuf),
+    /// Another `poro` process holds the lock of these outputs (exit 4); nothing is run or
+    /// written.
+    #[error(
+        "{what} is in use: another poro process holds its lock {}; wait for it to finish or \
+         choose another --out",
+        .lock.display()
+    )]
+    Busy {
+        /// What is locked, e.g. `the sweep journal DIR/.journal.jsonl`.
+        what: String,
+        /// The lock file.
+        lock: PathBuf,
+    },
 }
 
 impl From<SweepError> for CliError {
@@ -131,7 +160,8 @@ fn figure_list(failures: &[(&'static str, FigureError)]) -> String {
 }
 
 impl CliError {
-    /// The exit code of `poro`: 2 bad input, 3 numerical failure, 1 I/O.
+    /// The exit code of `poro`: 2 bad input, 3 numerical failure, 1 I/O, 4 outputs locked by
+    /// another `poro` process.
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Scenario(_)
@@ -150,14 +180,19 @@ impl CliError {
             CliError::Figures(failures) => {
                 let io = failures
                     .iter()
-                    .any(|(_, e)| matches!(e, FigureError::Io { .. } | FigureError::Draw { .. }));
+                    .any(|(_, e)| matches!(e, FigureError::Io(_) | FigureError::Draw { .. }));
                 if io {
                     1
                 } else {
                     3
                 }
             }
-            CliError::Plot(_) | CliError::Font(_) | CliError::Io(_) => 1,
+            CliError::Plot(_)
+            | CliError::Font(_)
+            | CliError::Io(_)
+            | CliError::Write(_)
+            | CliError::Vanished(_) => 1,
+            CliError::Busy { .. } => 4,
         }
     }
 

@@ -11,14 +11,13 @@
 //!
 //! A `cycle.csv` or `profiles.csv` of an earlier periodic run in the same directory is
 //! removed (it would not belong to this run), and so is a picture of an earlier run when
-//! `plots` is not asked for. Every file is written atomically.
+//! `plots` is not asked for. The files are written as one set (`crate::output::FileSet`).
 
 use crate::error::CliError;
-use crate::output::{numbers_document, point_row, remove_if_present, PROBES_HEADER};
+use crate::output::{numbers_document, point_row, FileSet, PROBES_HEADER};
 use crate::plots;
 use crate::protocol_run::ProtocolRun;
 use crate::refine::describe;
-use mol_io::write_atomic;
 use poroelastic::simulation::model::Sample;
 use serde_json::json;
 use std::io;
@@ -98,9 +97,10 @@ pub fn protocol_summary(run: &ProtocolRun) -> serde_json::Value {
     })
 }
 
-/// Writes the files of a history run into `dir` (created if needed): `history.csv`, the
-/// picture `run.png` and `run.svg` with the output `plots` (drawn in memory before anything is
-/// written; `crate::plots`), `probes.csv` with probes, and `summary.json` last.
+/// Writes the files of a history run into `dir` (created if needed), as one
+/// [`FileSet`](crate::output::FileSet): `history.csv`, the picture `run.png` and `run.svg` with
+/// the output `plots` (drawn in memory before anything is written; `crate::plots`),
+/// `probes.csv` with probes, and `summary.json` last.
 pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> Result<(), CliError> {
     let picture = run
         .scenario
@@ -109,22 +109,18 @@ pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> Result<(), CliError>
         .then(|| plots::draw(&plots::history_figure(run)))
         .transpose()?;
     let summary = serde_json::to_string_pretty(&protocol_summary(run)).map_err(io::Error::other)?;
-    std::fs::create_dir_all(dir)?;
-    plots::write_picture(dir, picture.as_ref())?;
-    write_atomic(
-        &dir.join("history.csv"),
-        history_csv(&run.result.samples)?.as_bytes(),
-    )?;
-    let probes = dir.join("probes.csv");
-    if run.scenario.probes.is_empty() {
-        remove_if_present(&probes)?;
-    } else {
-        let rows = probe_rows(&run.result.samples);
-        write_atomic(&probes, numbers_document(PROBES_HEADER, rows)?.as_bytes())?;
-    }
-    for stale in ["cycle.csv", "profiles.csv"] {
-        remove_if_present(&dir.join(stale))?;
-    }
-    write_atomic(&dir.join("summary.json"), summary.as_bytes())?;
-    Ok(())
+    let mut set = FileSet::default();
+    plots::put_picture(&mut set, picture);
+    set.put(
+        "history.csv",
+        Some(history_csv(&run.result.samples)?.into_bytes()),
+    );
+    let probes = (!run.scenario.probes.is_empty())
+        .then(|| numbers_document(PROBES_HEADER, probe_rows(&run.result.samples)))
+        .transpose()?;
+    set.put("probes.csv", probes.map(String::into_bytes));
+    set.put("cycle.csv", None);
+    set.put("profiles.csv", None);
+    set.put("summary.json", Some(summary.into_bytes()));
+    set.write(dir)
 }

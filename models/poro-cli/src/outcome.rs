@@ -11,12 +11,16 @@
 use crate::console::Console;
 use crate::error::CliError;
 use crate::history_output::{history_csv, write_protocol_run};
-use crate::output::write_run;
+use crate::output::run_files;
 use crate::protocol_run::{self, periodic_history, ProtocolRun};
 use crate::request::RunRequest;
 use crate::run::RunResult;
-use mol_io::write_atomic;
+use mol_io::OutputLock;
 use std::path::Path;
+
+/// The lock file of a run's output directory, held while a run writes its files there
+/// ([`Outcome::write`]; `mol_io::OutputLock`). It stays, empty, in the directory.
+pub const RUN_LOCK: &str = ".poro.lock";
 
 /// A finished `poro run`.
 #[derive(Debug, Clone)]
@@ -33,19 +37,23 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// Writes the files of the outcome into `dir`: those of [`write_run`] (and `history.csv`)
+    /// Writes the files of the outcome into `dir` as one set: those of
+    /// [`write_run`](crate::output::write_run) (and `history.csv`)
     /// for a periodic run, those of [`write_protocol_run`] for a history run.
+    ///
+    /// The directory is created if needed and its lock file [`RUN_LOCK`] is held while the
+    /// files are written, waiting while another process holds it: two runs writing into one
+    /// directory write one after the other, each its whole set, never interleaved.
     pub fn write(&self, dir: &Path) -> Result<(), CliError> {
+        mol_io::create_dir(dir)?;
+        let _lock = OutputLock::wait(&dir.join(RUN_LOCK))?;
         match self {
             Outcome::Periodic { run, history } => {
-                write_run(dir, run)?;
-                if let Some(history) = history {
-                    write_atomic(
-                        &dir.join("history.csv"),
-                        history_csv(&history.result.samples)?.as_bytes(),
-                    )?;
-                }
-                Ok(())
+                let history = history
+                    .as_ref()
+                    .map(|h| history_csv(&h.result.samples))
+                    .transpose()?;
+                run_files(run, history)?.write(dir)
             }
             Outcome::History(run) => write_protocol_run(dir, run),
         }

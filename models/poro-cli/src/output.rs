@@ -18,7 +18,10 @@
 //! front end that returns arrays instead of files (the Python bindings) gets exactly the
 //! values the files hold.
 //!
-//! Every file is written atomically ([`mol_io::write_atomic`]); the CSV files by the `csv`
+//! The files of a run are written as one set ([`FileSet`], [`mol_io::write_set`]): each is
+//! staged under a temporary name and flushed before any is renamed over its final name, so a
+//! killed run leaves every file complete (the earlier one or the new one) and a failure while
+//! writing (a full disk, a read-only directory) replaces none. The CSV files are made by the `csv`
 //! crate, numbers as the shortest decimal that reads back to the same `f64` (Rust's `Display`).
 //!
 //! In `summary.json` the integrator's LU factorisations are `stats.lu_factorisations`, the name
@@ -30,11 +33,10 @@ use crate::plots;
 use crate::refine::describe;
 use crate::run::RunResult;
 use crate::si_columns::{cycle_csv_si, probes_csv_si, profiles_csv_si};
-use mol_io::write_atomic;
 use poroelastic::simulation::{self, Grid};
 use serde_json::json;
 use std::io;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Header of `cycle.csv`.
 pub const CYCLE_HEADER: &str = "t,a,phi_piston,sigma_piston,qf_piston,qf_mid";
@@ -220,30 +222,47 @@ pub fn profiles_csv(result: &simulation::RunResult) -> io::Result<String> {
     numbers_document(PROFILES_HEADER, profile_rows(result))
 }
 
-/// Removes `path` if it exists.
-pub fn remove_if_present(path: &Path) -> io::Result<()> {
-    match std::fs::remove_file(path) {
-        Err(e) if e.kind() != io::ErrorKind::NotFound => Err(e),
-        _ => Ok(()),
+/// The files of one result: what to write (name in the output directory, contents; the
+/// last one, `summary.json`, marks the set complete) and what to remove (files of an earlier
+/// run that this one does not have).
+#[derive(Debug, Default)]
+pub struct FileSet {
+    /// Names and contents, in the order of their renames.
+    pub writes: Vec<(&'static str, Vec<u8>)>,
+    /// Names to remove if present.
+    pub removes: Vec<&'static str>,
+}
+
+impl FileSet {
+    /// Adds `name` with `contents`, or its removal when there are none.
+    pub fn put(&mut self, name: &'static str, contents: Option<Vec<u8>>) {
+        match contents {
+            Some(bytes) => self.writes.push((name, bytes)),
+            None => self.removes.push(name),
+        }
+    }
+
+    /// Writes the set into `dir` (created if needed) with [`mol_io::write_set`]: every file
+    /// is staged before the first is renamed, so a failure while writing (a full disk)
+    /// replaces no file of an earlier run; the error names the path and the reason.
+    pub fn write(&self, dir: &Path) -> Result<(), CliError> {
+        mol_io::create_dir(dir)?;
+        let paths: Vec<PathBuf> = self.writes.iter().map(|(n, _)| dir.join(n)).collect();
+        let writes: Vec<(&Path, &[u8])> = paths
+            .iter()
+            .zip(&self.writes)
+            .map(|(p, (_, bytes))| (p.as_path(), bytes.as_slice()))
+            .collect();
+        let removes: Vec<PathBuf> = self.removes.iter().map(|n| dir.join(n)).collect();
+        let removes: Vec<&Path> = removes.iter().map(PathBuf::as_path).collect();
+        mol_io::write_set(&writes, &removes)?;
+        Ok(())
     }
 }
 
-/// Writes `text` to `path` when there is one, else removes a `path` of an earlier run (it would
-/// not belong to this one).
-pub fn write_or_remove(path: &Path, text: Option<&[u8]>) -> io::Result<()> {
-    match text {
-        Some(bytes) => write_atomic(path, bytes),
-        None => remove_if_present(path),
-    }
-}
-
-/// Writes the files of a run into `dir` (created if needed): those of its outputs
-/// (`run.scenario.outputs`: `cycle.csv`, `profiles.csv`, the picture `run.png` and `run.svg`,
-/// drawn in memory before anything is written), `probes.csv` with probes, and `summary.json`
-/// last. A file of these that the run does not write, and a `history.csv` when the run does
-/// not ask for its history (written beside these by `crate::commands::run`), is removed if an
-/// earlier run left it in `dir`.
-pub fn write_run(dir: &Path, run: &RunResult) -> Result<(), CliError> {
+/// The files of a periodic run ([`write_run`]), with `history.csv` when `history` holds its
+/// text (a periodic run with the output `history`).
+pub fn run_files(run: &RunResult, history: Option<String>) -> Result<FileSet, CliError> {
     let outputs = run.scenario.outputs;
     let picture = outputs
         .plots
@@ -267,20 +286,22 @@ pub fn write_run(dir: &Path, run: &RunResult) -> Result<(), CliError> {
         (Some(s), false) => Some(probes_csv_si(&run.model, s)?),
         (None, false) => Some(probes_csv(&run.model)?),
     };
-    std::fs::create_dir_all(dir)?;
-    write_or_remove(&dir.join("cycle.csv"), cycle.as_deref().map(str::as_bytes))?;
-    write_or_remove(
-        &dir.join("profiles.csv"),
-        profiles.as_deref().map(str::as_bytes),
-    )?;
-    write_or_remove(
-        &dir.join("probes.csv"),
-        probes.as_deref().map(str::as_bytes),
-    )?;
-    plots::write_picture(dir, picture.as_ref())?;
-    if !outputs.history {
-        remove_if_present(&dir.join("history.csv"))?;
-    }
-    write_atomic(&dir.join("summary.json"), summary.as_bytes())?;
-    Ok(())
+    let mut set = FileSet::default();
+    set.put("cycle.csv", cycle.map(String::into_bytes));
+    set.put("profiles.csv", profiles.map(String::into_bytes));
+    set.put("probes.csv", probes.map(String::into_bytes));
+    plots::put_picture(&mut set, picture);
+    set.put("history.csv", history.map(String::into_bytes));
+    set.put("summary.json", Some(summary.into_bytes()));
+    Ok(set)
+}
+
+/// Writes the files of a run into `dir` (created if needed): those of its outputs
+/// (`run.scenario.outputs`: `cycle.csv`, `profiles.csv`, the picture `run.png` and `run.svg`,
+/// drawn in memory before anything is written), `probes.csv` with probes, and `summary.json`
+/// last, as one [`FileSet`]. A file of these that the run does not write, and a `history.csv`
+/// (written by `crate::outcome` when the run asks for its history), is removed if an earlier
+/// run left it in `dir`.
+pub fn write_run(dir: &Path, run: &RunResult) -> Result<(), CliError> {
+    run_files(run, None)?.write(dir)
 }

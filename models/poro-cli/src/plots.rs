@@ -20,15 +20,13 @@
 //! Without profiles the sixth place stays empty. Values are dimensionless (lengths by L,
 //! times by T_pe, stresses by M) also for a dimensional scenario.
 
-use crate::output::write_or_remove;
+use crate::output::FileSet;
 use crate::protocol_run::ProtocolRun;
 use crate::run::RunResult;
 use poro_figures::model::{Axis, Colour, Figure, Panel, Series};
 use poro_figures::render::layout::{PANEL_HEIGHT, PANEL_WIDTH, TITLE_HEIGHT};
 use poro_figures::{render, FigureError};
 use poroelastic::simulation::model::Sample;
-use std::io;
-use std::path::Path;
 
 /// Panel columns of the picture.
 pub const COLUMNS: usize = 2;
@@ -175,11 +173,12 @@ pub fn draw(figure: &Figure) -> Result<(Vec<u8>, String), FigureError> {
     Ok((render::png(figure)?, render::svg(figure)?))
 }
 
-/// Writes the picture `run.png` and `run.svg` into `dir`, or removes those of an earlier run
-/// when there is none.
-pub fn write_picture(dir: &Path, picture: Option<&(Vec<u8>, String)>) -> io::Result<()> {
-    write_or_remove(&dir.join("run.png"), picture.map(|p| p.0.as_slice()))?;
-    write_or_remove(&dir.join("run.svg"), picture.map(|p| p.1.as_bytes()))
+/// Adds the picture `run.png` and `run.svg` to `set`, or their removal (those of an earlier
+/// run) when there is none.
+pub fn put_picture(set: &mut FileSet, picture: Option<(Vec<u8>, String)>) {
+    let (png, svg) = picture.map_or((None, None), |(png, svg)| (Some(png), Some(svg)));
+    set.put("run.png", png);
+    set.put("run.svg", svg.map(String::into_bytes));
 }
 
 #[cfg(test)]

@@ -41,14 +41,10 @@ pub enum FigureError {
         /// Why the data did not allow it.
         source: mol_core::metrics::MetricsError,
     },
-    /// Writing an output failed.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The cause.
-        source: std::io::Error,
-    },
+    /// Writing an output failed (the message names the file and the operating system's
+    /// reason).
+    #[error(transparent)]
+    Io(#[from] mol_io::WriteError),
     /// A CSV file could not be composed (a table row of another length than its header).
     #[error("cannot write {path}: {source}")]
     Csv {

@@ -1,9 +1,10 @@
 //! Writing a figure's files: `<name>.png`, `<name>.svg`, `<name>.csv`, and
 //! `<name>-table.csv` / `<name>-measurements.csv` when the figure has a table / measurements.
 //!
-//! Everything is rendered to memory first (a drawing failure writes nothing), then each file is
-//! written atomically (`mol_io::write_atomic`: temporary file, sync, rename), so an interrupted
-//! run leaves complete files of this or an earlier run, never a partial one.
+//! Everything is rendered to memory first (a drawing failure writes nothing), then the files are
+//! written as one set (`mol_io::write_set`: each staged under a temporary name and flushed, then
+//! all renamed), so an interrupted run leaves complete files of this or an earlier run, never a
+//! partial one, and a failure while writing (a full disk) replaces none of them.
 
 use crate::model::Figure;
 use crate::{csv, render, FigureError};
@@ -26,18 +27,13 @@ pub fn write_figure(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>, FigureErro
             csv::measurements(fig)?,
         ));
     }
-    std::fs::create_dir_all(dir).map_err(|source| FigureError::Io {
-        path: dir.display().to_string(),
-        source,
-    })?;
-    let mut written = Vec::with_capacity(files.len());
-    for (name, bytes) in files {
-        let path = dir.join(name);
-        mol_io::write_atomic(&path, &bytes).map_err(|source| FigureError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
-        written.push(path);
-    }
+    mol_io::create_dir(dir)?;
+    let written: Vec<PathBuf> = files.iter().map(|(name, _)| dir.join(name)).collect();
+    let set: Vec<(&Path, &[u8])> = written
+        .iter()
+        .zip(&files)
+        .map(|(path, (_, bytes))| (path.as_path(), bytes.as_slice()))
+        .collect();
+    mol_io::write_set(&set, &[])?;
     Ok(written)
 }

@@ -13,10 +13,10 @@
 
 use crate::console::Console;
 use crate::error::CliError;
-use crate::output::{numbers_document, remove_if_present, CYCLE_HEADER, PROFILES_HEADER};
+use crate::output::{numbers_document, CYCLE_HEADER, PROFILES_HEADER};
 use crate::scenario::{ScenarioArgs, ScenarioFile};
 use clap::Args;
-use mol_io::write_atomic;
+use mol_io::{remove_if_present, write_atomic};
 use poroelastic::analytic::{
     AnalyticSolution, EarlyTime, LinearPoroelastic, QuasiStatic, Scales, VeryFast,
 };
@@ -221,7 +221,7 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
     let computed = compute(args.solution, &args.options.to_file())?;
     let cycle = numbers_document(CYCLE_HEADER, computed.cycle)?;
     let profiles = numbers_document(PROFILES_HEADER, computed.profiles)?;
-    std::fs::create_dir_all(&args.out)?;
+    mol_io::create_dir(&args.out)?;
     // A run's summary.json, probes.csv and picture in the same directory would not describe
     // these files.
     for stale in ["summary.json", "probes.csv", "run.png", "run.svg"] {

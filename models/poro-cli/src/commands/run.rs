@@ -76,7 +76,12 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         // The picture needs a font: missing, nothing is run or written.
         ensure_font()?;
     }
+    // An output directory removed during the run is an error, not silently made again.
+    let existed = args.out.is_dir();
     let outcome = request.execute(console)?;
+    if existed && !args.out.is_dir() {
+        return Err(CliError::Vanished(args.out.clone()));
+    }
     outcome.write(&args.out)?;
     match &outcome {
         Outcome::History(run) => {

@@ -81,7 +81,7 @@ pub fn figure(limits: &[Limit]) -> Figure {
 /// Writes `limits.csv` and, when a font is found, `limits.png` and `limits.svg` into `dir`;
 /// returns the paths written.
 pub fn write(dir: &Path, limits: &[Limit]) -> Result<Vec<PathBuf>, CliError> {
-    std::fs::create_dir_all(dir)?;
+    mol_io::create_dir(dir)?;
     let mut files = vec![(dir.join("limits.csv"), csv(limits)?.into_bytes())];
     if poro_figures::render::font::ensure_font().is_ok() {
         let fig = figure(limits);

@@ -487,7 +487,7 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
         }
     };
     if case.waveform == WaveformKind::Table {
-        let written = std::fs::create_dir_all(tables).and_then(|()| {
+        let written = mol_io::create_dir(tables).and_then(|()| {
             mol_io::write_atomic(
                 &table_path(tables, case),
                 super::protocols::table_text(case).as_bytes(),

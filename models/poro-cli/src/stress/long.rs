@@ -98,7 +98,7 @@ pub fn execute(out: &Path, cycles: usize, console: &dyn Console) -> Result<(), C
             format!("{wall:.1}"),
         ]],
     )?;
-    std::fs::create_dir_all(out)?;
+    mol_io::create_dir(out)?;
     mol_io::write_atomic(&out.join("long.csv"), text.as_bytes())?;
     say!(
         console,

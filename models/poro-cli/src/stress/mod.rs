@@ -99,7 +99,7 @@ pub fn execute(args: &StressArgs, console: &dyn Console) -> Result<(), CliError>
         .par_iter()
         .map(|c| run_case(c, &tables, &budget))
         .collect();
-    std::fs::create_dir_all(&args.out)?;
+    mol_io::create_dir(&args.out)?;
     let path = args.out.join("stress.csv");
     mol_io::write_atomic(&path, report::csv(&outcomes)?.as_bytes())?;
     say!(

@@ -70,10 +70,11 @@ impl Manifest {
         }
     }
 
-    /// Writes the manifest atomically.
-    pub fn write(&self, path: &Path) -> io::Result<()> {
-        let mut text = serde_json::to_string(self).map_err(io::Error::other)?;
+    /// The manifest as its file holds it: one line of JSON.
+    pub fn text(&self) -> String {
+        // A struct of strings and numbers always serialises.
+        let mut text = serde_json::to_string(self).unwrap_or_default();
         text.push('\n');
-        mol_io::write_atomic(path, text.as_bytes())
+        text
     }
 }

@@ -173,10 +173,16 @@ pub fn execute(dirs: &[PathBuf], out: &Path, console: &dyn Console) -> Result<()
     }
     let manifest_path = out.join(manifest_name(None));
     Manifest::check_replaceable(&manifest_path, &hash)?;
-    std::fs::create_dir_all(out)?;
+    mol_io::create_dir(out)?;
     let csv = out.join(csv_name(None));
-    mol_io::write_atomic(&csv, document(rows.values()).as_bytes())?;
-    Manifest::new(&hash, cases, None, cases).write(&manifest_path)?;
+    let manifest = Manifest::new(&hash, cases, None, cases).text();
+    mol_io::write_set(
+        &[
+            (&csv, document(rows.values()).as_bytes()),
+            (&manifest_path, manifest.as_bytes()),
+        ],
+        &[],
+    )?;
     say!(
         console,
         "poro sweep: merged {} shards, {cases} cases; wrote {}",

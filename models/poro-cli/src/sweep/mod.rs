@@ -3,12 +3,16 @@
 //! (`docs/sweep.md`).
 //!
 //! The run of a sweep, in order:
-//! 1. read the sweep file ([`spec`]), build and validate every case ([`cases`]), read the
-//!    journal of an earlier, interrupted run and the manifest of earlier results ([`journal`],
-//!    [`manifest`]): any bad input exits 2 before anything is written;
-//! 2. run the cases of this shard ([`shard`]) not yet in the journal, in parallel, appending
+//! 1. read the sweep file ([`spec`]), build and validate every case ([`cases`]): any bad input
+//!    exits 2 before anything is written;
+//! 2. create the output directory, take the journal's lock ([`lock_path`]; held by another
+//!    sweep: exit 4, nothing run), then read the journal of an earlier, interrupted run and the
+//!    manifest of earlier results ([`journal`], [`manifest`]): a journal or results of another
+//!    sweep, or a damaged journal, exits 2 with nothing written but the lock file;
+//! 3. run the cases of this shard ([`shard`]) not yet in the journal, in parallel, appending
 //!    each finished row to the journal ([`runner`]);
-//! 3. write the CSV (rows sorted by case id, [`csv`]) and its manifest, each atomically.
+//! 4. write the CSV (rows sorted by case id, [`csv`]) and its manifest as one set
+//!    (`mol_io::write_set`: both staged before either is renamed).
 
 pub mod cases;
 pub mod csv;
@@ -29,6 +33,7 @@ use crate::scenario::ScenarioError;
 use clap::Args;
 use journal::{Header, Journal};
 use manifest::Manifest;
+use mol_io::{LockError, OutputLock};
 use shard::{csv_name, journal_name, manifest_name, Shard};
 use std::path::{Path, PathBuf};
 
@@ -65,6 +70,27 @@ pub fn execute(args: &SweepArgs, console: &dyn Console) -> Result<(), CliError> 
     }
 }
 
+/// The lock file of the journal at `journal`: the journal's name with `.lock` appended, beside
+/// it (`DIR/.journal.jsonl.lock`, `DIR/.journal-shard-K-of-N.jsonl.lock`).
+pub fn lock_path(journal: &Path) -> PathBuf {
+    let mut name = journal.file_name().unwrap_or_default().to_os_string();
+    name.push(".lock");
+    journal.with_file_name(name)
+}
+
+/// Takes the lock of the journal at `journal` ([`lock_path`]), or [`CliError::Busy`] when
+/// another `poro sweep` holds it.
+fn lock_journal(journal: &Path) -> Result<OutputLock, CliError> {
+    let lock = lock_path(journal);
+    OutputLock::try_acquire(&lock).map_err(|e| match e {
+        LockError::Held { path } => CliError::Busy {
+            what: format!("the sweep journal {}", journal.display()),
+            lock: path,
+        },
+        LockError::Io(e) => e.into(),
+    })
+}
+
 fn run_sweep(path: &Path, args: &SweepArgs, console: &dyn Console) -> Result<(), CliError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| {
@@ -82,12 +108,14 @@ fn run_sweep(path: &Path, args: &SweepArgs, console: &dyn Console) -> Result<(),
     let mine: Vec<&cases::Case> = all.iter().filter(|c| belongs(c.id)).collect();
     let header = Header::new(&hash, all.len(), shard);
     let journal_path = args.out.join(journal_name(shard));
+
+    // Every case is valid: the directory is created and the journal locked before its state
+    // is read, so that no other process appends to it from here on.
+    mol_io::create_dir(&args.out)?;
+    let _lock = lock_journal(&journal_path)?;
     let loaded = journal::load(&journal_path, &header, &belongs)?;
     let manifest_path = args.out.join(manifest_name(shard));
     Manifest::check_replaceable(&manifest_path, &hash)?;
-
-    // Everything is checked: from here on, files are written.
-    std::fs::create_dir_all(&args.out)?;
     let journal = Journal::open(&journal_path, &header, loaded.as_ref())?;
     let mut rows = loaded.map(|l| l.rows).unwrap_or_default();
     let resumed = rows.len();
@@ -106,8 +134,14 @@ fn run_sweep(path: &Path, args: &SweepArgs, console: &dyn Console) -> Result<(),
         None,
     )?);
     let csv_path = args.out.join(csv_name(shard));
-    mol_io::write_atomic(&csv_path, csv::document(rows.values()).as_bytes())?;
-    Manifest::new(&hash, all.len(), shard, rows.len()).write(&manifest_path)?;
+    let manifest = Manifest::new(&hash, all.len(), shard, rows.len()).text();
+    mol_io::write_set(
+        &[
+            (&csv_path, csv::document(rows.values()).as_bytes()),
+            (&manifest_path, manifest.as_bytes()),
+        ],
+        &[],
+    )?;
     let errors = rows.values().filter(|r| csv::is_error(r)).count();
     say!(
         console,
