@@ -8,7 +8,7 @@ in units of the oedometric modulus M, velocities and fluxes in units of L / T_pe
 
 from __future__ import annotations
 
-from typing import Any, Dict, Mapping, Optional, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
 
@@ -81,7 +81,10 @@ class Result:
         history.csv as columns (a history run, or a periodic run with ``history=True``).
     summary : dict or None
         summary.json of the run (None for an analytical solution): parameters, grid, cycles,
-        converged, periodic, stats, extremes, mass_error, energy (docs/cli.md).
+        converged, periodic, stats, extremes, mass_error, energy, warnings (docs/cli.md).
+    warnings : list of dict
+        ``summary["warnings"]``: values outside the admissible range of the laws, a
+        linearised run beyond the small-strain bound (empty when there are none).
     profiles : Fields or None
         profiles.csv as 2-D arrays: t_frac = 0, 0.1, ..., 1 of the last cycle (rows; also
         ``profiles.t_frac``) x 101 evenly spaced X (columns); None for a history run and
@@ -118,6 +121,14 @@ class Result:
             probes = self.tables["probes"]
             shape = shapes["probes"]
             self.probes = Fields(probes, shape, np.asarray(probes["t"]).reshape(shape)[:, 0])
+
+    @property
+    def warnings(self) -> List[Dict[str, Any]]:
+        """The warnings of the run (``summary["warnings"]``; empty for an analytical solution
+        and for a run without any): each a dict with ``kind`` (``porosity_out_of_range`` or
+        ``small_strain``), ``quantity``, ``value``, ``bound``, ``X``, ``t``, ``file`` and the
+        ``message`` ``poro run`` prints after ``warning:`` (docs/cli.md)."""
+        return [] if self.summary is None else list(self.summary["warnings"])
 
     @property
     def scenario(self) -> Optional[Dict[str, Any]]:

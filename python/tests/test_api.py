@@ -130,3 +130,24 @@ def test_help_names_the_units_and_defaults():
     for text in ("T_pe", "Default 0.75", '"0.3pi"', "InputError", "KeyboardInterrupt"):
         assert text in doc
     assert "(m²)" in inspect.getdoc(poro.units)
+
+
+def test_warnings_name_a_linearised_run_outside_its_regime():
+    # The linearised case of docs/cli.md, "Warnings": φ at the piston reaches 1.3552.
+    result = poro.run(
+        phi0=0.8, amplitude=0.05, period=5e-4, formulation="linearised", n=48,
+        outputs=["cycle"],
+    )
+    kinds = [w["kind"] for w in result.warnings]
+    assert kinds == ["porosity_out_of_range", "small_strain"]
+    phi = result.warnings[0]
+    assert phi["value"] == pytest.approx(1.3552, abs=5e-5)
+    assert phi["value"] == result.phi_piston.max()
+    assert phi["bound"] == 1.0 and phi["file"] == "cycle.csv" and phi["X"] == 0.0
+    assert "φ = 1.3552" in phi["message"]
+    # ψ = (φ0 − φ)/(1 − φ0) at the piston's compression minimum of φ, or its maximum.
+    strain = result.warnings[1]
+    worst = max(abs(0.8 - result.phi_piston.min()), abs(0.8 - result.phi_piston.max())) / 0.2
+    assert abs(strain["value"]) == pytest.approx(worst, rel=1e-12)
+    assert result.summary["warnings"] == result.warnings
+    assert poro.run(**CHEAP).warnings == []

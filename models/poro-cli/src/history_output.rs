@@ -7,7 +7,7 @@
 //! * `run.png`, `run.svg` (output `plots`): the run's picture (`crate::plots`);
 //! * `summary.json`: the parameters (the protocol's keys among them), the protocol as run
 //!   (control, waveform, offset, end time, whether it ended at equilibrium, the exact static
-//!   settlement), grid, stats, mass_error.
+//!   settlement), grid, stats, mass_error, warnings (`poroelastic::diagnosis::warnings`).
 //!
 //! A `cycle.csv` or `profiles.csv` of an earlier periodic run in the same directory is
 //! removed (it would not belong to this run), and so is a picture of an earlier run when
@@ -94,6 +94,7 @@ pub fn protocol_summary(run: &ProtocolRun) -> serde_json::Value {
             "wall_seconds": r.wall_seconds,
         },
         "mass_error": r.mass_error,
+        "warnings": run.warnings(),
     })
 }
 

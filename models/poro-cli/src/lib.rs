@@ -4,7 +4,7 @@
 //! command line and dispatches) and other front ends (bindings) call alike. No function here
 //! prints: lines and progress go to a [`console::Console`]. Failures are a [`CliError`] whose
 //! [`exit_code`](CliError::exit_code) is the binary's: 2 bad input, 3 numerical failure,
-//! 1 I/O (`docs/cli.md`).
+//! 1 I/O, 4 outputs locked by another process (`docs/cli.md`).
 //!
 //! The data flow of a run goes one way:
 //!

@@ -2,7 +2,10 @@
 //! command line and dispatches to the library `poro_cli`.
 //!
 //! Exit codes: 0 success; 2 bad input (nothing written); 3 numerical failure (the typed error is
-//! printed; files of earlier runs stay complete); 1 an I/O error while writing the outputs.
+//! printed; files of earlier runs stay complete); 1 an I/O error while writing the outputs (the
+//! path and the reason; files of earlier runs stay complete); 4 another `poro` process holds
+//! the lock of the outputs (a sweep's journal). Warnings of a completed run are printed on
+//! standard error after `warning: `.
 
 use clap::{Parser, Subcommand};
 use poro_cli::commands::{analytic, figure, run, units};

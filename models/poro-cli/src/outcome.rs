@@ -16,6 +16,7 @@ use crate::protocol_run::{self, periodic_history, ProtocolRun};
 use crate::request::RunRequest;
 use crate::run::RunResult;
 use mol_io::OutputLock;
+use poroelastic::diagnosis::warnings::Warning;
 use std::path::Path;
 
 /// The lock file of a run's output directory, held while a run writes its files there
@@ -56,6 +57,17 @@ impl Outcome {
                 run_files(run, history)?.write(dir)
             }
             Outcome::History(run) => write_protocol_run(dir, run),
+        }
+    }
+}
+
+impl Outcome {
+    /// The warnings of `summary.json` ([`RunResult::warnings`] of the periodic cycle,
+    /// [`ProtocolRun::warnings`] of a history run).
+    pub fn warnings(&self) -> Vec<Warning> {
+        match self {
+            Outcome::Periodic { run, .. } => run.warnings(),
+            Outcome::History(run) => run.warnings(),
         }
     }
 }

@@ -4,7 +4,8 @@
 //!   snapshots computed (0 without `profiles`), the grid (description, n, clustering, and the grid
 //!   of the first run when the a posteriori check refined it), cycles, periodic_rms, periodic
 //!   (method, Newton and Krylov iterations, period integrations), stats, extremes,
-//!   error_estimate (`--target-error`, `crate::error_estimate`), mass_error, energy;
+//!   error_estimate (`--target-error`, `crate::error_estimate`), mass_error, energy, warnings
+//!   (`poroelastic::diagnosis::warnings`: kind, quantity, value, bound, X, t, file, message);
 //! * `cycle.csv` (output `cycle`): `t,a,phi_piston,sigma_piston,qf_piston,qf_mid`, one row per
 //!   sample of the last cycle;
 //! * `profiles.csv` (output `profiles`): `t_frac,X,x,phi,dphi,u_s,v_s,v_f,q_f,sigma,p` at
@@ -196,6 +197,7 @@ pub fn summary_json(run: &RunResult) -> serde_json::Value {
             "sigma_right_max": e.sigma_right.max,
         },
         "error_estimate": run.error_estimate,
+        "warnings": run.warnings(),
         "mass_error": result.mass_error,
         "energy": {
             "work_per_cycle": result.energy.work_per_cycle,

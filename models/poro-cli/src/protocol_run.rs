@@ -12,6 +12,7 @@ use crate::plan::run_seconds;
 use crate::run::RunResult;
 use crate::scenario::{Discretisation, ProtocolChoice, Scenario, ScenarioError};
 use mol_time::{Cancel, Options};
+use poroelastic::diagnosis::warnings::{history_warnings, Warning};
 use poroelastic::protocol::parse_table;
 use poroelastic::simulation::{
     run_layered_protocol, run_protocol, Grid, ProtocolResult, ProtocolSettings,
@@ -27,6 +28,17 @@ pub struct ProtocolRun {
     pub grid: Grid,
     /// What the model computed.
     pub result: ProtocolResult,
+}
+
+impl ProtocolRun {
+    /// The warnings of the history (`poroelastic::diagnosis::warnings`).
+    pub fn warnings(&self) -> Vec<Warning> {
+        history_warnings(
+            &self.result.samples,
+            self.scenario.formulation,
+            self.scenario.phi0,
+        )
+    }
 }
 
 /// The waveform of `scenario` (a table is read from its file, relative to the working

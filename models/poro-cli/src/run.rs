@@ -10,6 +10,7 @@ use crate::error_estimate::ErrorEstimate;
 use crate::plan::Plan;
 use crate::refine::{run_checked, Refinement};
 use crate::scenario::Scenario;
+use poroelastic::diagnosis::warnings::{run_warnings, Warning};
 use poroelastic::simulation::{self, Grid};
 
 /// A completed run.
@@ -44,4 +45,12 @@ pub fn run(scenario: &Scenario, plan: &Plan) -> Result<RunResult, CliError> {
         model,
         error_estimate: None,
     })
+}
+
+impl RunResult {
+    /// The warnings of the result (`poroelastic::diagnosis::warnings`): values outside the
+    /// admissible range of the laws, a linearised run outside its regime.
+    pub fn warnings(&self) -> Vec<Warning> {
+        run_warnings(&self.model, self.scenario.formulation, self.scenario.phi0)
+    }
 }

@@ -13,10 +13,11 @@
 
 use crate::console::Console;
 use crate::error::CliError;
-use crate::output::{numbers_document, CYCLE_HEADER, PROFILES_HEADER};
+use crate::outcome::RUN_LOCK;
+use crate::output::{numbers_document, FileSet, CYCLE_HEADER, PROFILES_HEADER};
 use crate::scenario::{ScenarioArgs, ScenarioFile};
 use clap::Args;
-use mol_io::{remove_if_present, write_atomic};
+use mol_io::OutputLock;
 use poroelastic::analytic::{
     AnalyticSolution, EarlyTime, LinearPoroelastic, QuasiStatic, Scales, VeryFast,
 };
@@ -221,14 +222,17 @@ pub fn execute(args: &AnalyticArgs, console: &dyn Console) -> Result<(), CliErro
     let computed = compute(args.solution, &args.options.to_file())?;
     let cycle = numbers_document(CYCLE_HEADER, computed.cycle)?;
     let profiles = numbers_document(PROFILES_HEADER, computed.profiles)?;
-    mol_io::create_dir(&args.out)?;
     // A run's summary.json, probes.csv and picture in the same directory would not describe
-    // these files.
+    // these files: removed, with the two files written as one set under the directory's lock.
+    let mut set = FileSet::default();
+    set.put("cycle.csv", Some(cycle.into_bytes()));
+    set.put("profiles.csv", Some(profiles.into_bytes()));
     for stale in ["summary.json", "probes.csv", "run.png", "run.svg"] {
-        remove_if_present(&args.out.join(stale))?;
+        set.put(stale, None);
     }
-    write_atomic(&args.out.join("cycle.csv"), cycle.as_bytes())?;
-    write_atomic(&args.out.join("profiles.csv"), profiles.as_bytes())?;
+    mol_io::create_dir(&args.out)?;
+    let _lock = OutputLock::wait(&args.out.join(RUN_LOCK))?;
+    set.write(&args.out)?;
     say!(
         console,
         "poro analytic {:?}: cycle starting at t = {:.6}; wrote {}/cycle.csv, profiles.csv",

@@ -1,7 +1,10 @@
 //! `poro run`: the request of the command line (`crate::request`: scenario file, options,
 //! `--target-error`, `--max-seconds`) resolved, planned and run (refined until the estimated
 //! error meets `--target-error`, `crate::error_estimate`), the outputs written
-//! (`crate::output`) and a summary printed.
+//! (`crate::output`, under the directory's lock `crate::outcome::RUN_LOCK`; an output directory
+//! that existed at the start and is gone at the end is [`CliError::Vanished`]), a summary
+//! printed and each warning of the result (`poroelastic::diagnosis::warnings`) printed on
+//! standard error after `warning: `.
 
 use crate::console::Console;
 use crate::error::CliError;
@@ -83,6 +86,9 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         return Err(CliError::Vanished(args.out.clone()));
     }
     outcome.write(&args.out)?;
+    for warning in outcome.warnings() {
+        console.complain(&format!("warning: {}", warning.message));
+    }
     match &outcome {
         Outcome::History(run) => {
             report_history(run, &args.out, console);

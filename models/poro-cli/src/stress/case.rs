@@ -36,6 +36,7 @@ use mol_core::metrics::rms_relative;
 use mol_time::cycles::CycleStop;
 use poroelastic::constitutive::LawSpec;
 use poroelastic::diagnosis::not_periodic_advice;
+use poroelastic::diagnosis::warnings::run_warnings;
 use poroelastic::simulation::{Grid, RunResult, RunSettings};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
@@ -123,6 +124,8 @@ pub struct Outcome {
     pub exact_check: &'static str,
     /// Its error (NaN for none).
     pub exact_error: f64,
+    /// Warnings of the verified run (`poroelastic::diagnosis::warnings`; 0 when none ran).
+    pub warnings: usize,
 }
 
 /// A verified run's numbers.
@@ -136,6 +139,7 @@ struct Verified {
     phi_max: f64,
     agreement: f64,
     check_n: usize,
+    warnings: usize,
 }
 
 /// Why a run was not verified.
@@ -375,6 +379,7 @@ fn attempt(
         phi_max,
         agreement,
         check_n,
+        warnings: run_warnings(&primary, scenario.formulation, scenario.phi0).len(),
     })
 }
 
@@ -396,6 +401,7 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
             phi_max: f64::NAN,
             agreement: f64::NAN,
             check_n: 0,
+            warnings: 0,
         });
         Outcome {
             case: case.clone(),
@@ -414,6 +420,7 @@ pub fn run_case(case: &Case, tables: &std::path::Path, budget: &Budget) -> Outco
             message,
             exact_check: "",
             exact_error: f64::NAN,
+            warnings: v.warnings,
         }
     };
     let scenario = match scenario(case) {

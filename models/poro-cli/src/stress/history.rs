@@ -114,6 +114,7 @@ struct Verified {
     check_n: usize,
     exact_check: &'static str,
     exact_error: f64,
+    warnings: usize,
 }
 
 /// Runs `case` on `grid` to `t_end`, catching panics.
@@ -435,6 +436,7 @@ fn attempt(
         check_n,
         exact_check,
         exact_error,
+        warnings: primary.warnings().len(),
     })
 }
 
@@ -466,6 +468,7 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
             check_n: 0,
             exact_check: "",
             exact_error: f64::NAN,
+            warnings: 0,
         });
         Outcome {
             case: case.clone(),
@@ -484,6 +487,7 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
             message,
             exact_check: v.exact_check,
             exact_error: v.exact_error,
+            warnings: v.warnings,
         }
     };
     if case.waveform == WaveformKind::Table {

@@ -10,7 +10,7 @@ use std::io;
 pub const HEADER: &str = "id,phi0,amplitude,period_over_pi,elasticity,permeability,\
 discretisation,integrator,outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,\
 phi_max,agreement,wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,\
-exact_check,exact_error";
+exact_check,exact_error,warnings";
 
 /// The CSV text, one row per case in design order (written by the `csv` crate: text fields
 /// are quoted where they hold a comma or a quote).
@@ -48,6 +48,7 @@ pub fn csv(outcomes: &[Outcome]) -> io::Result<String> {
                 c.formulation.map_or(String::new(), |f| f.to_string()),
                 o.exact_check.to_string(),
                 format!("{:e}", o.exact_error),
+                o.warnings.to_string(),
             ]
         }),
     )
@@ -83,6 +84,12 @@ pub fn summary(outcomes: &[Outcome]) -> String {
         let _ = writeln!(out, "| {} | {} | {wall:.1} |", class.name(), of.len());
     }
     let _ = writeln!(out, "| total | {} | |", outcomes.len());
+    let warned = outcomes.iter().filter(|o| o.warnings > 0).count();
+    let _ = writeln!(
+        out,
+        "\nruns with warnings (a porosity outside (0, 1), a linearised run beyond the \
+         small-strain bound): {warned}"
+    );
     let _ = writeln!(out);
     let _ = write!(out, "| φ0 | A |");
     for t in PERIODS_OVER_PI {

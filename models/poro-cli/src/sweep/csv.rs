@@ -1,6 +1,7 @@
 //! The rows of `sweep.csv` (columns are a contract, `docs/sweep.md`): the case id, every
 //! scenario parameter ([`parameter_columns`]: the grid keys, `cycles` as `requested_cycles`),
-//! then the outcome of the run.
+//! then the outcome of the run, ending with `warnings`, the number of warnings of the result
+//! (`poroelastic::diagnosis::warnings`; empty for an `error` row).
 //!
 //! Numbers are written with the shortest decimal that reads back to the same `f64` (Rust's
 //! `Display`/`LowerExp`, both round-trip exact), so a row written twice from the same result is
@@ -13,7 +14,7 @@ use crate::scenario::keys::{grid_keys, parameter_columns};
 use crate::scenario::Scenario;
 
 /// The outcome columns, in order, after the parameters.
-pub const OUTCOME_COLUMNS: [&str; 20] = [
+pub const OUTCOME_COLUMNS: [&str; 21] = [
     "status",
     "cycles",
     "converged",
@@ -34,6 +35,7 @@ pub const OUTCOME_COLUMNS: [&str; 20] = [
     "factorizations",
     "wall_seconds",
     "error",
+    "warnings",
 ];
 
 /// Number of columns of a row.
@@ -143,16 +145,19 @@ pub fn row(
             );
             fields.push(number(wall_seconds));
             fields.push(String::new());
+            fields.push(run.warnings().len().to_string());
         }
         Err(message) => {
             fields.push("error".into());
             // No outcome of a failed run: empty from `cycles` to `factorizations`.
             fields.extend(std::iter::repeat_n(
                 String::new(),
-                OUTCOME_COLUMNS.len() - 3,
+                OUTCOME_COLUMNS.len() - 4,
             ));
             fields.push(number(wall_seconds));
             fields.push(text(message));
+            // No result to check.
+            fields.push(String::new());
         }
     }
     line(&fields)
@@ -220,7 +225,7 @@ mod tests {
         assert_eq!(fields.len(), columns());
         assert_eq!(fields[0], "7");
         assert_eq!(
-            fields[columns() - 1],
+            fields[columns() - 2],
             "step size 1e-19 below the floor, at t = 1 \"refused\""
         );
         assert_eq!(split(&header()).unwrap().len(), columns());

@@ -9,7 +9,9 @@
 //! again; every case with a complete line is kept and never rerun. Rows are stored as text, so
 //! the CSV rebuilt from the journal is the text first written.
 //!
-//! One process at a time may use a journal (a second one would rerun the same cases).
+//! One process at a time may use a journal (a second one would rerun the same cases): `poro
+//! sweep` holds its lock file (`super::lock_path`) from before it reads the journal until it
+//! ends.
 
 use super::csv::{columns, split};
 use super::error::SweepError;
@@ -182,8 +184,10 @@ impl Journal {
             .file
             .lock()
             .map_err(|_| io::Error::other(format!("{}: a writer panicked", self.path.display())))?;
-        file.write_all(line.as_bytes())?;
-        file.sync_data()
+        file.write_all(line.as_bytes())
+            .and_then(|()| file.sync_data())
+            // The error names the journal (a full disk: `no space left on device`).
+            .map_err(|e| mol_io::WriteError::new(mol_io::Action::Write, &self.path, e).into())
     }
 }
 

@@ -1,7 +1,7 @@
 //! The values of a `sweep.csv` row typed by column, for front ends that hand rows on as data
 //! rather than text (the Python bindings): integers, numbers, booleans, text, and
-//! [`Value::Missing`] for an empty field (the outcome columns of an `error` row, the `error`
-//! column of an `ok` row).
+//! [`Value::Missing`] for an empty field (the outcome columns of an `error` row, `warnings`
+//! among them, the `error` column of an `ok` row).
 //!
 //! The kind of each column is derived where it can be: `case` is an integer; a parameter
 //! column has the kind of its key's value in a serialised scenario (the `parameters` of
@@ -47,6 +47,7 @@ pub const OUTCOME_KINDS: [Kind; OUTCOME_COLUMNS.len()] = [
     Kind::Integer, // factorizations
     Kind::Number,  // wall_seconds
     Kind::Text,    // error
+    Kind::Integer, // warnings
 ];
 
 /// One field of a row, typed.
@@ -135,11 +136,12 @@ mod tests {
         let status = names.iter().position(|n| n == "status").unwrap();
         assert_eq!(values[status], Value::Text("error".into()));
         assert_eq!(values[status + 1], Value::Missing);
-        assert_eq!(values[columns() - 2], Value::Number(0.25));
+        assert_eq!(values[columns() - 3], Value::Number(0.25));
         assert_eq!(
-            values[columns() - 1],
+            values[columns() - 2],
             Value::Text("pores close, at t = 1".into())
         );
+        assert_eq!(values[columns() - 1], Value::Missing);
         assert_eq!(super::values("1,2"), None);
     }
 
@@ -161,7 +163,9 @@ mod tests {
             };
             assert_eq!(expected, kind, "{values:?}");
         }
-        assert_eq!(values.last(), Some(&Value::Missing));
+        // The message of an `ok` row is empty, and this run has no warning.
+        assert_eq!(values[columns() - 2], Value::Missing);
+        assert_eq!(values.last(), Some(&Value::Integer(0)));
         assert!(values.contains(&Value::Text("ok".into())));
         // One cycle: no cycle-to-cycle difference yet.
         assert!(matches!(values[1 + grid_keys().len() + 3], Value::Number(x) if x.is_nan()));

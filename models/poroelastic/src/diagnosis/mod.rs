@@ -20,8 +20,12 @@
 //! - anything else (its own unexplained breakdown, the budget): the first advice, unchanged.
 //!
 //! Every other failure gets [`failure_advice`] without a rerun.
+//!
+//! A run that completes can still mean nothing physically: [`warnings`] checks its outputs
+//! against the admissible range of the laws and the regime of the linearised formulation.
 
 mod advice;
+pub mod warnings;
 
 pub use advice::{
     failure_advice, not_periodic_advice, unexplained_breakdown, well_resolved_breakdown,
