@@ -45,7 +45,7 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
         "id,phi0,amplitude,period_over_pi,elasticity,permeability,discretisation,integrator,\
          outcome,n,correction,cycles,regime,periodic_rms,mass_rel,phi_min,phi_max,agreement,\
          wall_seconds,message,check_n,control,waveform,drainage,offset,formulation,exact_check,\
-         exact_error"
+         exact_error,warnings"
     );
     let rows: Vec<HashMap<String, String>> = lines
         .map(|l| header.iter().cloned().zip(fields(l)).collect())
@@ -88,9 +88,20 @@ fn every_quick_case_ends_verified_or_with_a_documented_typed_error() {
             assert!(rows.iter().any(|r| r[axis] == v), "{axis} = {v} missing");
         }
     }
+    // The printed count of runs with warnings is that of the rows with any.
+    let warned = rows.iter().filter(|r| num(r, "warnings") > 0.0).count();
+    assert!(
+        stdout.contains(&format!("small-strain bound): {warned}\n")),
+        "{warned}: {stdout}"
+    );
     for r in &rows {
         let id = &r["id"];
         assert!(num(r, "wall_seconds").is_finite());
+        // A verified run with 0 < φ < 1 throughout has no warning (a linearised run beyond the
+        // small-strain bound may).
+        if r["formulation"] != "linearised" && num(r, "phi_min") > 0.0 && num(r, "phi_max") < 1.0 {
+            assert_eq!(r["warnings"], "0", "{id}: {r:?}");
+        }
         match r["outcome"].as_str() {
             "pass" | "corrected" if r["regime"] == "history" => {
                 // The verification of src/stress/history.rs, re-checked from the file: the mass

@@ -70,7 +70,7 @@ fn a_numerical_failure_is_an_error_row_and_the_other_rows_are_complete() {
     let out = poro_ok(&["sweep", &file, "--out", "out"], dir.path());
     assert!(String::from_utf8_lossy(&out.stdout).contains("3 numerical failures"));
     let (header, rows) = read_csv(&dir.path().join("out/sweep.csv"));
-    assert_eq!(header.join(","), "case,phi0,amplitude,period,elasticity,permeability,formulation,discretisation,n,integrator,rtol,atol,requested_cycles,samples,periodic_tol,max_cycles,periodic,ramp_cycles,thickness,aggregate_modulus,hydraulic_permeability,intrinsic_permeability,viscosity,displacement,frequency,status,cycles,converged,periodic_rms,dphi_piston_min,dphi_piston_max,qf_piston_min,qf_piston_max,sigma_piston_min,sigma_piston_max,mass_error,work_per_cycle,dissipation_per_cycle,steps,rejected_steps,rhs_evals,jacobian_evals,factorizations,wall_seconds,error");
+    assert_eq!(header.join(","), "case,phi0,amplitude,period,elasticity,permeability,formulation,discretisation,n,integrator,rtol,atol,requested_cycles,samples,periodic_tol,max_cycles,periodic,ramp_cycles,thickness,aggregate_modulus,hydraulic_permeability,intrinsic_permeability,viscosity,displacement,frequency,status,cycles,converged,periodic_rms,dphi_piston_min,dphi_piston_max,qf_piston_min,qf_piston_max,sigma_piston_min,sigma_piston_max,mass_error,work_per_cycle,dissipation_per_cycle,steps,rejected_steps,rhs_evals,jacobian_evals,factorizations,wall_seconds,error,warnings");
     assert_eq!(rows.len(), SMALL_CASES);
     for row in &rows {
         assert_eq!(row.len(), header.len());
@@ -84,9 +84,12 @@ fn a_numerical_failure_is_an_error_row_and_the_other_rows_are_complete() {
             );
             assert_eq!(column(&header, row, "cycles"), "");
             assert_eq!(column(&header, row, "steps"), "");
+            assert_eq!(column(&header, row, "warnings"), "");
         } else {
             assert_eq!(column(&header, row, "status"), "ok", "{row:?}");
             assert_eq!(column(&header, row, "error"), "");
+            // 0 < φ < 1 throughout (Eulerian): no warning.
+            assert_eq!(column(&header, row, "warnings"), "0");
             assert_eq!(number(&header, row, "cycles"), 2.0);
             assert_eq!(column(&header, row, "n"), "16");
             // The compression at the piston reaches at most the imposed bound: the layer
