@@ -98,10 +98,10 @@ pub fn protocol_summary(run: &ProtocolRun) -> serde_json::Value {
     })
 }
 
-/// Writes the files of a history run into `dir` (created if needed), as one
-/// [`FileSet`](crate::output::FileSet): `history.csv`, the picture `run.png` and `run.svg` with
-/// the output `plots` (drawn in memory before anything is written; `crate::plots`),
-/// `probes.csv` with probes, and `summary.json` last.
+/// Writes the files of a history run into `dir` (created if needed) as one [`FileSet`]
+/// (`history.csv`, the picture `run.png` and `run.svg` with the output `plots`, drawn in memory
+/// before anything is written by `crate::plots`, `probes.csv` with probes, and `summary.json`
+/// last).
 pub fn write_protocol_run(dir: &Path, run: &ProtocolRun) -> Result<(), CliError> {
     let picture = run
         .scenario

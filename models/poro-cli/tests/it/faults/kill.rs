@@ -1,9 +1,10 @@
 //! SIGKILL of `poro run`, `poro sweep` and `poro figure` at random moments: at least
 //! [`KILLS`] kills each, at delays drawn (seeded) uniformly over 1.5 × the measured duration
-//! of the command. After every kill no file under its final name is partial: each is
-//! byte-identical to a complete reference (the earlier run's or this one's; `summary.json`
-//! equal as JSON but for its wall time); after the last one the rerun (which resumes a sweep
-//! from its journal) completes with the reference results.
+//! of the command, every other one over 0.7 … 1.3 × it (where the files are written). After
+//! every kill no file under its final name is partial: each is byte-identical to a complete
+//! reference (the earlier run's or this one's; `summary.json` equal as JSON but for its wall
+//! time); after the last one the rerun (which resumes a sweep from its journal) completes with
+//! the reference results.
 
 use super::super::sweep_common::{
     csv_without_wall_time, journal_ids, poro_ok, write_file, SMALL_CASES, SMALL_SWEEP,
@@ -28,7 +29,8 @@ struct Campaign {
 }
 
 /// Starts `args` in `cwd` again and again, killing each run (SIGKILL, `Child::kill`) after a
-/// delay drawn uniformly from [0, 1.5 `duration`) until [`KILLS`] runs were killed while
+/// delay drawn uniformly from [0, 1.5 `duration`) or, every other run, from
+/// [0.7 `duration`, 1.3 `duration`) (near the end, where the files are written) until [`KILLS`] runs were killed while
 /// running; `after` checks the files after every run, `completed` is called after a run that
 /// finished first (with its success asserted).
 fn kill_at_random_moments(
@@ -49,7 +51,13 @@ fn kill_at_random_moments(
             "{args:?}: too few runs were killed: {campaign:?}"
         );
         let mut child = spawn(args, cwd);
-        let delay = duration.mul_f64(1.5 * rng.random_range(0.0..1.0));
+        // Every other kill falls near the end, where the files are written.
+        let fraction = if attempts % 2 == 0 {
+            rng.random_range(0.7..1.3)
+        } else {
+            rng.random_range(0.0..1.5)
+        };
+        let delay = duration.mul_f64(fraction);
         std::thread::sleep(delay);
         match child.try_wait().unwrap() {
             Some(status) => {
