@@ -8,6 +8,7 @@ use super::super::sweep_common::{
 };
 use super::{final_names, names, spawn, summary_without_wall_time};
 use mol_io::OutputLock;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 #[test]
@@ -98,17 +99,40 @@ fn a_second_sweep_on_one_journal_is_refused_with_exit_4() {
     assert_eq!(names(&out), [".journal.jsonl.lock".to_string()].into());
     drop(held);
 
-    // Two sweeps started together on one journal: one runs, the other is refused or (started
-    // after the first ended) finds every case done; each case is run once.
-    let first = spawn(&["sweep", &file, "--out", "out", "--jobs", "1"], cwd);
-    let second = poro(&["sweep", &file, "--out", "out", "--jobs", "1"], cwd);
-    let mut first = first;
-    assert!(first.wait().unwrap().success());
-    assert!(
-        matches!(second.status.code(), Some(0) | Some(4)),
-        "{}",
-        String::from_utf8_lossy(&second.stderr)
-    );
+    // Two sweeps started together on one journal: whichever takes the lock runs; the other is
+    // refused (exit 4) or, started after the first ended, finds every case done. Each case is
+    // run once.
+    let start = || {
+        Command::new(env!("CARGO_BIN_EXE_poro"))
+            .args(["sweep", &file, "--out", "out", "--jobs", "1"])
+            .current_dir(cwd)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (start(), start());
+    let codes: Vec<(Option<i32>, String)> = [a, b]
+        .into_iter()
+        .map(|child| {
+            let out = child.wait_with_output().unwrap();
+            (
+                out.status.code(),
+                String::from_utf8_lossy(&out.stderr).into_owned(),
+            )
+        })
+        .collect();
+    assert!(codes.iter().any(|(code, _)| *code == Some(0)), "{codes:?}");
+    for (code, stderr) in &codes {
+        match code {
+            Some(0) => {}
+            Some(4) => assert!(
+                stderr.contains("is in use: another poro process"),
+                "{stderr}"
+            ),
+            _ => panic!("{codes:?}"),
+        }
+    }
     poro_ok(&["sweep", &file, "--out", "whole"], cwd);
     assert_eq!(
         csv_without_wall_time(&out.join("sweep.csv")),
