@@ -32,12 +32,12 @@ struct Campaign {
 /// delay drawn uniformly from [0, 1.5 `duration`) or, every other run, from
 /// [0.7 `duration`, 1.3 `duration`) (near the end, where the files are written) until [`KILLS`] runs were killed while
 /// running; `after` checks the files after every run, `completed` is called after a run that
-/// finished first (with its success asserted).
+/// finished first (with its success asserted), whose delay then bounds `duration` from above.
 fn kill_at_random_moments(
     seed: u8,
     args: &[&str],
     cwd: &Path,
-    duration: Duration,
+    mut duration: Duration,
     after: &mut dyn FnMut(),
     completed: &mut dyn FnMut(),
 ) -> Campaign {
@@ -63,6 +63,9 @@ fn kill_at_random_moments(
             Some(status) => {
                 assert!(status.success(), "{args:?}: {status}");
                 campaign.completions += 1;
+                // It ran in less than `delay`: the measured duration was long (a busy
+                // machine), and the later delays are drawn over this shorter one.
+                duration = duration.min(delay);
                 after();
                 completed();
             }
@@ -74,7 +77,7 @@ fn kill_at_random_moments(
             }
         }
     }
-    println!("{args:?}: {campaign:?} over {duration:?}");
+    println!("{args:?}: {campaign:?}, duration at the end {duration:?}");
     campaign
 }
 
