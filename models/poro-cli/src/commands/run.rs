@@ -1,7 +1,10 @@
 //! `poro run`: the request of the command line (`crate::request`: scenario file, options,
 //! `--target-error`, `--max-seconds`) resolved, planned and run (refined until the estimated
 //! error meets `--target-error`, `crate::error_estimate`), the outputs written
-//! (`crate::output`) and a summary printed.
+//! (`crate::output`, under the directory's lock `crate::outcome::RUN_LOCK`; an output directory
+//! that existed at the start and is gone at the end is [`CliError::Vanished`]), a summary
+//! printed and each warning of the result (`poroelastic::diagnosis::warnings`) printed on
+//! standard error after `warning: `.
 
 use crate::console::Console;
 use crate::error::CliError;
@@ -76,8 +79,16 @@ pub fn execute(args: &RunArgs, console: &dyn Console) -> Result<(), CliError> {
         // The picture needs a font: missing, nothing is run or written.
         ensure_font()?;
     }
+    // An output directory removed during the run is an error, not silently made again.
+    let existed = args.out.is_dir();
     let outcome = request.execute(console)?;
+    if existed && !args.out.is_dir() {
+        return Err(CliError::Vanished(args.out.clone()));
+    }
     outcome.write(&args.out)?;
+    for warning in outcome.warnings() {
+        console.complain(&format!("warning: {}", warning.message));
+    }
     match &outcome {
         Outcome::History(run) => {
             report_history(run, &args.out, console);

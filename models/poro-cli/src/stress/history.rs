@@ -115,6 +115,7 @@ struct Verified {
     check_n: usize,
     exact_check: &'static str,
     exact_error: f64,
+    warnings: usize,
 }
 
 /// Runs `case` on `grid` to `t_end`, catching panics.
@@ -438,6 +439,7 @@ fn attempt(
         check_n,
         exact_check,
         exact_error,
+        warnings: primary.warnings().len(),
     })
 }
 
@@ -480,6 +482,7 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
             check_n: 0,
             exact_check: "",
             exact_error: f64::NAN,
+            warnings: 0,
         });
         Outcome {
             case: case.clone(),
@@ -498,12 +501,13 @@ pub fn run_case(case: &Case, tables: &Path, budget: &Budget) -> Outcome {
             message,
             exact_check: v.exact_check,
             exact_error: v.exact_error,
+            warnings: v.warnings,
             closure: None,
             confirmation: String::new(),
         }
     };
     if case.waveform == WaveformKind::Table {
-        let written = std::fs::create_dir_all(tables).and_then(|()| {
+        let written = mol_io::create_dir(tables).and_then(|()| {
             mol_io::write_atomic(
                 &table_path(tables, case),
                 super::protocols::table_text(case).as_bytes(),
