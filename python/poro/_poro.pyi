@@ -55,8 +55,10 @@ def units(
     {"T_pe": seconds, "A": amplitude / L, "T": (1/f) / T_pe, "hydraulic_permeability": k0/mu,
     "run": the poro run line, "notes": warnings about the inputs}."""
 
-def figure(name: str, out: Union[str, os.PathLike] = "poro-figures", quick: bool = False) -> None:
-    """``poro figure NAME --out OUT [--quick]``: PNG, SVG and CSV files of a figure of the paper."""
+def figure(
+    name: str, out: Union[str, os.PathLike] = "poro-figures", quick: bool = False, dpi: int = 100
+) -> None:
+    """``poro figure NAME --out OUT [--quick] [--dpi DPI]``: PNG, SVG and CSV files of a figure of the paper."""
 
 def figure_names() -> List[str]:
     """The figure names ``figure`` takes besides ``all``, in the paper's order."""

@@ -62,12 +62,17 @@ pub fn units<'py>(
 
 /// Recomputes a figure of the paper (or Table 1), or `all` of them, as `poro figure` does:
 /// NAME.png, NAME.svg, NAME.csv and NAME-measurements.csv in `out`; `quick` uses coarser
-/// cases. Progress lines go to `sys.stdout`. A figure is finished once started (Ctrl-C is
+/// cases; `dpi` is the PNG's density (`--dpi`, 50 to 1200, default 100). Progress lines go to `sys.stdout`. A figure is finished once started (Ctrl-C is
 /// heard when the call returns).
 #[pyfunction]
-#[pyo3(signature = (name, out=PathBuf::from("poro-figures"), quick=false))]
-pub fn figure(py: Python<'_>, name: String, out: PathBuf, quick: bool) -> PyResult<()> {
-    let args = FigureArgs { name, out, quick };
+#[pyo3(signature = (name, out=PathBuf::from("poro-figures"), quick=false, dpi=poro_figures::render::DEFAULT_DPI))]
+pub fn figure(py: Python<'_>, name: String, out: PathBuf, quick: bool, dpi: u32) -> PyResult<()> {
+    let args = FigureArgs {
+        name,
+        out,
+        quick,
+        dpi,
+    };
     let console = PyConsole { progress: None };
     py.detach(|| execute(&args, &console)).map_err(raise)
 }

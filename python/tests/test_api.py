@@ -5,6 +5,7 @@ extension module."""
 import ast
 import csv
 import inspect
+import struct
 from pathlib import Path
 
 import numpy as np
@@ -102,6 +103,15 @@ def test_figure_writes_the_files_of_poro_figure(tmp_path, capsys):
     assert "example" in poro.figure_names()
     with pytest.raises(poro.InputError, match="^unknown figure `nothing`: allowed all, example"):
         poro.figure("nothing", out=tmp_path / "none")
+    with pytest.raises(poro.InputError, match="^parameter `dpi` = 20 is out of range: allowed 50 to 1200"):
+        poro.figure("table-tpe", out=tmp_path / "none", quick=True, dpi=20)
+    # --dpi 200 doubles the PNG's width and height (bytes 16-23 of the IHDR chunk).
+    code, _, stderr = cli("figure", "table-tpe", "--quick", "--dpi", "200", "--out", tmp_path / "cli200")
+    assert code == 0, stderr
+    poro.figure("table-tpe", out=tmp_path / "py200", quick=True, dpi=200)
+    size = lambda d: struct.unpack(">II", (d / "table-tpe.png").read_bytes()[16:24])
+    w, h = size(tmp_path / "cli")
+    assert size(tmp_path / "cli200") == size(tmp_path / "py200") == (2 * w, 2 * h)
 
 
 def stub_names(path: Path):

@@ -194,11 +194,7 @@ pub fn is_loading(phase: f64) -> bool {
 
 /// Splits a curve over one cycle, given with the phase of each point, into its loading part
 /// (solid) and unloading part (dashed); both contain the point at phase ½.
-pub fn split_halves(
-    points: &[(f64, (f64, f64))],
-    colour: Colour,
-    label: Option<String>,
-) -> Vec<Series> {
+pub fn split_halves(points: &[(f64, (f64, f64))], colour: Colour) -> Vec<Series> {
     let half = |loading: bool| -> Vec<(f64, f64)> {
         points
             .iter()
@@ -212,10 +208,7 @@ pub fn split_halves(
             .map(|(_, p)| *p)
             .collect()
     };
-    let mut loading = Series::line(half(true), colour);
-    if let Some(l) = label {
-        loading = loading.labelled(l);
-    }
+    let loading = Series::line(half(true), colour);
     let unloading = Series::line(half(false), colour).styled(LineStyle::Dashed);
     vec![loading, unloading]
         .into_iter()
@@ -251,8 +244,17 @@ pub fn stress(p: &PointFields, _: &Scales, amplitude: f64) -> f64 {
     p.sigma / amplitude
 }
 
-/// Profiles of the last cycle at phases 0, 0.1, …, 1 against X, shaded by phase; loading
-/// solid, unloading dashed (the profile at phase ½ is drawn solid).
+/// The legend keys of the paper's line styles: loading (ȧ > 0) solid, unloading dashed.
+pub fn loading_keys() -> [Series; 2] {
+    [
+        Series::key("loading", LineStyle::Solid),
+        Series::key("unloading", LineStyle::Dashed),
+    ]
+}
+
+/// Profiles of the last cycle at phases 0, 0.1, …, 1 against X, shaded by phase (a colour bar
+/// of t/T − n); loading solid, unloading dashed (the profile at phase ½ is drawn solid), both
+/// keyed in the legend.
 pub fn profile_panel(
     title: impl Into<String>,
     y_label: &str,
@@ -277,11 +279,12 @@ pub fn profile_panel(
                 s.styled(LineStyle::Dashed)
             }
         })
+        .chain(loading_keys())
         .collect();
     Panel {
         title: title.into(),
         x: Axis::linear("X"),
-        y: Axis::linear(y_label),
+        y: Axis::linear(y_label).with_colour_bar("t/T − n", 0.0, 1.0),
         series,
     }
 }
@@ -293,7 +296,8 @@ pub fn phases(result: &RunResult, period: f64) -> Vec<f64> {
 }
 
 /// Time series of the last cycle at the probes X (as passed to [`periodic`]) against the
-/// phase, shaded by X; loading solid, unloading dashed; X = 0 and X = 1 in the legend.
+/// phase, shaded by X (a colour bar of X); loading solid, unloading dashed, both keyed in the
+/// legend.
 pub fn time_series_panel(
     title: impl Into<String>,
     y_label: &str,
@@ -312,19 +316,19 @@ pub fn time_series_panel(
             .zip(&phase)
             .map(|(s, &ph)| (ph, (ph, field(&s.probes[j], scales, case.amplitude))))
             .collect();
-        let label = (j == 0 || j + 1 == probes.len()).then(|| format!("X = {x}"));
-        series.extend(split_halves(&points, Colour::Shade(x), label));
+        series.extend(split_halves(&points, Colour::Shade(x)));
     }
+    series.extend(loading_keys());
     Panel {
         title: title.into(),
         x: Axis::linear("t/T − n"),
-        y: Axis::linear(y_label),
+        y: Axis::linear(y_label).with_colour_bar("X", 0.0, 1.0),
         series,
     }
 }
 
-/// Phase portrait σ'(a, t)/A against a(t)/A from rest: one shade per cycle (dark → light), the
-/// last cycle dotted black.
+/// Phase portrait σ'(a, t)/A against a(t)/A from rest: one shade per cycle (dark → light, a
+/// colour bar of the cycle number), the last cycle dotted black.
 pub fn portrait_panel(title: impl Into<String>, history: &HistoryResult, case: &Case) -> Panel {
     let per_cycle = history.samples.len() / PORTRAIT_CYCLES.max(1);
     let a = case.amplitude;
@@ -336,11 +340,7 @@ pub fn portrait_panel(title: impl Into<String>, history: &HistoryResult, case: &
         points.extend(chunk.iter().map(point));
         previous = *points.last().unwrap_or(&previous);
         let shade = c as f64 / (PORTRAIT_CYCLES.max(2) - 1) as f64;
-        let mut s = Series::line(points.clone(), Colour::Shade(shade));
-        if c == 0 {
-            s = s.labelled("t = 0 to 20T");
-        }
-        series.push(s);
+        series.push(Series::line(points.clone(), Colour::Shade(shade)));
         if c + 1 == PORTRAIT_CYCLES {
             series.push(
                 Series::line(points, Colour::Black)
@@ -352,7 +352,7 @@ pub fn portrait_panel(title: impl Into<String>, history: &HistoryResult, case: &
     Panel {
         title: title.into(),
         x: Axis::linear("a/A"),
-        y: Axis::linear("σ'(a, t)/A"),
+        y: Axis::linear("σ′(a, t)/A").with_colour_bar("cycle", 1.0, PORTRAIT_CYCLES.max(2) as f64),
         series,
     }
 }

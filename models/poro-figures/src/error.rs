@@ -57,6 +57,16 @@ pub enum FigureError {
         /// The CSV writer's error.
         source: csv::Error,
     },
+    /// A PNG density outside the accepted range.
+    #[error("dpi = {value} is out of range: allowed {min} to {max} dots per inch")]
+    Dpi {
+        /// The density asked for.
+        value: u32,
+        /// Smallest accepted.
+        min: u32,
+        /// Largest accepted.
+        max: u32,
+    },
     /// Drawing failed.
     #[error("cannot draw {path}: {reason}")]
     Draw {

@@ -14,7 +14,7 @@ use serde::Serialize;
 pub struct Figure {
     /// The paper's label, e.g. `example` (also the output file stem).
     pub name: &'static str,
-    /// One-line title (the paper's figure number and what it shows).
+    /// One-line title as markup (the paper's figure number and what it shows).
     pub title: String,
     /// Number of panel columns of the grid; panels fill it row by row.
     pub columns: usize,
@@ -55,7 +55,7 @@ pub struct Measurement {
 /// One panel: axes and curves.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Panel {
-    /// Panel title (e.g. `(a) u_s/A`); may be empty.
+    /// Panel title as markup (e.g. `(a) u_s/A`); may be empty.
     pub title: String,
     /// Horizontal axis.
     pub x: Axis,
@@ -68,12 +68,25 @@ pub struct Panel {
 /// An axis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Axis {
-    /// Label, e.g. `X` or `Δφ/Δφ^M`.
+    /// Label as markup ([`crate::render::markup`]), e.g. `X` or `Δφ/Δφ^M`.
     pub label: String,
     /// Linear or logarithmic.
     pub scale: Scale,
     /// Fixed range; `None` fits the data.
     pub range: Option<(f64, f64)>,
+    /// On a vertical axis: the colour bar drawn right of the plot, saying what the shades of
+    /// the panel's curves ([`Colour::Shade`]) stand for.
+    pub colour_bar: Option<ColourBar>,
+}
+
+/// A colour bar: the quantity that [`Colour::Shade`] encodes in a panel, with its values at
+/// `Shade(0)` and `Shade(1)` (linear in between).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ColourBar {
+    /// Label (markup), e.g. `t/T − n`.
+    pub label: String,
+    /// Values at `Shade(0)` (darkest) and `Shade(1)` (lightest).
+    pub range: (f64, f64),
 }
 
 impl Axis {
@@ -83,6 +96,7 @@ impl Axis {
             label: label.into(),
             scale: Scale::Linear,
             range: None,
+            colour_bar: None,
         }
     }
 
@@ -92,12 +106,28 @@ impl Axis {
             label: label.into(),
             scale: Scale::Log,
             range: None,
+            colour_bar: None,
         }
     }
 
     /// The same axis with a fixed range.
     pub fn with_range(mut self, min: f64, max: f64) -> Self {
         self.range = Some((min, max));
+        self
+    }
+
+    /// The same (vertical) axis with a colour bar: the shades stand for `label` from `darkest`
+    /// (`Shade(0)`) to `lightest` (`Shade(1)`).
+    pub fn with_colour_bar(
+        mut self,
+        label: impl Into<String>,
+        darkest: f64,
+        lightest: f64,
+    ) -> Self {
+        self.colour_bar = Some(ColourBar {
+            label: label.into(),
+            range: (darkest, lightest),
+        });
         self
     }
 }
@@ -114,7 +144,8 @@ pub enum Scale {
 /// One curve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Series {
-    /// Legend entry; `None` keeps it out of the legend.
+    /// Legend entry (markup); `None` keeps it out of the legend. A labelled series without
+    /// points is a key: it only explains a colour or line style in the legend.
     pub label: Option<String>,
     /// The points, in drawing order.
     pub points: Vec<(f64, f64)>,
@@ -136,6 +167,14 @@ impl Series {
             colour,
             markers: false,
         }
+    }
+
+    /// A key: a legend entry `label` for the line style `style`, in black, with no points
+    /// (e.g. "loading" solid, "unloading" dashed).
+    pub fn key(label: impl Into<String>, style: LineStyle) -> Self {
+        Self::line(Vec::new(), Colour::Black)
+            .styled(style)
+            .labelled(label)
     }
 
     /// The same series with a legend entry.

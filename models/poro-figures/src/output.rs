@@ -9,11 +9,17 @@ use crate::model::Figure;
 use crate::{csv, render, FigureError};
 use std::path::{Path, PathBuf};
 
-/// Writes the files of `fig` into `dir` (created if missing); returns their paths in the
-/// order written.
+/// Writes the files of `fig` into `dir` (created if missing), the PNG at the default density
+/// ([`render::DEFAULT_DPI`]); returns their paths in the order written.
 pub fn write_figure(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    write_figure_at(fig, dir, render::DEFAULT_DPI)
+}
+
+/// Writes the files of `fig` into `dir` (created if missing), the PNG at `dpi` dots per inch
+/// ([`render::png_at`]); returns their paths in the order written.
+pub fn write_figure_at(fig: &Figure, dir: &Path, dpi: u32) -> Result<Vec<PathBuf>, FigureError> {
     let mut files: Vec<(String, Vec<u8>)> = vec![
-        (format!("{}.png", fig.name), render::png(fig)?),
+        (format!("{}.png", fig.name), render::png_at(fig, dpi)?),
         (format!("{}.svg", fig.name), render::svg(fig)?.into_bytes()),
         (format!("{}.csv", fig.name), csv::curves(fig)?),
     ];

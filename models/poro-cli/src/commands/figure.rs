@@ -1,8 +1,9 @@
-//! `poro figure <name>|all --out DIR [--quick]`: recompute a figure of the paper (or Table 1)
-//! and write `<name>.png`, `<name>.svg`, `<name>.csv` (and `<name>-table.csv`,
-//! `<name>-measurements.csv`) into DIR.
+//! `poro figure <name>|all --out DIR [--quick] [--dpi N]`: recompute a figure of the paper (or
+//! Table 1) and write `<name>.png` (at N dots per inch, default 100: the layout's pixel size),
+//! `<name>.svg`, `<name>.csv` (and `<name>-table.csv`, `<name>-measurements.csv`) into DIR.
 //!
-//! The name is checked before anything runs (unknown: exit 2, nothing written), and so is the
+//! The name and the density are checked before anything runs (unknown name or a density outside
+//! 50–1200: exit 2, nothing written), and so is the
 //! font the drawings need (missing: exit 1, nothing written). `all` makes the figures in the
 //! paper's order, one after another (each figure runs its own cases in parallel); a figure that
 //! fails is reported and skipped, the others are still made, and the
@@ -13,7 +14,7 @@ use crate::error::CliError;
 use clap::Args;
 use poro_figures::figures::{build, FIGURES};
 use poro_figures::render::font::ensure_font;
-use poro_figures::{write_figure, FigureError, Quality};
+use poro_figures::{write_figure_at, FigureError, Quality};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -28,6 +29,10 @@ pub struct FigureArgs {
     /// Coarser resolution and fewer cases: much cheaper, and each figure still shows its claim.
     #[arg(long)]
     pub quick: bool,
+    /// Density of the PNG in dots per inch (50 to 1200): every length of the drawing scales
+    /// with it; 100 keeps the layout's pixel size (a 560 × 420 panel), 300 is print quality.
+    #[arg(long, default_value_t = poro_figures::render::DEFAULT_DPI)]
+    pub dpi: u32,
 }
 
 /// Runs `poro figure`.
@@ -42,6 +47,14 @@ pub fn execute(args: &FigureArgs, console: &dyn Console) -> Result<(), CliError>
             allowed: FIGURES.iter().map(|(n, _)| *n).collect(),
         });
     };
+    let range = poro_figures::render::DPI_RANGE;
+    if !range.contains(&args.dpi) {
+        return Err(CliError::OutOfRange {
+            name: "dpi",
+            value: args.dpi.to_string(),
+            allowed: format!("{} to {} dots per inch", range.start(), range.end()),
+        });
+    }
     let font = ensure_font()?;
     say!(console, "font: {}", font.display());
     let quality = if args.quick {
@@ -57,7 +70,7 @@ pub fn execute(args: &FigureArgs, console: &dyn Console) -> Result<(), CliError>
             .find(|(n, _)| *n == name)
             .map_or("", |(_, l)| *l);
         let t0 = Instant::now();
-        match build(name, quality).and_then(|fig| write_figure(&fig, &args.out)) {
+        match build(name, quality).and_then(|fig| write_figure_at(&fig, &args.out, args.dpi)) {
             Ok(files) => {
                 say!(
                     console,

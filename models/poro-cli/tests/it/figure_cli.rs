@@ -58,3 +58,40 @@ fn table_figure_writes_every_output() {
         assert!(!name.to_string_lossy().starts_with('.'), "{name:?}");
     }
 }
+
+/// Width and height of a PNG from its IHDR chunk.
+fn png_size(path: &std::path::Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    let be = |i: usize| u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+#[test]
+fn dpi_scales_the_png_and_a_density_out_of_range_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let (default, fine) = (dir.path().join("100"), dir.path().join("300"));
+    for (out, dpi) in [(&default, "100"), (&fine, "300")] {
+        let output = poro()
+            .args(["figure", "table-tpe", "--dpi", dpi, "--out"])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{output:?}");
+    }
+    // 300 dpi triples every length of the 100-dpi layout.
+    let (w, h) = png_size(&default.join("table-tpe.png"));
+    assert_eq!(png_size(&fine.join("table-tpe.png")), (3 * w, 3 * h));
+    let out = dir.path().join("bad");
+    let output = poro()
+        .args(["figure", "table-tpe", "--dpi", "20", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("parameter `dpi` = 20 is out of range: allowed 50 to 1200"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+}

@@ -156,7 +156,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let phi_axis = || Axis::linear("φ").with_range(0.0, PHI0);
     Ok(Figure {
         name: NAME,
-        title: "Figure 12: constitutive laws, φ0 = 0.75, Λ/G = 0.515".to_string(),
+        title: "Figure 12: constitutive laws, φ_0 = 0.75, Λ/G = 0.515".to_string(),
         columns: 1,
         panels: vec![
             Panel {
@@ -168,7 +168,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             Panel {
                 title: "(b) permeability".to_string(),
                 x: phi_axis(),
-                y: Axis::linear("k/k0"),
+                y: Axis::linear("k/k_0"),
                 series: permeability,
             },
             Panel {

@@ -257,7 +257,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     Ok(Figure {
         name: NAME,
         title: format!(
-            "Figure 15: spatial convergence against N = {} (φ0 = 0.75)",
+            "Figure 15: spatial convergence against N = {} (φ_0 = 0.75)",
             plan.reference
         ),
         columns: 2,

@@ -43,7 +43,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
         .collect();
     let rows = [
         Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
-        Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+        Row::TimeSeries("q_f/q_f^*", "q_f/q_f^*", fluid_flux),
         Row::Portrait,
     ];
     let (panels, runs) = column_figure(&cases, &rows, quality, NAME)?;
@@ -95,7 +95,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     }
     Ok(Figure {
         name: NAME,
-        title: "Figure 8: φ0 = 0.75, T = 0.1π, three amplitudes (Hencky, Kozeny–Carman)".into(),
+        title: "Figure 8: φ_0 = 0.75, T = 0.1π, three amplitudes (Hencky, Kozeny–Carman)".into(),
         columns: cases.len(),
         panels,
         table: None,

@@ -31,7 +31,7 @@ pub fn porosities(quality: Quality) -> &'static [f64] {
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let cases: Vec<(Case, String)> = porosities(quality)
         .iter()
-        .map(|&p| (Case::paper(p, 0.01, 0.1), format!("φ0 = {p}")))
+        .map(|&p| (Case::paper(p, 0.01, 0.1), format!("φ_0 = {p}")))
         .collect();
     let rows = [
         Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),

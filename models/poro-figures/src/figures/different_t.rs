@@ -42,7 +42,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let rows = [
         Row::Profile("u_s/A", "u_s/A", displacement),
         Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
-        Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+        Row::TimeSeries("q_f/q_f^*", "q_f/q_f^*", fluid_flux),
         Row::Portrait,
     ];
     let (panels, runs) = column_figure(&cases, &rows, quality, NAME)?;
@@ -91,7 +91,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     }
     Ok(Figure {
         name: NAME,
-        title: "Figure 5: φ0 = 0.75, A = 0.1, four periods (Hencky, Kozeny–Carman)".into(),
+        title: "Figure 5: φ_0 = 0.75, A = 0.1, four periods (Hencky, Kozeny–Carman)".into(),
         columns: cases.len(),
         panels,
         table: None,

@@ -339,7 +339,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
 
     Ok(Figure {
         name: NAME,
-        title: "Figure 13: early time and very fast loading (φ0 = 0.75, A = 0.02, T = 0.001π)"
+        title: "Figure 13: early time and very fast loading (φ_0 = 0.75, A = 0.02, T = 0.001π)"
             .to_string(),
         columns: 2,
         panels: vec![

@@ -59,16 +59,16 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             porosity_change,
         ),
         profile_panel(
-            "(c) v_s/v_s*",
-            "v_s/v_s*",
+            "(c) v_s/v_s^*",
+            "v_s/v_s^*",
             &result,
             &case,
             &scales,
             solid_velocity,
         ),
         profile_panel(
-            "(d) v_f/v_f*",
-            "v_f/v_f*",
+            "(d) v_f/v_f^*",
+            "v_f/v_f^*",
             &result,
             &case,
             &scales,
@@ -87,7 +87,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     ];
     Ok(Figure {
         name: NAME,
-        title: format!("Figure 2: {}", case.label()),
+        title: format!("Figure 2: {}", case.label()).replacen("φ0", "φ_0", 1),
         columns: 2,
         panels,
         table: None,

@@ -41,12 +41,12 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
         Quality::Full => &[
             Row::Profile("u_s/A", "u_s/A", displacement),
             Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
-            Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+            Row::TimeSeries("q_f/q_f^*", "q_f/q_f^*", fluid_flux),
             Row::Portrait,
         ],
         Quality::Quick => &[
             Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
-            Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+            Row::TimeSeries("q_f/q_f^*", "q_f/q_f^*", fluid_flux),
         ],
     };
     let (panels, runs) = column_figure(&cases, rows, quality, NAME)?;
@@ -67,7 +67,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     }
     Ok(Figure {
         name: NAME,
-        title: "Figure 17: φ0 = 0.75, A = 0.09, T = 0.03π, four constitutive pairs".into(),
+        title: "Figure 17: φ_0 = 0.75, A = 0.09, T = 0.03π, four constitutive pairs".into(),
         columns: cases.len(),
         panels,
         table: None,

@@ -42,7 +42,7 @@ const PERIODS: [(f64, LineStyle, &str); 2] = [
 pub const X_FAR: f64 = 0.1;
 
 fn label(case: &Case) -> String {
-    format!("φ0 = {}, T = {}π", case.phi0, case.period_pi)
+    format!("φ_0 = {}, T = {}π", case.phi0, case.period_pi)
 }
 
 /// Computes `phi0-impact`.

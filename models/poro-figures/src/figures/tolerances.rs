@@ -148,7 +148,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     }
     Ok(Figure {
         name: NAME,
-        title: "Figure 16: cycle-to-cycle difference against rtol (φ0 = 0.75, A = 0.2, T = 4π)"
+        title: "Figure 16: cycle-to-cycle difference against rtol (φ_0 = 0.75, A = 0.2, T = 4π)"
             .to_string(),
         columns: 2,
         panels: vec![

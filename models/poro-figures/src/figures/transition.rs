@@ -252,7 +252,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
 
     Ok(Figure {
         name: NAME,
-        title: "Figure 14: transition to the periodic regime (φ0 = 0.75)".to_string(),
+        title: "Figure 14: transition to the periodic regime (φ_0 = 0.75)".to_string(),
         columns: 2,
         panels: vec![
             Panel {

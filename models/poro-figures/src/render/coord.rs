@@ -1,7 +1,8 @@
 //! The coordinate of one axis in axis space ([`super::layout`]), with the tick positions of
-//! [`super::layout::ticks`] and labels of the data value (`10^v` on a logarithmic axis).
+//! [`super::layout::ticks`]. Its tick labels are empty: [`super::panel`] draws them as markup
+//! and thins them where they would overlap.
 
-use super::layout::{from_axis, tick_label, ticks};
+use super::layout::ticks;
 use crate::model::Scale;
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 use std::ops::Range;
@@ -11,7 +12,6 @@ use std::ops::Range;
 pub struct AxisCoord {
     lo: f64,
     hi: f64,
-    scale: Scale,
     major: Vec<f64>,
     minor: Vec<f64>,
 }
@@ -23,7 +23,6 @@ impl AxisCoord {
         Self {
             lo,
             hi,
-            scale,
             major,
             minor,
         }
@@ -53,7 +52,7 @@ impl Ranged for AxisCoord {
 }
 
 impl ValueFormatter<f64> for AxisCoord {
-    fn format_ext(&self, value: &f64) -> String {
-        tick_label(from_axis(self.scale, *value))
+    fn format_ext(&self, _: &f64) -> String {
+        String::new()
     }
 }

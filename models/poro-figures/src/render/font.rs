@@ -6,6 +6,7 @@
 //! [`FAMILY`]; the SVG output names the same family, so a viewer substitutes its own
 //! sans-serif face.
 
+use ab_glyph::FontRef;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 use thiserror::Error;
@@ -37,14 +38,29 @@ pub struct FontNotFound {
     pub tried: String,
 }
 
-static REGISTERED: OnceLock<Result<PathBuf, FontNotFound>> = OnceLock::new();
+/// The font file used and its parsed face (kept for the life of the process).
+type Loaded = (PathBuf, FontRef<'static>);
+
+static REGISTERED: OnceLock<Result<Loaded, FontNotFound>> = OnceLock::new();
 
 /// Loads and registers the font (once per process); returns the file used.
 pub fn ensure_font() -> Result<PathBuf, FontNotFound> {
-    REGISTERED.get_or_init(load_and_register).clone()
+    REGISTERED
+        .get_or_init(load_and_register)
+        .clone()
+        .map(|(path, _)| path)
 }
 
-fn load_and_register() -> Result<PathBuf, FontNotFound> {
+/// The parsed font face, for measuring and rasterising glyphs ([`super::text`]); loads and
+/// registers the font first if needed.
+pub fn face() -> Result<FontRef<'static>, FontNotFound> {
+    REGISTERED
+        .get_or_init(load_and_register)
+        .clone()
+        .map(|(_, face)| face)
+}
+
+fn load_and_register() -> Result<Loaded, FontNotFound> {
     let candidates: Vec<PathBuf> = match std::env::var_os(FONT_VARIABLE) {
         Some(path) => vec![PathBuf::from(path)],
         None => STANDARD_FONTS.iter().map(PathBuf::from).collect(),
@@ -52,7 +68,7 @@ fn load_and_register() -> Result<PathBuf, FontNotFound> {
     let mut tried = Vec::new();
     for path in &candidates {
         match register(path) {
-            Ok(()) => return Ok(path.clone()),
+            Ok(face) => return Ok((path.clone(), face)),
             Err(why) => tried.push(format!("{} ({why})", path.display())),
         }
     }
@@ -66,10 +82,13 @@ fn load_and_register() -> Result<PathBuf, FontNotFound> {
     })
 }
 
-fn register(path: &Path) -> Result<(), String> {
+fn register(path: &Path) -> Result<FontRef<'static>, String> {
     let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
     // The plotting crate keeps fonts for the life of the process; this runs once per process.
     let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+    let not_a_font = "not a TrueType/OpenType font";
+    let face = FontRef::try_from_slice(bytes).map_err(|_| not_a_font.to_string())?;
     plotters::style::register_font(FAMILY, plotters::style::FontStyle::Normal, bytes)
-        .map_err(|_| "not a TrueType/OpenType font".to_string())
+        .map_err(|_| not_a_font.to_string())?;
+    Ok(face)
 }

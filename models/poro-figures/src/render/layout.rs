@@ -30,18 +30,34 @@ pub fn panel_rows(fig: &Figure) -> usize {
 
 /// Canvas size of `fig` in pixels, given the table's width in pixels (0 without a table).
 pub fn canvas_size(fig: &Figure, table_width: u32) -> (u32, u32) {
+    canvas_size_scaled(fig, table_width, 1.0)
+}
+
+/// A length of `logical` pixels at scale `k`, in whole pixels.
+pub fn scaled(logical: u32, k: f64) -> u32 {
+    (f64::from(logical) * k).round() as u32
+}
+
+/// Canvas size of `fig` in pixels at scale `k` (every length of the layout times `k`), given
+/// the table's width in pixels at that scale (0 without a table).
+pub fn canvas_size_scaled(fig: &Figure, table_width: u32, k: f64) -> (u32, u32) {
     let columns = fig.columns.max(1).min(fig.panels.len().max(1)) as u32;
     let rows = panel_rows(fig) as u32;
     let table_height = fig.table.as_ref().map_or(0, |t| {
-        (t.rows.len() as u32 + 1) * ROW_HEIGHT + 2 * TABLE_MARGIN
+        scaled((t.rows.len() as u32 + 1) * ROW_HEIGHT + 2 * TABLE_MARGIN, k)
     });
     let width = if fig.panels.is_empty() {
         0
     } else {
-        columns * PANEL_WIDTH
+        columns * scaled(PANEL_WIDTH, k)
     };
-    let width = width.max(table_width + 2 * TABLE_MARGIN).max(400);
-    (width, TITLE_HEIGHT + rows * PANEL_HEIGHT + table_height)
+    let width = width
+        .max(table_width + scaled(2 * TABLE_MARGIN, k))
+        .max(scaled(400, k));
+    (
+        width,
+        scaled(TITLE_HEIGHT, k) + rows * scaled(PANEL_HEIGHT, k) + table_height,
+    )
 }
 
 /// Maps a value to axis space; `None` if it cannot be drawn on this scale.
@@ -251,25 +267,35 @@ fn multiples(lo: f64, hi: f64, step: f64) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
-/// A tick label: at most four significant decimals, exponent form outside [1e-3, 1e4).
-/// Linear ticks are integer multiples of the step, so zero is exact; tiny values (decades of a
-/// log axis such as 1e-14) keep their exponent.
+/// A tick label, as markup ([`super::markup`]): at most four significant decimals with a full
+/// stop, powers of ten (`10^{−5}`, `1.2×10^{4}`) outside [1e-3, 1e4), and the minus sign
+/// U+2212. Linear ticks are integer multiples of the step, so zero is exact; tiny values
+/// (decades of a log axis such as 1e-14) keep their exponent.
 pub fn tick_label(v: f64) -> String {
     let a = v.abs();
     if a == 0.0 {
         return "0".into();
     }
-    if !(1e-3..1e4).contains(&a) {
+    let text = if !(1e-3..1e4).contains(&a) {
         let s = format!("{v:.1e}");
-        return s.replace(".0e", "e");
-    }
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".into()
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = mantissa.trim_end_matches(".0");
+        let power = format!("10^{{{exponent}}}");
+        match mantissa {
+            "1" => power,
+            "-1" => format!("-{power}"),
+            m => format!("{m}×{power}"),
+        }
     } else {
-        s.into()
-    }
+        let s = format!("{v:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" {
+            "0".into()
+        } else {
+            s.to_string()
+        }
+    };
+    text.replace('-', "−")
 }
 
 #[cfg(test)]
@@ -330,10 +356,11 @@ mod tests {
     #[test]
     fn tick_labels() {
         assert_eq!(tick_label(0.30000000000000004), "0.3");
-        assert_eq!(tick_label(1e-5), "1e-5");
-        assert_eq!(tick_label(-2.0), "-2");
-        assert_eq!(tick_label(12345.0), "1.2e4");
-        assert_eq!(tick_label(1e-14), "1e-14");
+        assert_eq!(tick_label(1e-5), "10^{−5}");
+        assert_eq!(tick_label(-2.0), "−2");
+        assert_eq!(tick_label(-0.25), "−0.25");
+        assert_eq!(tick_label(12345.0), "1.2×10^{4}");
+        assert_eq!(tick_label(-1e-14), "−10^{−14}");
         assert_eq!(tick_label(0.0), "0");
     }
 }

@@ -1,7 +1,7 @@
 //! Where a panel's legend goes: the candidate position whose box covers the least of the data.
 //!
-//! The legend box is estimated in pixels from its entries (one row of [`ROW`] pixels per entry,
-//! [`CHAR`] pixels per character of the longest label plus the [`SAMPLE`] of the line) and
+//! The legend box is sized in logical pixels from its entries (one row of [`ROW`] pixels per
+//! entry, the measured width of the longest label plus the [`SAMPLE`] of the line) and
 //! placed, [`MARGIN`] pixels from the edges, at each of eight positions of the plotting area
 //! (the four corners, then the middles of the four sides). The cost of a position is the
 //! number of points of the curves inside its box, each segment sampled at [`SAMPLES`] points
@@ -11,12 +11,12 @@
 use super::layout::ClipBox;
 use plotters::chart::SeriesLabelPosition;
 
-/// Height of one legend row, pixels (the 13 px label font and its spacing).
+/// Height of one legend row, pixels (the 11.5 px label font, its scripts and spacing).
 pub const ROW: f64 = 19.0;
-/// Width of one label character, pixels (DejaVu Sans at 13 px averages about 7).
-pub const CHAR: f64 = 7.0;
-/// Width of the line sample and the padding around it, pixels.
-pub const SAMPLE: f64 = 52.0;
+/// Length of the line sample, pixels.
+pub const SAMPLE_LENGTH: f64 = 24.0;
+/// Width of the line sample and the padding around it and the label, pixels.
+pub const SAMPLE: f64 = SAMPLE_LENGTH + 3.0 * 8.0;
 /// Distance of the legend from the plotting area's edges, pixels.
 pub const MARGIN: f64 = 10.0;
 /// Points per segment when counting what a box covers.
@@ -34,9 +34,9 @@ const CANDIDATES: [SeriesLabelPosition; 8] = [
     SeriesLabelPosition::LowerMiddle,
 ];
 
-/// The box of a legend of `size` (w, h) pixels at `position` in an area of `area` pixels, as
-/// fractions of the area ((x0, x1), (y0, y1)), y measured upward.
-fn fraction_box(
+/// The top-left corner and size of a legend of `size` (w, h) pixels at `position` in an area
+/// of `area` pixels, in pixels from the area's top-left corner.
+pub fn legend_box(
     position: &SeriesLabelPosition,
     (w, h): (f64, f64),
     area: (f64, f64),
@@ -53,18 +53,27 @@ fn fraction_box(
         P::MiddleLeft | P::MiddleMiddle | P::MiddleRight => (ah - h) / 2.0,
         _ => ah - h - MARGIN,
     };
+    ((x0, top), (w, h))
+}
+
+/// The box of a legend as fractions of the area ((x0, x1), (y0, y1)), y measured upward.
+fn fraction_box(
+    position: &SeriesLabelPosition,
+    size: (f64, f64),
+    area: (f64, f64),
+) -> ((f64, f64), (f64, f64)) {
+    let ((x0, top), (w, h)) = legend_box(position, size, area);
+    let (aw, ah) = area;
     (
         (x0 / aw, (x0 + w) / aw),
         (1.0 - (top + h) / ah, 1.0 - top / ah),
     )
 }
 
-/// The estimated legend size in pixels for `labels`.
-pub fn legend_size<'a>(labels: impl Iterator<Item = &'a str>) -> (f64, f64) {
-    let (count, longest) = labels.fold((0usize, 0usize), |(n, w), l| {
-        (n + 1, w.max(l.chars().count()))
-    });
-    (SAMPLE + CHAR * longest as f64, ROW * count as f64 + 8.0)
+/// The legend size in pixels for labels of the measured `widths` (pixels).
+pub fn legend_size(widths: &[f64]) -> (f64, f64) {
+    let longest = widths.iter().copied().fold(0.0, f64::max);
+    (SAMPLE + longest, ROW * widths.len() as f64 + 8.0)
 }
 
 /// The position of a legend of `size` pixels in a plotting area of `area` pixels covering the
@@ -150,8 +159,8 @@ mod tests {
 
     #[test]
     fn the_size_counts_rows_and_the_longest_label() {
-        let (w, h) = legend_size(["A = 0.1", "T = 0.001π"].into_iter());
-        assert_eq!(w, SAMPLE + 10.0 * CHAR);
+        let (w, h) = legend_size(&[40.0, 65.5]);
+        assert_eq!(w, SAMPLE + 65.5);
         assert_eq!(h, 2.0 * ROW + 8.0);
     }
 }

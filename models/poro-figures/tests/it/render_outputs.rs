@@ -53,7 +53,7 @@ fn synthetic() -> Figure {
             },
         ],
         table: Some(Table {
-            header: vec!["material".into(), "T_pe (s)".into()],
+            header: vec!["material".into(), "T_{pe} (s)".into()],
             rows: vec![vec!["brain, tissue".into(), "12".into()]],
         }),
         measurements: vec![Measurement {
@@ -100,16 +100,22 @@ fn synthetic_figure_writes_png_svg_and_csvs() {
     );
 
     let svg = std::fs::read_to_string(out.join("synthetic.svg")).unwrap();
+    // Markup is drawn in pieces: "Δφ/Δφ^M" as "Δφ/Δφ" and a smaller, raised "M"; "T_{pe} (s)"
+    // as "T", a smaller "pe" and " (s)"; "σ'" with a prime.
     for text in [
         "Synthetic test figure",
         "(a) decay on a log axis",
-        "Δφ/Δφ^M",
+        "Δφ/Δφ",
+        "M",
         "unloading",
         "brain, tissue",
-        "T_pe (s)",
+        "pe",
+        "σ′",
     ] {
-        assert!(svg.contains(text), "SVG lacks {text}");
+        // The backend writes each text element's content on a line of its own.
+        assert!(svg.contains(&format!(">\n{text}\n<")), "SVG lacks {text}");
     }
+    assert!(!svg.contains("Δφ^M") && !svg.contains("T_{pe}"));
     // The dashed series is drawn as several separate dash paths.
     assert!(svg.matches("<polyline").count() > 30);
 
@@ -125,7 +131,7 @@ fn synthetic_figure_writes_png_svg_and_csvs() {
     assert_eq!(lines.count(), points);
     assert!(csv.contains("\n0,1,unloading,0.05,"));
     let table = std::fs::read_to_string(out.join("synthetic-table.csv")).unwrap();
-    assert_eq!(table, "material,T_pe (s)\n\"brain, tissue\",12\n");
+    assert_eq!(table, "material,T_{pe} (s)\n\"brain, tissue\",12\n");
     let m = std::fs::read_to_string(out.join("synthetic-measurements.csv")).unwrap();
     assert_eq!(
         m,
@@ -133,6 +139,32 @@ fn synthetic_figure_writes_png_svg_and_csvs() {
     );
     // No temporaries are left behind.
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 5);
+}
+
+/// The density in pixels per metre of a PNG's pHYs chunk.
+fn png_density(bytes: &[u8]) -> Option<u32> {
+    let at = bytes.windows(4).position(|w| w == b"pHYs")?;
+    Some(u32::from_be_bytes(
+        bytes[at + 4..at + 8].try_into().unwrap(),
+    ))
+}
+
+#[test]
+fn a_png_at_200_dpi_doubles_every_length_and_records_its_density() {
+    let fig = synthetic();
+    let default = poro_figures::render::png(&fig).unwrap();
+    let fine = poro_figures::render::png_at(&fig, 200).unwrap();
+    let (w, h) = png_size(&default);
+    assert_eq!(png_size(&fine), (2 * w, 2 * h));
+    // 100 and 200 dots per inch are 3937 and 7874 per metre.
+    assert_eq!(png_density(&default), Some(3937));
+    assert_eq!(png_density(&fine), Some(7874));
+    match poro_figures::render::png_at(&fig, 20) {
+        Err(e @ poro_figures::FigureError::Dpi { value: 20, .. }) => {
+            assert!(e.to_string().contains("dpi = 20"), "{e}");
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
