@@ -226,8 +226,12 @@ pub enum Colour {
 pub enum Accent {
     /// Blue.
     Blue,
+    /// Light blue (the light partner of [`Accent::Blue`]).
+    LightBlue,
     /// Red.
     Red,
+    /// Light red (the light partner of [`Accent::Red`]).
+    LightRed,
     /// Magenta.
     Magenta,
     /// Grey.

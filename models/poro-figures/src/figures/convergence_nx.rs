@@ -20,7 +20,7 @@
 //! field) is smooth and resolved at every N shown. Runs that fail on a coarse grid (the piston
 //! layer under-resolved) are left out of the curve and counted in the measurements.
 
-use super::numerics_support::{parameters, pi_multiple, run_paper, shade};
+use super::numerics_support::{parameters, pi_label, pi_multiple, run_paper, shade};
 use crate::model::{Axis, Colour, Figure, LineStyle, Measurement, Panel, Quality, Series};
 use crate::FigureError;
 use mol_core::metrics::rms_relative;
@@ -215,11 +215,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             left.push(
                 Series::line(c.points.clone(), shade(i, left_periods.len()))
                     .with_markers()
-                    .labelled(format!(
-                        "T = {} ({} cycles)",
-                        pi_multiple(c.period),
-                        c.cycles
-                    )),
+                    .labelled(format!("T = {} ({} cycles)", pi_label(c.period), c.cycles)),
             );
         }
     }

@@ -37,7 +37,16 @@ pub fn periods(quality: Quality) -> &'static [f64] {
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let cases: Vec<(Case, String)> = periods(quality)
         .iter()
-        .map(|&t| (Case::paper(0.75, 0.1, t), format!("T = {t}π")))
+        .map(|&t| {
+            (
+                Case::paper(0.75, 0.1, t),
+                if t == 1.0 {
+                    "T = π".to_string()
+                } else {
+                    format!("T = {t}π")
+                },
+            )
+        })
         .collect();
     let rows = [
         Row::Profile("u_s/A", "u_s/A", displacement),

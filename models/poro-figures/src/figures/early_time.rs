@@ -83,29 +83,47 @@ fn probes(quality: Quality) -> Vec<f64> {
         .collect()
 }
 
-/// The three curves of every panel: the numerical solution (black), lpe (blue, dotted) and a
-/// third solution `name` (`accent`, dashed), with legend entries when `labelled` (the first
-/// of a family of curves).
+/// The three curves of panels (b) and (d), in the legend: the numerical solution (black), lpe
+/// (blue, dotted) and a third solution `name` (`accent`, dashed).
 fn three_curves(
     numerical: Vec<(f64, f64)>,
     lpe: Vec<(f64, f64)>,
     (name, other, accent): (&str, Vec<(f64, f64)>, Accent),
-    labelled: bool,
 ) -> [Series; 3] {
-    let label = |text: &str| labelled.then(|| text.to_string());
     [
-        Series {
-            label: label("numerical"),
-            ..Series::line(numerical, Colour::Black)
-        },
-        Series {
-            label: label("lpe"),
-            ..Series::line(lpe, Colour::Accent(Accent::Blue)).styled(LineStyle::Dotted)
-        },
-        Series {
-            label: label(name),
-            ..Series::line(other, Colour::Accent(accent)).styled(LineStyle::Dashed)
-        },
+        Series::line(numerical, Colour::Black).labelled("numerical"),
+        Series::line(lpe, Colour::Accent(Accent::Blue))
+            .styled(LineStyle::Dotted)
+            .labelled("lpe"),
+        Series::line(other, Colour::Accent(accent))
+            .styled(LineStyle::Dashed)
+            .labelled(name),
+    ]
+}
+
+/// The curves of one time in panels (a) and (c): the numerical solution solid, lpe dotted and
+/// the third solution dashed, all in the time's shade (`shade` ∈ [0, 1], dark → light), so
+/// that times are told apart by colour and solutions by line style.
+fn shaded_curves(
+    numerical: Vec<(f64, f64)>,
+    lpe: Vec<(f64, f64)>,
+    other: Vec<(f64, f64)>,
+    shade: f64,
+) -> [Series; 3] {
+    let colour = Colour::Shade(shade);
+    [
+        Series::line(numerical, colour),
+        Series::line(lpe, colour).styled(LineStyle::Dotted),
+        Series::line(other, colour).styled(LineStyle::Dashed),
+    ]
+}
+
+/// The legend keys of panels (a) and (c): which line style is which solution.
+fn solution_keys(name: &str) -> [Series; 3] {
+    [
+        Series::key("numerical", LineStyle::Solid),
+        Series::key("lpe", LineStyle::Dotted),
+        Series::key(name, LineStyle::Dashed),
     ]
 }
 
@@ -179,9 +197,10 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             .collect::<Result<Vec<_>, PoroError>>()
     };
 
-    // Profiles of Δφ(X) on X ≤ 0.25 at `times`, against lpe and `other` (panels a and c).
+    // Profiles of Δφ(X) on X ≤ 0.25 at `times` (shaded dark → light), against lpe and
+    // `other` (panels a and c).
     let profiles = |times: &[f64],
-                    (name, other, accent): (&str, &(dyn AnalyticSolution + Sync), Accent)|
+                    (name, other): (&str, &(dyn AnalyticSolution + Sync))|
      -> Result<Vec<Series>, FigureError> {
         let mut out = Vec::new();
         for (k, &t) in times.iter().enumerate() {
@@ -193,18 +212,15 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
                 .collect();
             let linear = profile(&|x| lpe.porosity(x, t)).map_err(&err)?;
             let third = profile(&|x| other.porosity(x, t)).map_err(&err)?;
-            out.extend(three_curves(
-                numerical,
-                linear,
-                (name, third, accent),
-                k == 0,
-            ));
+            let shade = k as f64 / (times.len().max(2) - 1) as f64;
+            out.extend(shaded_curves(numerical, linear, third, shade));
         }
+        out.extend(solution_keys(name));
         Ok(out)
     };
 
     // (a) first cycle.
-    let panel_a = profiles(&first, ("et", &et, Accent::Red))?;
+    let panel_a = profiles(&first, ("et", &et))?;
 
     // (b) penetration distance.
     let numerical_delta: Vec<(f64, f64)> = early
@@ -255,13 +271,8 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             description: "least-squares slope of δ against √t, et".to_string(),
         },
     ];
-    let mut panel_b = three_curves(
-        numerical_delta,
-        lpe_delta,
-        ("et", et_delta, Accent::Red),
-        true,
-    )
-    .to_vec();
+    let mut panel_b =
+        three_curves(numerical_delta, lpe_delta, ("et", et_delta, Accent::Red)).to_vec();
     let fitted = measurements[0].value;
     panel_b.push(
         Series::line(vec![(0.0, 0.0), (root_max, 2.0 * root_max)], Colour::Black)
@@ -281,7 +292,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     );
 
     // (c) periodic regime.
-    let panel_c = profiles(&last, ("vf", &vf, Accent::Magenta))?;
+    let panel_c = profiles(&last, ("vf", &vf))?;
 
     // (d) the wall.
     let wall_numerical: Vec<(f64, f64)> = root_t
@@ -311,13 +322,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             });
         }
     }
-    let panel_d = three_curves(
-        wall_numerical,
-        wall_lpe,
-        ("vf", wall_vf, Accent::Magenta),
-        true,
-    )
-    .to_vec();
+    let panel_d = three_curves(wall_numerical, wall_lpe, ("vf", wall_vf, Accent::Magenta)).to_vec();
 
     // Piston minimum of the first cycle against eq. 3.7.
     let min_numerical = piston_cycle
@@ -346,7 +351,11 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             Panel {
                 title: "(a) first cycle, t/T = 0.25, 0.5, 0.75, 1".to_string(),
                 x: Axis::linear("X").with_range(0.0, 0.25),
-                y: Axis::linear("Δφ"),
+                y: Axis::linear("Δφ").with_colour_bar(
+                    "t/T",
+                    FIRST_PHASES[0],
+                    FIRST_PHASES[FIRST_PHASES.len() - 1],
+                ),
                 series: panel_a,
             },
             Panel {
@@ -358,7 +367,11 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
             Panel {
                 title: "(c) periodic regime, t/T = 0, 0.25, 0.5, 0.75".to_string(),
                 x: Axis::linear("X").with_range(0.0, 0.25),
-                y: Axis::linear("Δφ"),
+                y: Axis::linear("Δφ").with_colour_bar(
+                    "t/T − n",
+                    PERIODIC_PHASES[0],
+                    PERIODIC_PHASES[PERIODIC_PHASES.len() - 1],
+                ),
                 series: panel_c,
             },
             Panel {

@@ -29,6 +29,14 @@ pub(crate) fn pi_multiple(period: f64) -> String {
     format!("{rounded}π")
 }
 
+/// A period as drawn in a legend or title: [`pi_multiple`], with `π` for `1π`.
+pub(crate) fn pi_label(period: f64) -> String {
+    match pi_multiple(period).as_str() {
+        "1π" => "π".to_string(),
+        other => other.to_string(),
+    }
+}
+
 /// The case label `φ0 = …, A = …, T = …π` of error messages and legends.
 pub(crate) fn case_label(phi0: f64, amplitude: f64, period: f64) -> String {
     format!("φ0 = {phi0}, A = {amplitude}, T = {}", pi_multiple(period))
@@ -173,5 +181,7 @@ mod tests {
     #[test]
     fn periods_are_written_as_multiples_of_pi() {
         assert_eq!(pi_multiple(0.3 * std::f64::consts::PI), "0.3π");
+        assert_eq!(pi_label(std::f64::consts::PI), "π");
+        assert_eq!(pi_label(0.12 * std::f64::consts::PI), "0.12π");
     }
 }

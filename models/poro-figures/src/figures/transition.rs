@@ -28,7 +28,8 @@
 //! dD_L/dJ(1) = k_J + σ'_JJ − 1 = 3 − 3 − 1), which it follows to first order in A.
 
 use super::numerics_support::{
-    cycle_difference_series, decay_rate, paper_laws, parameters, pi_multiple, run_error, shade,
+    cycle_difference_series, decay_rate, paper_laws, parameters, pi_label, pi_multiple, run_error,
+    shade,
 };
 use crate::model::{Accent, Axis, Colour, Figure, LineStyle, Measurement, Panel, Quality, Series};
 use crate::FigureError;
@@ -174,7 +175,8 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
         };
         let t = pi_multiple(r.period);
         curves.push(
-            Series::line(r.series.clone(), shade(i, periods.len())).labelled(format!("T = {t}")),
+            Series::line(r.series.clone(), shade(i, periods.len()))
+                .labelled(format!("T = {}", pi_label(r.period))),
         );
         measurements.push(Measurement {
             name: format!("rate_over_pi2_A=0.2_T={t}"),
@@ -223,7 +225,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     curves.push(
         Series::line(vec![(0.0, RTOL), (t_max, RTOL)], Colour::Black)
             .styled(LineStyle::Dotted)
-            .labelled("rtol = 1e-8"),
+            .labelled("rtol = 10^{−8}"),
     );
 
     let drift_results: Vec<&Transient> = drift

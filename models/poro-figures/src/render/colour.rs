@@ -29,7 +29,9 @@ pub fn rgb(colour: Colour) -> RGBColor {
         Colour::Shade(t) => shade(t),
         Colour::Black => RGBColor(0, 0, 0),
         Colour::Accent(Accent::Blue) => RGBColor(31, 119, 180),
+        Colour::Accent(Accent::LightBlue) => RGBColor(133, 186, 228),
         Colour::Accent(Accent::Red) => RGBColor(214, 39, 40),
+        Colour::Accent(Accent::LightRed) => RGBColor(247, 143, 133),
         Colour::Accent(Accent::Magenta) => RGBColor(204, 0, 204),
         Colour::Accent(Accent::Grey) => RGBColor(128, 128, 128),
     }

@@ -267,8 +267,9 @@ fn multiples(lo: f64, hi: f64, step: f64) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
-/// A tick label, as markup ([`super::markup`]): at most four significant decimals with a full
-/// stop, powers of ten (`10^{−5}`, `1.2×10^{4}`) outside [1e-3, 1e4), and the minus sign
+/// A tick label, as markup ([`super::markup`]): at most four decimals with a full stop, powers
+/// of ten (`10^{−5}`, `1.2×10^{4}`) from 1e4 up and below 1e-3 (except values exact in four
+/// decimals that are not a power of ten, such as 0.0005), and the minus sign
 /// U+2212. Linear ticks are integer multiples of the step, so zero is exact; tiny values
 /// (decades of a log axis such as 1e-14) keep their exponent.
 pub fn tick_label(v: f64) -> String {
@@ -276,7 +277,13 @@ pub fn tick_label(v: f64) -> String {
     if a == 0.0 {
         return "0".into();
     }
-    let text = if !(1e-3..1e4).contains(&a) {
+    // Four decimals serve down to 1e-4 when they are exact and the value is not a power of ten
+    // (0.0005 on a linear axis); powers of ten below 1e-3 (log decades) and anything smaller or
+    // not exact in four decimals take the power form.
+    let exact = ((a * 1e4).round() - a * 1e4).abs() < 1e-6 * a * 1e4;
+    let power_of_ten = (a.log10() - a.log10().round()).abs() < 1e-9;
+    let small = a < 1e-3 && (a < 1e-4 || !exact || power_of_ten);
+    let text = if small || a >= 1e4 {
         let s = format!("{v:.1e}");
         let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
         let mantissa = mantissa.trim_end_matches(".0");
@@ -357,6 +364,9 @@ mod tests {
     fn tick_labels() {
         assert_eq!(tick_label(0.30000000000000004), "0.3");
         assert_eq!(tick_label(1e-5), "10^{−5}");
+        assert_eq!(tick_label(1e-4), "10^{−4}");
+        assert_eq!(tick_label(0.0005), "0.0005");
+        assert_eq!(tick_label(0.00025), "2.5×10^{−4}");
         assert_eq!(tick_label(-2.0), "−2");
         assert_eq!(tick_label(-0.25), "−0.25");
         assert_eq!(tick_label(12345.0), "1.2×10^{4}");

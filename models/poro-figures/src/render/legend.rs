@@ -6,7 +6,9 @@
 //! (the four corners, then the middles of the four sides). The cost of a position is the
 //! number of points of the curves inside its box, each segment sampled at [`SAMPLES`] points
 //! so that a line crossing the box counts even between its data points; the cheapest
-//! position wins, ties going to the earlier candidate (upper right first, as before).
+//! position wins, ties going to the earlier candidate (upper right first). When even the
+//! cheapest covers some of the data, the panel puts the legend outside, right of the plot
+//! ([`super::panel`]).
 
 use super::layout::ClipBox;
 use plotters::chart::SeriesLabelPosition;
@@ -77,13 +79,14 @@ pub fn legend_size(widths: &[f64]) -> (f64, f64) {
 }
 
 /// The position of a legend of `size` pixels in a plotting area of `area` pixels covering the
-/// fewest points of `curves` (axis-space polylines inside `bx`; `None` breaks a curve).
+/// fewest points of `curves` (axis-space polylines inside `bx`; `None` breaks a curve), and
+/// how many it covers (0: no curve passes under the legend).
 pub fn best_position(
     curves: &[Vec<Option<(f64, f64)>>],
     bx: &ClipBox,
     size: (f64, f64),
     area: (f64, f64),
-) -> SeriesLabelPosition {
+) -> (SeriesLabelPosition, usize) {
     let (wx, wy) = (bx.x.1 - bx.x.0, bx.y.1 - bx.y.0);
     let mut points = Vec::new();
     for curve in curves {
@@ -111,14 +114,14 @@ pub fn best_position(
             .filter(|&&(x, y)| (x0..=x1).contains(&x) && (y0..=y1).contains(&y))
             .count()
     };
-    let mut best = (usize::MAX, SeriesLabelPosition::UpperRight);
+    let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
     for candidate in CANDIDATES {
         let c = cost(&candidate);
-        if c < best.0 {
-            best = (c, candidate);
+        if c < best.1 {
+            best = (candidate, c);
         }
     }
-    best.1
+    best
 }
 
 #[cfg(test)]
@@ -145,16 +148,20 @@ mod tests {
         let area = (480.0, 340.0);
         // A rising line through the lower left and the upper right leaves the upper left free.
         let rising = vec![vec![Some((0.0, 0.0)), Some((1.0, 1.0))]];
-        assert_eq!(name(best_position(&rising, &bx, size, area)), "upper left");
+        let (position, covered) = best_position(&rising, &bx, size, area);
+        assert_eq!((name(position), covered), ("upper left", 0));
         // A falling line leaves the upper right free: the first preference.
         let falling = vec![vec![Some((0.0, 1.0)), Some((1.0, 0.0))]];
         assert_eq!(
-            name(best_position(&falling, &bx, size, area)),
+            name(best_position(&falling, &bx, size, area).0),
             "upper right"
         );
         // A curve along the top edge pushes the legend down.
         let top = vec![vec![Some((0.0, 0.97)), Some((1.0, 0.97))]];
-        assert_eq!(name(best_position(&top, &bx, size, area)), "lower right");
+        assert_eq!(name(best_position(&top, &bx, size, area).0), "lower right");
+        // A legend as large as the area covers the curve wherever it goes.
+        let (_, covered) = best_position(&rising, &bx, (460.0, 320.0), area);
+        assert!(covered > 0);
     }
 
     #[test]

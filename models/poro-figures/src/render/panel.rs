@@ -1,6 +1,7 @@
 //! Drawing one panel: its title, axes with ticks, tick labels and axis labels, the curves, a
-//! colour bar when the vertical axis carries one, and a legend of the labelled curves where it
-//! covers the least of them ([`super::legend`]).
+//! colour bar when the vertical axis carries one, and a legend of the labelled curves: inside
+//! the plot where it covers none of them ([`super::legend`]), else outside, right of the plot
+//! (and of the colour bar), the plot narrowed to make room.
 //!
 //! Coordinates are axis space ([`super::layout`]): a logarithmic axis is drawn as a linear
 //! axis of `log10` of the data with ticks at decades labelled by their value, so one chart type
@@ -45,6 +46,8 @@ const BAR_AREA: f64 = 74.0;
 /// Distance of the colour bar from the plot, and its width.
 const BAR_GAP: f64 = 12.0;
 const BAR_WIDTH: f64 = 12.0;
+/// Space between the plot (or its colour bar) and a legend outside it.
+const LEGEND_GAP: f64 = 10.0;
 /// Length of tick marks.
 const TICK_MARK: f64 = 5.0;
 /// Distance of a tick label from its tick mark's end.
@@ -85,7 +88,34 @@ pub fn draw_panel<DB: DrawingBackend>(
         Pos::new(HPos::Center, VPos::Center),
     )?;
     let bar = panel.y.colour_bar.as_ref();
-    let right = MARGIN + if bar.is_some() { BAR_AREA } else { 0.0 };
+    let bar_area = if bar.is_some() { BAR_AREA } else { 0.0 };
+    let (xs, ys) = (panel.x.scale, panel.y.scale);
+    let bx = ClipBox { x: xr, y: yr };
+    let curves: Vec<Vec<Option<(f64, f64)>>> = panel
+        .series
+        .iter()
+        .map(|series| {
+            series
+                .points
+                .iter()
+                .map(|&(x, y)| Some((to_axis(xs, x)?, to_axis(ys, y)?)))
+                .collect()
+        })
+        .collect();
+    let labelled: Vec<&Series> = panel.series.iter().filter(|s| s.label.is_some()).collect();
+    let widths = labelled
+        .iter()
+        .map(|s| measure(s.label.as_deref().unwrap_or(""), TICK_SIZE).map(|l| l.width))
+        .collect::<Result<Vec<f64>, String>>()?;
+    let legend = legend_size(&widths);
+    // The legend inside the plot (in logical pixels) if it can cover no curve there.
+    let (_, ah) = area.dim_in_pixel();
+    let inside_plot = (
+        f64::from(aw) / k - Y_LABEL_AREA - 2.0 * MARGIN - bar_area,
+        f64::from(ah) / k - TITLE_BAND - MARGIN - X_LABEL_AREA,
+    );
+    let outside = !labelled.is_empty() && best_position(&curves, &bx, legend, inside_plot).1 > 0;
+    let right = MARGIN + bar_area + if outside { legend.0 + LEGEND_GAP } else { 0.0 };
     let mut chart = ChartBuilder::on(area)
         .margin(px(MARGIN))
         .margin_top(px(TITLE_BAND))
@@ -106,7 +136,7 @@ pub fn draw_panel<DB: DrawingBackend>(
         .light_line_style(line(RGBColor(240, 240, 240)))
         .draw()
         .map_err(|e| err(&e))?;
-    let (left, top) = {
+    let (left, top, right_px) = {
         let base = area.get_base_pixel();
         let to_area = |p: (f64, f64)| {
             let c = chart.backend_coord(&p);
@@ -126,21 +156,8 @@ pub fn draw_panel<DB: DrawingBackend>(
         if let Some(bar) = bar {
             draw_colour_bar(area, bar, (right_px, top, bottom), k)?;
         }
-        (left, top)
+        (left, top, right_px)
     };
-    let (xs, ys) = (panel.x.scale, panel.y.scale);
-    let bx = ClipBox { x: xr, y: yr };
-    let curves: Vec<Vec<Option<(f64, f64)>>> = panel
-        .series
-        .iter()
-        .map(|series| {
-            series
-                .points
-                .iter()
-                .map(|&(x, y)| Some((to_axis(xs, x)?, to_axis(ys, y)?)))
-                .collect()
-        })
-        .collect();
     for (series, axis_points) in panel.series.iter().zip(&curves) {
         let style = curve_style(series, k);
         for piece in clip_polyline(axis_points, &bx) {
@@ -170,18 +187,15 @@ pub fn draw_panel<DB: DrawingBackend>(
                 .map_err(|e| err(&e))?;
         }
     }
-    let labelled: Vec<&Series> = panel.series.iter().filter(|s| s.label.is_some()).collect();
-    if !labelled.is_empty() {
-        let widths = labelled
-            .iter()
-            .map(|s| measure(s.label.as_deref().unwrap_or(""), TICK_SIZE).map(|l| l.width))
-            .collect::<Result<Vec<f64>, String>>()?;
-        let size = legend_size(&widths);
+    if outside {
+        let at = (right_px + px(bar_area + LEGEND_GAP), top);
+        draw_legend(area, &labelled, at, legend, k)?;
+    } else if !labelled.is_empty() {
         let (w, h) = chart.plotting_area().dim_in_pixel();
-        let area_logical = (f64::from(w) / k, f64::from(h) / k);
-        let position = best_position(&curves, &bx, size, area_logical);
-        let ((x0, y0), _) = legend_box(&position, size, area_logical);
-        draw_legend(area, &labelled, (left + px(x0), top + px(y0)), size, k)?;
+        let plot_logical = (f64::from(w) / k, f64::from(h) / k);
+        let (position, _) = best_position(&curves, &bx, legend, plot_logical);
+        let ((x0, y0), _) = legend_box(&position, legend, plot_logical);
+        draw_legend(area, &labelled, (left + px(x0), top + px(y0)), legend, k)?;
     }
     Ok(())
 }
@@ -224,12 +238,24 @@ pub fn thin(extents: &[(f64, f64)], spacing: f64) -> Vec<usize> {
     sorted.into_iter().take(1).collect()
 }
 
-/// The labels of the major ticks of an axis in axis space.
+/// The labels of the major ticks of an axis in axis space. On a logarithmic axis labelled at
+/// decades, all of them are powers of ten as soon as one needs that form (not "0.01" beside
+/// "10^{−4}").
 fn labels(scale: Scale, range: (f64, f64)) -> Vec<(f64, String)> {
-    ticks(scale, range)
-        .0
-        .into_iter()
-        .map(|v| (v, tick_label(from_axis(scale, v))))
+    let major = ticks(scale, range).0;
+    let decades = scale == Scale::Log && major.iter().all(|v| (v - v.round()).abs() < 1e-9);
+    let plain: Vec<String> = major
+        .iter()
+        .map(|&v| tick_label(from_axis(scale, v)))
+        .collect();
+    let powers = decades && plain.iter().any(|l| l.contains("10^{"));
+    major
+        .iter()
+        .zip(plain)
+        .map(|(&v, l)| {
+            let power = format!("10^{{{}}}", v.round() as i64).replace('-', "−");
+            (v, if powers { power } else { l })
+        })
         .collect()
 }
 

@@ -33,35 +33,44 @@ pub(crate) type Quads = [[f64; 4]; 3];
 pub(crate) type ExtremesGroup = (LineStyle, String, Vec<(f64, Quads)>);
 
 /// The three panels of figures 6 and 9: normalised extremes of Δφ, q_f and σ' against the
-/// study parameter `x` (log axis), one group of eight curves per line style. `groups` holds,
-/// per style, its legend tag and the solved points `(x, extremes)`.
+/// study parameter `x` (log axis), one group of four curves per line style. As the captions
+/// say: maxima in dark and minima in light colours, blue at the piston (X = 0) and red at the
+/// far side; the legend keys the four colours and, in black, each group's line style.
+/// `groups` holds, per style, its legend tag and the solved points `(x, extremes)`.
 pub(crate) fn extremes_panels(x_label: &str, groups: &[ExtremesGroup]) -> Vec<Panel> {
     let quantities = [
         ("(a) Δφ", "Δφ/Δφ^M", "X = 1"),
-        ("(b) q_f", "q_f/q_f*", "X = 1/2"),
+        ("(b) q_f", "q_f/q_f^*", "X = 1/2"),
         ("(c) σ'", "σ'/A", "X = 1"),
     ];
     quantities
         .iter()
         .enumerate()
         .map(|(q, (title, y_label, right))| {
+            // Columns of the quadruple: left min, left max, right min, right max.
+            let columns = [
+                (1, Accent::Blue, "max, X = 0".to_string()),
+                (0, Accent::LightBlue, "min, X = 0".to_string()),
+                (3, Accent::Red, format!("max, {right}")),
+                (2, Accent::LightRed, format!("min, {right}")),
+            ];
             let mut series = Vec::new();
-            for (style, tag, points) in groups {
-                // Columns of the quadruple: left min, left max, right min, right max.
-                let columns = [
-                    (1, Accent::Blue, true, format!("max X = 0, {tag}")),
-                    (0, Accent::Blue, false, format!("min X = 0, {tag}")),
-                    (3, Accent::Red, true, format!("max {right}, {tag}")),
-                    (2, Accent::Red, false, format!("min {right}, {tag}")),
-                ];
-                for (column, accent, is_max, label) in columns {
+            for (style, _, points) in groups {
+                for (column, accent, _) in &columns {
                     let curve: Vec<(f64, f64)> =
-                        points.iter().map(|(x, e)| (*x, e[q][column])).collect();
-                    let s = Series::line(curve, Colour::Accent(accent))
-                        .styled(*style)
-                        .labelled(label);
-                    series.push(if is_max { s.with_markers() } else { s });
+                        points.iter().map(|(x, e)| (*x, e[q][*column])).collect();
+                    series.push(
+                        Series::line(curve, Colour::Accent(*accent))
+                            .styled(*style)
+                            .with_markers(),
+                    );
                 }
+            }
+            for (_, accent, label) in columns {
+                series.push(Series::line(Vec::new(), Colour::Accent(accent)).labelled(label));
+            }
+            for (style, tag, _) in groups {
+                series.push(Series::key(tag.clone(), *style));
             }
             Panel {
                 title: title.to_string(),
