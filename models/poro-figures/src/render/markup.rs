@@ -1,8 +1,9 @@
 //! The label markup of the drawings and its layout: subscripts and superscripts as in the
 //! paper (`u_s/A`, `Δφ/Δφ^M`, `v_s/v_s^*`, `T^{−1/2}`).
 //!
-//! Markup: `_x` and `^x` make the next character a subscript / superscript, `_{…}` and `^{…}`
-//! a group of them (one level; a group without its closing brace runs to the end); `\_`, `\^`,
+//! Markup: `_` and `^` make what follows a subscript / superscript: a group `{…}` (one level;
+//! without its closing brace it runs to the end), else the run of letters and digits that
+//! follows (`T_pe`, `A_max`, `φ_0`), else the one character (`v_s^*`); `\_`, `\^`,
 //! `\\` are the characters themselves, and a `_` or `^` with nothing after it is literal. An
 //! apostrophe is set as the prime U+2032 (`σ'` → σ′), as TeX sets it.
 //!
@@ -71,6 +72,12 @@ pub fn parse(markup: &str) -> Vec<Run> {
                     }
                 } else if let Some(g) = chars.next() {
                     push(g, level);
+                    if g.is_alphanumeric() {
+                        while let Some(&w) = chars.peek().filter(|w| w.is_alphanumeric()) {
+                            push(w, level);
+                            chars.next();
+                        }
+                    }
                 }
             }
             '\'' => push('′', Level::Base),
@@ -192,6 +199,32 @@ mod tests {
                 run("T", Level::Base),
                 run("−1/2", Level::Sup),
                 run(" x", Level::Base)
+            ]
+        );
+        // A word is one script; a non-alphanumeric character is one.
+        assert_eq!(
+            parse("T_pe [s]"),
+            [
+                run("T", Level::Base),
+                run("pe", Level::Sub),
+                run(" [s]", Level::Base)
+            ]
+        );
+        assert_eq!(
+            parse("RMS_X |φ|"),
+            [
+                run("RMS", Level::Base),
+                run("X", Level::Sub),
+                run(" |φ|", Level::Base)
+            ]
+        );
+        assert_eq!(
+            parse("v_s^*/c"),
+            [
+                run("v", Level::Base),
+                run("s", Level::Sub),
+                run("*", Level::Sup),
+                run("/c", Level::Base)
             ]
         );
         // Escapes, a trailing marker and an unclosed group.

@@ -9,11 +9,14 @@
 //! Resolution: a logical pixel is 1/[`DEFAULT_DPI`] inch, so the default PNG has the layout's
 //! pixel size; [`png_at`] draws at `dpi` dots per inch (every length times `dpi/100`) and
 //! records the density in the PNG's `pHYs` chunk. Anti-aliasing: the plotting crate's bitmap
-//! backend draws lines, dashes and markers without it, so the PNG is drawn at `s` times its
-//! size and each `s × s` block averaged into one pixel (supersampling; `s` = 3, or 2 or 1 where
-//! the enlarged canvas would exceed [`SUPERSAMPLED_PIXELS`]). Glyphs carry their own coverage.
-//! The SVG is drawn at the default scale; its viewer anti-aliases.
+//! backend draws lines, dashes and markers without it, so the PNG is drawn at [`SUPERSAMPLING`]
+//! times its size and each block of that many pixels squared averaged into one pixel. The
+//! enlarged canvas is drawn in horizontal bands of at most [`BAND_PIXELS`] pixels ([`band`]:
+//! the whole figure is drawn once per band, each band keeping its own rows), so memory stays
+//! bounded at any density. Glyphs carry their own coverage. The SVG is drawn at the default
+//! scale; its viewer anti-aliases.
 
+pub mod band;
 pub mod colour;
 pub mod coord;
 pub mod font;
@@ -34,8 +37,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 pub const DEFAULT_DPI: u32 = 100;
 /// The densities [`png_at`] accepts.
 pub const DPI_RANGE: std::ops::RangeInclusive<u32> = 50..=1200;
-/// Largest canvas, in pixels, that is drawn enlarged for supersampling.
-pub const SUPERSAMPLED_PIXELS: u64 = 64_000_000;
+/// The supersampling factor: the PNG is drawn this many times larger, then averaged down.
+pub const SUPERSAMPLING: u32 = 3;
+/// Largest band of the enlarged canvas drawn at once, in pixels (48 MB of RGB).
+pub const BAND_PIXELS: u64 = 16_000_000;
 /// Em size of the figure title, logical pixels.
 const TITLE_SIZE: f64 = 17.0;
 
@@ -59,15 +64,6 @@ pub fn png(fig: &Figure) -> Result<Vec<u8>, FigureError> {
     png_at(fig, DEFAULT_DPI)
 }
 
-/// The supersampling factor for a canvas of `pixels` pixels: 3, 2 or 1, the largest whose
-/// enlarged canvas stays within [`SUPERSAMPLED_PIXELS`].
-pub fn supersampling(pixels: u64) -> u32 {
-    [3u32, 2]
-        .into_iter()
-        .find(|s| pixels * u64::from(s * s) <= SUPERSAMPLED_PIXELS)
-        .unwrap_or(1)
-}
-
 /// `fig` as PNG bytes (8-bit RGB) at `dpi` dots per inch ([`DPI_RANGE`]).
 pub fn png_at(fig: &Figure, dpi: u32) -> Result<Vec<u8>, FigureError> {
     if !DPI_RANGE.contains(&dpi) {
@@ -77,19 +73,11 @@ pub fn png_at(fig: &Figure, dpi: u32) -> Result<Vec<u8>, FigureError> {
             max: *DPI_RANGE.end(),
         });
     }
-    let k = f64::from(dpi) / f64::from(DEFAULT_DPI);
-    let (w, h) = size_scaled(fig, k)?;
-    let s = supersampling(u64::from(w) * u64::from(h));
-    let (bw, bh) = size_scaled(fig, k * f64::from(s))?;
-    let mut big = vec![0u8; bw as usize * bh as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut big, (bw, bh)).into_drawing_area();
-        draw(&root, fig, k * f64::from(s)).map_err(|reason| draw_error(fig, "png", reason))?;
-        root.present()
-            .map_err(|e| draw_error(fig, "png", format!("{e:?}")))?;
-    }
+    let s = SUPERSAMPLING;
+    let k = f64::from(dpi) / f64::from(DEFAULT_DPI) * f64::from(s);
+    let (bw, bh) = size_scaled(fig, k)?;
     let (w, h) = (bw / s, bh / s);
-    let rgb = downsample(&big, bw as usize, (w as usize, h as usize), s as usize);
+    let rgb = draw_in_bands(fig, k, (bw, bh), s, band_rows(bw, s))?;
     let mut bytes = Vec::new();
     {
         let mut encoder = png::Encoder::new(&mut bytes, w, h);
@@ -109,6 +97,49 @@ pub fn png_at(fig: &Figure, dpi: u32) -> Result<Vec<u8>, FigureError> {
             .map_err(|e| draw_error(fig, "png", e.to_string()))?;
     }
     Ok(bytes)
+}
+
+/// Output rows per band for an enlarged canvas `big_width` pixels wide: as many as keep a band
+/// within [`BAND_PIXELS`], at least one.
+fn band_rows(big_width: u32, s: u32) -> u32 {
+    let rows = BAND_PIXELS / (u64::from(big_width) * u64::from(s)).max(1);
+    (rows as u32).max(1)
+}
+
+/// Draws `fig` at scale `k` on a canvas of `big` pixels band by band, `rows` output rows
+/// (`rows · s` canvas rows) at a time, and averages each band down by `s`: the RGB image of
+/// `big / s` pixels.
+pub fn draw_in_bands(
+    fig: &Figure,
+    k: f64,
+    big: (u32, u32),
+    s: u32,
+    rows: u32,
+) -> Result<Vec<u8>, FigureError> {
+    let (bw, bh) = big;
+    let (w, h) = (bw / s, bh / s);
+    let mut rgb = Vec::with_capacity(w as usize * h as usize * 3);
+    let mut first = 0;
+    while first < h {
+        let n = rows.min(h - first);
+        let mut buffer = vec![0u8; bw as usize * (n * s) as usize * 3];
+        {
+            let inner = BitMapBackend::with_buffer(&mut buffer, (bw, n * s));
+            let top = (first * s) as i32;
+            let root = band::Band::new(inner, top, big).into_drawing_area();
+            draw(&root, fig, k).map_err(|reason| draw_error(fig, "png", reason))?;
+            root.present()
+                .map_err(|e| draw_error(fig, "png", format!("{e:?}")))?;
+        }
+        rgb.extend(downsample(
+            &buffer,
+            bw as usize,
+            (w as usize, n as usize),
+            s as usize,
+        ));
+        first += n;
+    }
+    Ok(rgb)
 }
 
 /// The mean of each `s × s` block of the RGB image `big` (`big_width` pixels wide), an image of
@@ -212,7 +243,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn supersampling_averages_blocks_and_shrinks_with_the_canvas() {
+    fn supersampling_averages_blocks() {
         // A 4 × 2 image of 2 × 2 blocks: black/white halves average to 128 (rounded).
         let mut big = vec![0u8; 4 * 2 * 3];
         for y in 0..2 {
@@ -222,8 +253,7 @@ mod tests {
         }
         let small = downsample(&big, 4, (2, 1), 2);
         assert_eq!(small, [128, 128, 128, 128, 128, 128]);
-        assert_eq!(supersampling(1_120 * 1_304), 3);
-        assert_eq!(supersampling(13_000_000), 2);
-        assert_eq!(supersampling(20_000_000), 1);
+        // A 6000-pixel-wide enlarged canvas (2000 at 3×) takes 888 output rows per band.
+        assert_eq!(band_rows(6_000, 3), 888);
     }
 }

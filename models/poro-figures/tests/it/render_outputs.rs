@@ -168,6 +168,40 @@ fn a_png_at_200_dpi_doubles_every_length_and_records_its_density() {
 }
 
 #[test]
+fn a_canvas_drawn_in_bands_is_the_canvas_drawn_at_once() {
+    use poro_figures::render::{draw_in_bands, layout, table};
+    let fig = synthetic();
+    let k = 3.0;
+    let table_width = table::table_width(fig.table.as_ref().unwrap(), k).unwrap();
+    let big = layout::canvas_size_scaled(&fig, table_width, k);
+    let whole = draw_in_bands(&fig, k, big, 3, big.1).unwrap();
+    // Bands of 37 output rows (111 canvas rows) cut through panels, text and the table.
+    let banded = draw_in_bands(&fig, k, big, 3, 37).unwrap();
+    assert_eq!(whole.len(), banded.len());
+    let differing = whole.iter().zip(&banded).filter(|(a, b)| a != b).count();
+    let largest = whole
+        .iter()
+        .zip(&banded)
+        .map(|(a, b)| a.abs_diff(*b))
+        .max()
+        .unwrap();
+    // The shared line rasteriser clips a thick segment to the backend it draws on, so a curve
+    // crossing a band edge is rounded differently there, by part of a pixel: few bytes differ
+    // (0.08 %, by at most 13 of 255 after averaging).
+    assert!(
+        differing * 500 < whole.len() && largest <= 32,
+        "{differing} of {} bytes differ (largest by {largest})",
+        whole.len()
+    );
+    // Not a blank canvas: dark ink on at least 0.5 % of the pixels (about 1 %).
+    let ink = whole
+        .chunks(3)
+        .filter(|p| p.iter().any(|&c| c < 128))
+        .count();
+    assert!(ink * 200 > whole.len() / 3, "{ink}");
+}
+
+#[test]
 fn a_measurement_is_found_by_name_and_an_unknown_name_is_a_typed_error() {
     let fig = synthetic();
     assert_eq!(fig.measurement("lead").unwrap(), 0.15);
