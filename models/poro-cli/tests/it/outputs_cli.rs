@@ -131,11 +131,13 @@ fn the_default_outputs_are_the_files_written_and_the_picture_has_its_size_and_la
     let svg = svg_text(&out.join("run.svg"));
     assert!(svg.starts_with("<svg"), "{}", &svg[..80.min(svg.len())]);
     assert!(svg.contains(r#"width="1120" height="1304""#));
+    // Labels are typeset: σ' with a prime, q_f as "q", a smaller "f", " at the piston".
     for label in [
         "a (piston compression)",
         "φ at the piston",
-        "σ' at the piston",
-        "q_f at the piston",
+        "σ′ at the piston",
+        ">\nq\n<",
+        ">\nf\n<",
         "X (Lagrangian)",
         "(f) porosity profiles over the last cycle",
     ] {
@@ -166,7 +168,7 @@ fn outputs_cycle_computes_no_profiles_and_removes_what_it_does_not_write() {
     assert_eq!(files(&out), set(&["summary.json", "run.png", "run.svg"]));
     assert_eq!(png_size(&out.join("run.png")), (1120, 1304));
     let svg = svg_text(&out.join("run.svg"));
-    assert!(svg.contains("σ' at the piston"));
+    assert!(svg.contains("σ′ at the piston"));
     assert!(!svg.contains("porosity profiles"));
 }
 
@@ -218,7 +220,7 @@ fn a_history_run_writes_its_history_and_draws_it() {
     );
     assert_eq!(png_size(&out.join("run.png")), (1120, 1304));
     let svg = svg_text(&out.join("run.svg"));
-    for label in ["a (piston compression)", "σ' at the piston", "from t = 0"] {
+    for label in ["a (piston compression)", "σ′ at the piston", "from t = 0"] {
         assert!(svg.contains(label), "run.svg lacks {label}");
     }
     // Linear law: the settlement ends at a(∞) = 1 − 1/1.1 (the picture's panel (a)).
