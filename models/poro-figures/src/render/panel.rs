@@ -8,9 +8,9 @@
 //! serves every combination of scales. The plotting crate draws the frame, grid and tick marks;
 //! every text (title, labels, tick labels, legend) is markup drawn by [`super::text`]. Tick
 //! labels that would overlap are thinned ([`thin`]). Lengths are logical pixels times the
-//! scale `k` of the drawing ([`super::Scale`]). Line styles: solid; dashed (8 px dashes, 5 px
-//! gaps); dotted (2 px dots, 4 px gaps); none (markers only, which are also drawn when asked
-//! for).
+//! scale `k` of the drawing (dots per inch over 100, times the supersampling of
+//! [`super::png_at`]). Line styles: solid; dashed (8 px dashes, 5 px gaps); dotted (2 px dots,
+//! 4 px gaps); none (markers only, which are also drawn when asked for).
 
 use super::colour::{rgb, shade};
 use super::coord::AxisCoord;

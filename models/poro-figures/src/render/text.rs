@@ -11,7 +11,8 @@
 //!
 //! Sizes are em sizes in pixels. The SVG backend writes a text of size `s` as
 //! `font-size = s/1.24` and puts the baseline [`ASCENT`] em below the top of the text, so
-//! [`GlyphStyle`] reports `1.24·em` and the bitmap rasteriser uses the same baseline.
+//! the style handed to a backend reports `1.24·em` and the bitmap rasteriser uses the same
+//! baseline.
 
 use super::font::{face, FAMILY};
 use super::markup::{layout, Line, ASCENT};
