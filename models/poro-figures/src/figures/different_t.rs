@@ -37,12 +37,21 @@ pub fn periods(quality: Quality) -> &'static [f64] {
 pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     let cases: Vec<(Case, String)> = periods(quality)
         .iter()
-        .map(|&t| (Case::paper(0.75, 0.1, t), format!("T = {t}π")))
+        .map(|&t| {
+            (
+                Case::paper(0.75, 0.1, t),
+                if t == 1.0 {
+                    "T = π".to_string()
+                } else {
+                    format!("T = {t}π")
+                },
+            )
+        })
         .collect();
     let rows = [
         Row::Profile("u_s/A", "u_s/A", displacement),
         Row::Profile("Δφ/Δφ^M", "Δφ/Δφ^M", porosity_change),
-        Row::TimeSeries("q_f/q_f*", "q_f/q_f*", fluid_flux),
+        Row::TimeSeries("q_f/q_f^*", "q_f/q_f^*", fluid_flux),
         Row::Portrait,
     ];
     let (panels, runs) = column_figure(&cases, &rows, quality, NAME)?;
@@ -91,7 +100,7 @@ pub fn figure(quality: Quality) -> Result<Figure, FigureError> {
     }
     Ok(Figure {
         name: NAME,
-        title: "Figure 5: φ0 = 0.75, A = 0.1, four periods (Hencky, Kozeny–Carman)".into(),
+        title: "Figure 5: φ_0 = 0.75, A = 0.1, four periods (Hencky, Kozeny–Carman)".into(),
         columns: cases.len(),
         panels,
         table: None,
