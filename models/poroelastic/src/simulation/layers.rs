@@ -101,6 +101,8 @@ pub struct Layered<E, K> {
     interfaces: Vec<f64>,
     /// Each layer's scaled elasticity and its static branch.
     elasticities: Vec<(ScaledElasticity<E>, StaticBranch)>,
+    /// Whether the material is invariant under X → 1 − X ([`Layered::mirror_symmetric`]).
+    mirror_symmetric: bool,
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, PoroError> {
@@ -149,7 +151,7 @@ where
         if let Some(last) = ends.last_mut() {
             *last = 1.0;
         }
-        let interfaces = (0..layers.len() - 1)
+        let interfaces: Vec<f64> = (0..layers.len() - 1)
             .filter(|&i| !layers[i].same_material(&layers[i + 1]))
             .map(|i| ends[i])
             .collect();
@@ -164,13 +166,43 @@ where
                 (scaled, branch)
             })
             .collect();
+        let mirror_symmetric = mirrored(&layers, &interfaces, &ends);
         Ok(Self {
             layers,
             ends,
             interfaces,
             elasticities,
+            mirror_symmetric,
         })
     }
+}
+
+/// Whether `layers`, with these `interfaces` between different materials and layer `ends`,
+/// are invariant under X → 1 − X: the interfaces at mirrored positions (within
+/// [`THICKNESS_TOLERANCE`]) and the material at the middle of each stretch between them that
+/// at its mirror image.
+fn mirrored<E: PartialEq, K: PartialEq>(
+    layers: &[Layer<E, K>],
+    interfaces: &[f64],
+    ends: &[f64],
+) -> bool {
+    let n = interfaces.len();
+    let index = |x: f64| {
+        ends.iter()
+            .position(|&end| x < end)
+            .unwrap_or(layers.len() - 1)
+    };
+    let positions = (0..n)
+        .all(|i| (interfaces[i] - (1.0 - interfaces[n - 1 - i])).abs() <= THICKNESS_TOLERANCE);
+    let stretches: Vec<f64> = std::iter::once(0.0)
+        .chain(interfaces.iter().copied())
+        .chain(std::iter::once(1.0))
+        .collect();
+    positions
+        && stretches.windows(2).all(|w| {
+            let middle = 0.5 * (w[0] + w[1]);
+            layers[index(middle)].same_material(&layers[index(1.0 - middle)])
+        })
 }
 
 impl<E: Elasticity, K: Permeability> Layered<E, K> {
@@ -187,6 +219,15 @@ impl<E: Elasticity, K: Permeability> Layered<E, K> {
     /// The ends between layers of different materials: the interfaces of the finite volumes.
     pub fn interfaces(&self) -> &[f64] {
         &self.interfaces
+    }
+
+    /// Whether the material is invariant under the reflection X → 1 − X (its interfaces at
+    /// mirrored positions, the same material at X and 1 − X). Only then does a
+    /// displacement-controlled layer drained at both ends split its outflow equally,
+    /// q = ȧ/2 (`super::drainage`); otherwise the split is an unknown of the run, which is not
+    /// built, and [`super::model::Model::layered`] refuses the `both` drainage.
+    pub fn mirror_symmetric(&self) -> bool {
+        self.mirror_symmetric
     }
 
     /// The index of the layer at `x` (the first whose end is beyond it; the last at X = 1).

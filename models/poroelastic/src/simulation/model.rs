@@ -80,6 +80,13 @@ pub struct Sample {
 /// cap is far above the steps the error test chooses at the tolerances of interest.
 const STEP_CAP_DIVISOR: f64 = 10.0;
 
+/// What a displacement-controlled layered material drained at both ends needs: q = ȧ/2 holds
+/// only for a stack symmetric under X → 1 − X (`super::layers`, `super::drainage`).
+const BOTH_ENDS_NEED: &str = "under displacement control with drainage both, a stack \
+    symmetric under X -> 1 - X (an asymmetric stack splits its outflow between the two drained \
+    ends unequally, an unknown of the run that is not solved for); use drainage piston or \
+    wall, or stress control";
+
 /// The system, its initial (relaxed) state and the integrator options for it.
 pub struct Model<E, K, L> {
     sys: System<E, K, L>,
@@ -140,7 +147,9 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
     /// The model of the layered material `layers` (Lagrangian form, finite volumes with faces
     /// on the layers' ends: [`Grid::build_layered`]) with `drainage` on `grid`, starting in the
     /// static equilibrium of the loading at t = 0: `J_i(S)` in each layer, `S` the pre-load
-    /// under stress control, else the load of the settlement a(0) (`super::layers`).
+    /// under stress control, else the load of the settlement a(0) (`super::layers`). Under
+    /// displacement control the `both` drainage needs a stack symmetric under X → 1 − X
+    /// ([`Layered::mirror_symmetric`]; else [`PoroError::LayeredSetting`] naming `drainage`).
     pub fn layered(
         layers: Layered<E, K>,
         loading: L,
@@ -152,6 +161,13 @@ impl<E: Elasticity, K: Permeability, L: Loading + Clone> Model<E, K, L> {
         K: Clone,
     {
         let formulation = Formulation::Lagrangian;
+        if drainage == Drainage::Both && loading.preload().is_none() && !layers.mirror_symmetric() {
+            return Err(PoroError::LayeredSetting {
+                name: "drainage",
+                value: drainage.name().into(),
+                allowed: BOTH_ENDS_NEED,
+            });
+        }
         let disc = grid.build_layered(layers.boundaries(), layers.interfaces())?;
         let s0 = loading
             .preload()

@@ -12,6 +12,7 @@ mod drainage;
 mod fresnel;
 mod holmes_mow;
 mod layers;
+mod layers_drained_ends;
 mod linear_solutions;
 mod loading_parameters;
 mod prop_constitutive;
