@@ -16,7 +16,7 @@ use poroelastic::protocol::parse_table;
 use poroelastic::simulation::{
     run_layered_protocol, run_protocol, Grid, ProtocolResult, ProtocolSettings,
 };
-use poroelastic::{Control, Protocol, StandardConstitutive, Waveform, WaveformKind};
+use poroelastic::{Control, PoroError, Protocol, StandardConstitutive, Waveform, WaveformKind};
 
 /// A completed protocol run.
 #[derive(Debug, Clone)]
@@ -123,9 +123,14 @@ fn layered_run(
     let protocol = layered::protocol(scenario, &layers)?;
     let settings = settings(scenario, max_seconds, cancel)?;
     let result =
-        run_layered_protocol(layers, protocol, &settings).map_err(|error| CliError::Run {
-            explanation: error.to_string(),
-            error,
+        run_layered_protocol(layers, protocol, &settings).map_err(|error| match error {
+            // A setting the layered model refuses before integrating (an asymmetric stack drained
+            // at both ends under displacement control) is bad input.
+            PoroError::LayeredSetting { .. } => CliError::Model(error),
+            error => CliError::Run {
+                explanation: error.to_string(),
+                error,
+            },
         })?;
     Ok(ProtocolRun {
         scenario: scenario.clone(),

@@ -2,7 +2,8 @@
 //! docs/cli.md settles to the exact static settlement `1 − Σ h_i/(1 + S/m_i)` (linear
 //! elasticity in every zone), φ jumps between the zones at equilibrium as each zone's statics
 //! say, `summary.json` records the layers, an SI scenario's layers convert to fractions and
-//! factors, and bad layered input exits 2 naming the parameter, writing nothing.
+//! factors, and bad layered input exits 2 naming the parameter, writing nothing (also an asymmetric
+//! stack drained at both ends under displacement control).
 
 use poro_cli::scenario::ScenarioFile;
 use std::path::{Path, PathBuf};
@@ -132,7 +133,14 @@ fn dimensional_layers_are_lengths_and_moduli() {
 #[test]
 fn bad_layered_input_exits_2_naming_the_parameter_and_writes_nothing() {
     let base = std::fs::read_to_string(cartilage()).unwrap();
-    let cases: [(&str, String, &[&str], &[&str]); 6] = [
+    let ramp = base
+        .replace("control = \"stress\"", "control = \"displacement\"")
+        .replace(
+            "waveform = \"step\"",
+            "waveform = \"ramp-hold\"\nramp_time = 0.1",
+        )
+        .replace("amplitude = 0.2", "amplitude = 0.1");
+    let cases: [(&str, String, &[&str], &[&str]); 7] = [
         (
             "thickness",
             base.replace("thickness = 0.3", "thickness = 0.25"),
@@ -147,14 +155,15 @@ fn bad_layered_input_exits_2_naming_the_parameter_and_writes_nothing() {
         ),
         (
             "formulation",
-            base.replace("control = \"stress\"", "control = \"displacement\"")
-                .replace(
-                    "waveform = \"step\"",
-                    "waveform = \"ramp-hold\"\nramp_time = 0.1",
-                )
-                .replace("amplitude = 0.2", "amplitude = 0.1"),
+            ramp.clone(),
             &["--formulation", "eulerian"],
             &["formulation", "lagrangian"],
+        ),
+        (
+            "both",
+            ramp.clone(),
+            &["--drainage", "both"],
+            &["drainage = both", "symmetric under X -> 1 - X"],
         ),
         (
             "periodic",

@@ -11,7 +11,8 @@
 //! ```
 //!
 //! under displacement control (`both`: by the reflection symmetry X → 1 − X of the Lagrangian
-//! problem, which has equal Dirichlet values J(0) = J(1) at the two drained ends). Under
+//! problem, which has equal Dirichlet values J(0) = J(1) at the two drained ends; a layered
+//! material has it only when its stack is symmetric, `super::layers`). Under
 //! stress control q is measured as the solid-velocity flux through the base (`wall`, `both`).
 
 /// Which ends of the layer are permeable.

@@ -18,6 +18,12 @@
 //! (`mol_space::FiniteVolume::with_interfaces`); only the ends between layers whose
 //! materials differ are such faces, so identical layers are the homogeneous material.
 //!
+//! **Drained ends** take the end layer's laws (`docs/theory.md` §3.4): under stress control
+//! the Dirichlet value `m_end σ'_end(J) = −S`; under displacement control the flux ends of
+//! `super::drainage`, where `both` (q = ȧ/2) needs a stack symmetric under X → 1 − X
+//! ([`Layered::mirror_symmetric`]; an asymmetric one splits its outflow by p = 0 at both ends,
+//! an unknown that is not solved for, and is refused).
+//!
 //! **Statics.** At equilibrium `σ'` equals the uniform total stress, so under a load `S`
 //! each layer has its own uniform `J_i` with `m_i σ'_i(J_i) = −S` (each law inverted on its
 //! branch, `crate::protocol::statics`), and the settlement is

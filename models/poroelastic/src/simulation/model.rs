@@ -82,10 +82,10 @@ const STEP_CAP_DIVISOR: f64 = 10.0;
 
 /// What a displacement-controlled layered material drained at both ends needs: q = ȧ/2 holds
 /// only for a stack symmetric under X → 1 − X (`super::layers`, `super::drainage`).
-const BOTH_ENDS_NEED: &str = "under displacement control with drainage both, a stack \
-    symmetric under X -> 1 - X (an asymmetric stack splits its outflow between the two drained \
-    ends unequally, an unknown of the run that is not solved for); use drainage piston or \
-    wall, or stress control";
+const BOTH_ENDS_NEED: &str = "a stack symmetric under X -> 1 - X to drain at both ends under \
+    displacement control (an asymmetric stack splits its outflow between the two drained ends \
+    unequally, an unknown of the run that is not solved for); use drainage piston or wall, or \
+    stress control";
 
 /// The system, its initial (relaxed) state and the integrator options for it.
 pub struct Model<E, K, L> {
