@@ -27,14 +27,15 @@ use std::f64::consts::PI;
 
 const PHI0: f64 = 0.25;
 
+/// A layer of `material()`: (thickness, modulus factor, permeability factor).
+type Spec = (f64, f64, f64);
+
 fn material() -> StandardConstitutive {
     laws("log-neo-hookean", "kozeny-carman", PHI0)
 }
 
-/// Layers of `material()` with (thickness, modulus factor, permeability factor).
-fn stack(
-    layers: &[(f64, f64, f64)],
-) -> Layered<poroelastic::ElasticityLaw, poroelastic::PermeabilityLaw> {
+/// Layers of `material()`.
+fn stack(layers: &[Spec]) -> Layered<poroelastic::ElasticityLaw, poroelastic::PermeabilityLaw> {
     Layered::new(
         layers
             .iter()
@@ -132,7 +133,7 @@ fn the_drained_end_layer_is_the_homogeneous_material_on_its_own_time_scale() {
 }
 
 /// The porosity at the drained end at t = 0.4 T on `cells` cells.
-fn end_porosity(layers: &[(f64, f64, f64)], drainage: Drainage, cells: usize, period: f64) -> f64 {
+fn end_porosity(layers: &[Spec], drainage: Drainage, cells: usize, period: f64) -> f64 {
     let s = settings(cells, drainage, 2.0 * period, 101);
     let r: ProtocolResult = run_layered_protocol(stack(layers), sine(period, 1e-3), &s).unwrap();
     let sample = &r.samples[20];
@@ -150,7 +151,7 @@ fn end_porosity(layers: &[(f64, f64, f64)], drainage: Drainage, cells: usize, pe
 #[test]
 fn the_layered_drained_end_porosity_converges() {
     let period = 1e-2 * PI;
-    let cases: [(Drainage, &[(f64, f64, f64)]); 2] = [
+    let cases: [(Drainage, &[Spec]); 2] = [
         (Drainage::Wall, &[(0.5, 1.0, 1.0), (0.5, 3.0, 0.3)]),
         (
             Drainage::Both,
@@ -171,7 +172,7 @@ fn the_layered_drained_end_porosity_converges() {
 
 /// The static load `S` with `Σ h_i J_i(S) = 1 − a` and each layer's `J_i(S)` (`m_i σ'(J_i) =
 /// −S`), by the test's own bisections.
-fn statics(layers: &[(f64, f64, f64)], a: f64) -> (f64, Vec<f64>) {
+fn statics(layers: &[Spec], a: f64) -> (f64, Vec<f64>) {
     let law = material();
     let volume_ratios = |s: f64| -> Vec<f64> {
         layers
