@@ -78,11 +78,11 @@ fn end_cells(cells: usize, drainage: Drainage) -> Vec<f64> {
     }
 }
 
-/// The brief's scenario on a coarse grid (sine of amplitude 0.001 and period 1e-4 π, the
-/// drained end's layer stiffer ×3 and tighter ×0.3): at t = 0.4 T, in the three cells next to
-/// the drained end, the layered porosity equals that of the homogeneous material at the
-/// period 0.9 T (phase 0.4) and the effective stress three times it, to the integration
-/// tolerance (measured: 3e-9 in φ); the settlement is the same function of the phase. With
+/// The fast `wall` sine of `docs/theory.md` §3.4 on a coarse grid (amplitude 0.001, period
+/// 1e-4 π, the drained end's layer stiffer ×3 and tighter ×0.3): at t = 0.4 T, in the three
+/// cells next to the drained end, the layered porosity equals that of the homogeneous
+/// material at the period 0.9 T (phase 0.4) and the effective stress three times it, to the
+/// integration tolerance (measured: 2.7e-12 in φ); the settlement is the same function of the phase. With
 /// `wall` the end layer is the last, with `piston` the first. A wrong layer's factors at the
 /// drained end, in its flux or its laws, would change the time scale (φ by 1e-2 at this
 /// loading) or the stress (by a factor 3).
@@ -244,8 +244,8 @@ fn a_slow_sine_holds_the_drained_end_in_its_own_layers_statics() {
 
 /// Both ends drained: a stack symmetric under X → 1 − X splits the outflow equally, and
 /// then p = 0 at both drained ends (the base's pressure, measured against the piston's
-/// effective stress, vanishes to round-off on every sample of the brief's fast sine, and the
-/// two ends have the same porosity); an asymmetric stack is refused under displacement control
+/// effective stress, vanishes to round-off on every sample of the fast sine of the first
+/// test, measured 7e-16, and the two ends have the same porosity); an asymmetric stack is refused under displacement control
 /// by name (its split is unknown: with q = ȧ/2 the drained base of the two-layer stack of the
 /// other tests had p = −0.024 against σ = −0.071 at t = 0.4 T of a sine of amplitude 0.05 and
 /// period π, before the refusal), and accepted under stress control, where each drained end is
