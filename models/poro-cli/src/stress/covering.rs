@@ -14,7 +14,9 @@
 //! the discretisation (2); the integrator (3); the formulation (Eulerian, Lagrangian).
 //!
 //! **Admissible** ([`statically_admissible`], then [`admitted`]): A < φ0; a layered material is
-//! run on Lagrangian finite volumes (the only form it is built for); and `poro run` accepts the
+//! run on Lagrangian finite volumes (the only form it is built for), and not under displacement
+//! control drained at both ends (which needs a stack symmetric under X → 1 − X, as the map's is
+//! not: `Layered::mirror_symmetric`); and `poro run` accepts the
 //! case (its scenario resolves and its protocol is built against its laws: a load a law cannot
 //! carry is refused, as a step of the displacement is, which the protocol axis does not offer).
 //! A table's admissibility is that of the ramp-hold it samples ([`super::protocols`]).
@@ -190,6 +192,13 @@ pub fn statically_admissible(choice: &Choice) -> bool {
         if choice[DISCRETISATION].is_some_and(|d| Some(d) != fv)
             || choice[FORMULATION].is_some_and(|f| Some(f) != lagrangian)
         {
+            return false;
+        }
+        // Displacement control drained at both ends needs a stack symmetric under
+        // X → 1 − X (`Layered::mirror_symmetric`), which the map's stack is not.
+        let both = Drainage::ALL.iter().position(|&d| d == Drainage::Both);
+        let displacement = choice[PROTOCOL].map(|p| PROTOCOLS[p].0 == Control::Displacement);
+        if choice[DRAINAGE] == both && displacement == Some(true) {
             return false;
         }
     }
