@@ -4,7 +4,7 @@
 //!
 //! Axes and their values ([`AXES`]): φ0 (5 values, [`PHI0`]); the amplitude (A, or the load S
 //! under stress control: the 6 of [`AMPLITUDES`] and 0.9 φ0, kept where below φ0 and, for
-//! 0.9 φ0, below 0.5, as in [`amplitude_pairs`]); the offset (none, or ½ min(A, φ0 − A),
+//! 0.9 φ0, below 0.5, as in [`super::design::amplitude_pairs`]); the offset (none, or ½ min(A, φ0 − A),
 //! [`offset_of`]); T/π (7 values, [`PERIODS_OVER_PI`]); the elasticity law (7:
 //! [`ELASTICITY_SPECS`], the paper's four, neo-Hookean with Λ/G = 2, and Holmes–Mow with its
 //! default and a stiffer β); the permeability law (6: [`PERMEABILITY_SPECS`], the paper's
@@ -134,6 +134,8 @@ const SEED: u64 = 0x5eed_2026_0001;
 
 /// One choice of a value on every axis (`None`: not chosen yet).
 type Choice = [Option<usize>; 12];
+/// A pair of axis values: (axis a, its value, axis b, its value), a < b.
+type Pair = (usize, usize, usize, usize);
 
 /// SplitMix64 (module documentation).
 struct SplitMix64(u64);
@@ -326,7 +328,7 @@ impl Pairs {
     }
 
     /// The pair of number `k`.
-    fn pair(&self, k: usize) -> (usize, usize, usize, usize) {
+    fn pair(&self, k: usize) -> Pair {
         for a in 0..12 {
             for b in a + 1..12 {
                 let start = self.offsets[a][b];
@@ -405,11 +407,7 @@ fn feasible_pairs(pairs: &Pairs) -> Vec<bool> {
 /// `n` covering cases numbered from `first_id`, with `admit` deciding what `poro run` accepts
 /// (and `restrict` further, for the quick map); returns them and the pairs set aside as
 /// infeasible.
-fn generate(
-    n: usize,
-    first_id: usize,
-    restrict: impl Fn(&Case) -> bool,
-) -> (Vec<Case>, Vec<(usize, usize, usize, usize)>) {
+fn generate(n: usize, first_id: usize, restrict: impl Fn(&Case) -> bool) -> (Vec<Case>, Vec<Pair>) {
     let pairs = Pairs::new();
     let mut counts = vec![0u32; pairs.count];
     let mut open = feasible_pairs(&pairs);

@@ -81,9 +81,26 @@ pub const PAIRS: [(usize, usize); 4] = [
     (covering::INTEGRATOR, covering::DISCRETISATION),
 ];
 
+/// Short names of the values of `axis` for an axis label, in the order of
+/// [`covering::value`] (a prime marks the parameterised variant of the law before it;
+/// `docs/stability.md` spells them out).
+fn short_names(axis: usize) -> Vec<String> {
+    let names: &[&str] = match axis {
+        covering::ELASTICITY => &["lin", "Hen", "NH", "NH'", "LNH", "HM", "HM'"],
+        covering::PERMEABILITY => &["KC", "PL", "PL'", "const", "HM", "HM'"],
+        covering::PROTOCOL => &[
+            "d-sine", "d-ramp", "d-table", "s-sine", "s-step", "s-ramp", "s-table",
+        ],
+        covering::LAYERED => &["homogeneous", "layered"],
+        covering::DISCRETISATION => &["cheb", "fv"],
+        _ => return value_names(axis),
+    };
+    names.iter().map(|n| n.to_string()).collect()
+}
+
 /// The axis of the values of `axis`, numbered, its label naming them.
 fn category_axis(axis: usize) -> Axis {
-    let names = value_names(axis);
+    let names = short_names(axis);
     let label = names
         .iter()
         .enumerate()

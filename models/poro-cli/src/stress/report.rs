@@ -201,8 +201,8 @@ const BY_VALUE: [usize; 7] = [
     covering::DRAINAGE,
 ];
 
-/// The names of the values of `axis` (of [`BY_VALUE`]), in the order of
-/// [`covering::value`].
+/// The names of the values of `axis` (an axis that the summary or the picture breaks the
+/// outcomes down by), in the order of [`covering::value`].
 pub fn value_names(axis: usize) -> Vec<String> {
     match axis {
         covering::ELASTICITY => covering::ELASTICITY_SPECS.map(String::from).to_vec(),
