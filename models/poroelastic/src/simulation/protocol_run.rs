@@ -232,7 +232,7 @@ fn finish<E: Elasticity, K: Permeability>(
         .iter()
         .map(|s| s.mass_defect.abs())
         .fold(0.0, f64::max);
-    check_truncated_mass(protocol, settings, &samples, phi0, mass_error)?;
+    check_truncated_mass(protocol, settings, &samples, phi0)?;
     Ok(ProtocolResult {
         samples,
         t_end,
@@ -252,14 +252,15 @@ pub const TRUNCATED_MASS_TARGET: f64 = 1e-5;
 
 /// The Eulerian creep system on Chebyshev points conserves mass only to its truncation error
 /// (its Dirichlet node replaces a balance row, `docs/theory.md` §3.3): a run whose mass defect
-/// exceeds [`TRUNCATED_MASS_TARGET`] is under-resolved, and is refused rather than returned.
-/// Every other system conserves mass to round-off.
+/// after t = 0 exceeds [`TRUNCATED_MASS_TARGET`] is under-resolved, and is refused rather than
+/// returned. (At t = 0⁺ of a load step the profile is discontinuous at the drained end, and
+/// its nodal quadrature departs by the end node's share, an artefact of the sample, not of the
+/// run.) Every other system conserves mass to round-off.
 fn check_truncated_mass(
     protocol: &Protocol,
     settings: &ProtocolSettings,
     samples: &[Sample],
     phi0: f64,
-    mass_error: f64,
 ) -> Result<(), PoroError> {
     let Grid::Chebyshev(n) = settings.grid else {
         return Ok(());
@@ -271,7 +272,12 @@ fn check_truncated_mass(
         .iter()
         .map(|s| phi0 - s.a)
         .fold(f64::INFINITY, f64::min);
-    let defect = mass_error / fluid;
+    let defect = samples
+        .iter()
+        .filter(|s| s.t > 0.0)
+        .map(|s| s.mass_defect.abs())
+        .fold(0.0, f64::max)
+        / fluid;
     if defect <= TRUNCATED_MASS_TARGET {
         return Ok(());
     }
